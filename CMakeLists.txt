@@ -1,0 +1,31 @@
+cmake_minimum_required(VERSION 3.25)
+project(clawplan VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(CLAWPLAN_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(CLAWPLAN_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+option(CLAWPLAN_TESTS_USE_PCL "Cross-check the PCD reader against files PCL writes" ON)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+# Geometry core: no gRPC, no PCL in its headers. Linked by the server, the
+# client tools and the tests alike.
+add_subdirectory(server/core)
+add_subdirectory(client)
+
+if(CLAWPLAN_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,1 @@
+# Sources of server/core/discriminator (added to clawplan_core).

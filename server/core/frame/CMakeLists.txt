@@ -1,0 +1,1 @@
+# Sources of server/core/frame (added to clawplan_core).

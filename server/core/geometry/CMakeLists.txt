@@ -1,0 +1,1 @@
+# Sources of server/core/geometry (added to clawplan_core).

@@ -1,0 +1,1 @@
+# Sources of server/core/io (added to clawplan_core).

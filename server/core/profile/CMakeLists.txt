@@ -1,0 +1,1 @@
+# Sources of server/core/profile (added to clawplan_core).

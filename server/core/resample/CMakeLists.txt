@@ -1,0 +1,1 @@
+# Sources of server/core/resample (added to clawplan_core).

@@ -1,0 +1,1 @@
+# Sources of server/core/roughness (added to clawplan_core).

@@ -1,0 +1,1 @@
+# Sources of server/core/synth (added to clawplan_core).
