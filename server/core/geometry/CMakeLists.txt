@@ -1,1 +1,1 @@
-# Sources of server/core/geometry (added to clawplan_core).
+target_sources(clawplan_core PRIVATE orient2d.cc)

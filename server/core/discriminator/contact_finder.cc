@@ -1,0 +1,392 @@
+// FindContacts: the exact fast path of spec steps 1-6.
+//
+// Two parallel passes over the points, in input order:
+//  1. For each point a: its neighbourhood N(a) (every point within
+//     2r(1+tau), from a uniform grid), and its surviving edges: pairs
+//     (a, b), b > a, that no third point p can spoil. All centres of balls
+//     through a and b (radius r, circumradius up to r(1+tau)) lie in the
+//     bisector plane of ab within rho_hi of the midpoint; if p is strictly
+//     inside every ball centred there (with a margin of tau beyond the
+//     spec's own tolerance), no triangle with edge ab has an empty ball.
+//  2. For each point a: triangles (a, b, c), a < b < c, whose three edges
+//     survived, tested literally (constraints 1-3, sides, empty ball,
+//     footprint). Every point that can lie inside a ball through a is in
+//     N(a) (locality fact of the spec), so the empty-ball test scans N(a);
+//     the open-side test of vertical triangles scans a column of the grid.
+// Every skip is of work whose outcome is already decided, so the output
+// equals the brute-force oracle's.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <string>
+
+#include <Eigen/Geometry>
+
+#include "core/discriminator/discriminator_3d.h"
+#include "core/discriminator/radius_grid.h"
+#include "core/discriminator/parallel_chunks.h"
+#include "core/geometry/orient2d.h"
+
+namespace clawplan {
+namespace {
+
+using Vec = Eigen::Vector3d;
+constexpr std::size_t kChunk = 1024;  // points per unit of parallel work
+constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+
+double Seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since)
+      .count();
+}
+
+// Pass-1 output for the points of one chunk, in compressed rows.
+struct ChunkAdjacency {
+  std::vector<std::uint32_t> neighbour_offsets;  // chunk length + 1
+  std::vector<std::uint32_t> neighbours;         // N(a), increasing, a excluded
+  std::vector<std::uint32_t> edge_offsets;       // chunk length + 1
+  std::vector<std::uint32_t> edges;              // surviving b > a, increasing
+  std::size_t pairs = 0;
+};
+
+struct Span {
+  const std::uint32_t* begin;
+  const std::uint32_t* end;
+};
+
+class ContactFinder {
+ public:
+  ContactFinder(std::vector<Vec> points, const DiscriminatorOptions& options)
+      : P_(std::move(points)),
+        r_(options.hook_radius_m),
+        tau_(options.tolerance),
+        include_boundary_(options.include_boundary),
+        options_(options),
+        grid_(PointsView(P_), 2 * r_ * (1 + tau_) * (1 + 1e-6)) {
+    max_side2_ = Square(2 * r_ * (1 + tau_));
+    max_area_ = (3 * std::sqrt(3.0) / 4) * r_ * r_ * (1 + tau_) * (1 + tau_);
+    max_R_ = r_ * (1 + tau_);
+    min_R_for_zero_h_ = r_ * (1 - tau_);
+    inside2_ = Square(r_ * (1 - tau_));
+    covered2_ = Square(r_ * (1 - 2 * tau_));
+    rho_hi_base2_ = Square(r_ * (1 + tau_));
+    SetFootprint(options);
+    chunk_count_ = (P_.size() + kChunk - 1) / kChunk;
+    threads_ = EffectiveThreads(options.num_threads, chunk_count_);
+  }
+
+  Result<ContactSet> Run() {
+    ContactSet set;
+    set.stats.points = P_.size();
+    set.stats.threads = threads_;
+    if (P_.size() < 3) return set;
+
+    auto t0 = std::chrono::steady_clock::now();
+    adjacency_.resize(chunk_count_);
+    std::vector<Scratch> scratch(threads_);
+    if (!ParallelChunks(chunk_count_, threads_, options_.should_stop,
+                        [&](std::size_t chunk, int slot) {
+                          BuildAdjacency(chunk, scratch[slot]);
+                          ReportProgress();
+                        })) {
+      return Cancelled("contact search cancelled during the neighbour pass");
+    }
+    set.stats.neighbours_s = Seconds(t0);
+    for (const ChunkAdjacency& c : adjacency_) {
+      set.stats.neighbour_pairs += c.pairs;
+      set.stats.surviving_edges += c.edges.size();
+    }
+
+    t0 = std::chrono::steady_clock::now();
+    std::vector<std::vector<Contact>> out(chunk_count_);
+    std::vector<std::size_t> candidates(chunk_count_, 0), boundary(chunk_count_, 0);
+    if (!ParallelChunks(chunk_count_, threads_, options_.should_stop,
+                        [&](std::size_t chunk, int slot) {
+                          FindChunkContacts(chunk, scratch[slot], out[chunk],
+                                            candidates[chunk], boundary[chunk]);
+                          ReportProgress();
+                        })) {
+      return Cancelled("contact search cancelled during the triangle pass");
+    }
+    adjacency_.clear();
+    adjacency_.shrink_to_fit();
+
+    std::size_t total = 0;
+    for (const auto& v : out) total += v.size();
+    set.contacts.reserve(total);
+    for (std::size_t k = 0; k < chunk_count_; ++k) {
+      set.contacts.insert(set.contacts.end(), out[k].begin(), out[k].end());
+      std::vector<Contact>().swap(out[k]);
+      set.stats.candidate_triangles += candidates[k];
+      set.stats.boundary_contacts += boundary[k];
+    }
+    for (std::size_t i = 0; i < set.contacts.size(); ++i) {
+      if (i == 0 || set.contacts[i].triangle != set.contacts[i - 1].triangle) {
+        ++set.contactable_triangle_count;
+      }
+    }
+    set.stats.triangles_s = Seconds(t0);
+    return set;
+  }
+
+ private:
+  struct Scratch {
+    std::vector<std::uint32_t> neighbours;
+    std::uint32_t last_edge_blocker = kNone;
+    std::uint32_t last_ball_blocker = kNone;
+  };
+
+  static double Square(double v) { return v * v; }
+
+  void SetFootprint(const DiscriminatorOptions& options) {
+    if (options.footprint) {
+      box_ = *options.footprint;
+      return;
+    }
+    box_ = {P_[0].x(), P_[0].x(), P_[0].y(), P_[0].y()};
+    for (const Vec& p : P_) {
+      box_.x_min = std::min(box_.x_min, p.x());
+      box_.x_max = std::max(box_.x_max, p.x());
+      box_.y_min = std::min(box_.y_min, p.y());
+      box_.y_max = std::max(box_.y_max, p.y());
+    }
+  }
+
+  bool IsBoundary(const Vec& o) const {
+    const double margin = r_ * (1 - tau_);
+    return o.x() < box_.x_min + margin || o.x() > box_.x_max - margin ||
+           o.y() < box_.y_min + margin || o.y() > box_.y_max - margin;
+  }
+
+  void ReportProgress() {
+    if (!options_.on_progress) return;
+    const std::size_t done = done_chunks_.fetch_add(1) + 1;
+    const double fraction =
+        static_cast<double>(done) / static_cast<double>(2 * chunk_count_);
+    std::lock_guard<std::mutex> lock(progress_mu_);
+    if (fraction > last_progress_) {
+      last_progress_ = fraction;
+      options_.on_progress(fraction);
+    }
+  }
+
+  Span Neighbours(std::uint32_t a) const {
+    const ChunkAdjacency& c = adjacency_[a / kChunk];
+    const std::size_t i = a % kChunk;
+    return {c.neighbours.data() + c.neighbour_offsets[i],
+            c.neighbours.data() + c.neighbour_offsets[i + 1]};
+  }
+  Span Edges(std::uint32_t a) const {
+    const ChunkAdjacency& c = adjacency_[a / kChunk];
+    const std::size_t i = a % kChunk;
+    return {c.edges.data() + c.edge_offsets[i], c.edges.data() + c.edge_offsets[i + 1]};
+  }
+
+  // True when some point other than a and b lies strictly inside every
+  // ball of radius r (circumradius up to r(1+tau)) through a and b.
+  bool EdgeIsCovered(std::uint32_t a, std::uint32_t b,
+                     const std::vector<std::uint32_t>& neighbours,
+                     Scratch& scratch) const {
+    const Vec e = P_[b] - P_[a];
+    const double len2 = e.squaredNorm();
+    if (len2 == 0) return true;  // duplicates: every triangle has area 0
+    const Vec mid = 0.5 * e;
+    const Vec u = e / std::sqrt(len2);
+    const double rho2 = std::max(0.0, rho_hi_base2_ - 0.25 * len2);
+    auto covers = [&](std::uint32_t p) {
+      const Vec w = (P_[p] - P_[a]) - mid;
+      const double w2 = w.squaredNorm();
+      if (w2 >= covered2_) return false;
+      // max distance^2 to the circle = w2 + 2*L*rho + rho^2, L = |w_perp|.
+      const double rhs = covered2_ - w2 - rho2;
+      if (rhs <= 0) return false;
+      const double wpar = w.dot(u);
+      const double L2 = std::max(0.0, w2 - wpar * wpar);
+      return 4 * L2 * rho2 < rhs * rhs;
+    };
+    const std::uint32_t last = scratch.last_edge_blocker;
+    if (last != kNone && last != a && last != b && covers(last)) return true;
+    for (std::uint32_t p : neighbours) {
+      if (p == b || p == last) continue;
+      if (covers(p)) {
+        scratch.last_edge_blocker = p;
+        return true;
+      }
+    }
+    return false;
+  }
+
+  void BuildAdjacency(std::size_t chunk, Scratch& scratch) {
+    ChunkAdjacency& out = adjacency_[chunk];
+    const std::uint32_t first = static_cast<std::uint32_t>(chunk * kChunk);
+    const std::uint32_t last =
+        static_cast<std::uint32_t>(std::min(P_.size(), (chunk + 1) * kChunk));
+    out.neighbour_offsets.assign(1, 0);
+    out.edge_offsets.assign(1, 0);
+    std::vector<std::uint32_t>& nb = scratch.neighbours;
+    for (std::uint32_t a = first; a < last; ++a) {
+      nb.clear();
+      const Vec pa = P_[a];
+      grid_.ForEachCandidate(pa, [&](std::uint32_t j) {
+        if (j != a && (P_[j] - pa).squaredNorm() <= max_side2_) nb.push_back(j);
+      });
+      std::sort(nb.begin(), nb.end());
+      out.neighbours.insert(out.neighbours.end(), nb.begin(), nb.end());
+      out.neighbour_offsets.push_back(static_cast<std::uint32_t>(out.neighbours.size()));
+      for (std::uint32_t b : nb) {
+        if (b < a) continue;
+        ++out.pairs;
+        if (!EdgeIsCovered(a, b, nb, scratch)) out.edges.push_back(b);
+      }
+      out.edge_offsets.push_back(static_cast<std::uint32_t>(out.edges.size()));
+    }
+  }
+
+  // Spec step 3: is side `s` of the vertical triangle through `a` open?
+  bool SideIsOpen(const Vec& pa, const Vec& s, const Vec& o) const {
+    const double limit2 = inside2_;
+    bool open = true;
+    grid_.ForEachInColumnAbove(o, r_, o.z() + tau_ * r_, [&](std::uint32_t j) {
+      if (!open) return;
+      const Vec& p = P_[j];
+      if (p.z() <= o.z() + tau_ * r_) return;
+      if (Square(p.x() - o.x()) + Square(p.y() - o.y()) >= limit2) return;
+      if ((p - pa).dot(s) > tau_ * r_) open = false;
+    });
+    return open;
+  }
+
+  bool BallIsEmpty(std::uint32_t a, std::uint32_t b, std::uint32_t c,
+                   const Vec& o_rel, Span neighbours, Scratch& scratch) const {
+    const Vec& pa = P_[a];
+    auto inside = [&](std::uint32_t k) {
+      return ((P_[k] - pa) - o_rel).squaredNorm() < inside2_;
+    };
+    const std::uint32_t last = scratch.last_ball_blocker;
+    if (last != kNone && last != a && last != b && last != c && inside(last)) {
+      return false;
+    }
+    for (const std::uint32_t* k = neighbours.begin; k != neighbours.end; ++k) {
+      if (*k == b || *k == c) continue;
+      if (inside(*k)) {
+        scratch.last_ball_blocker = *k;
+        return false;
+      }
+    }
+    return true;
+  }
+
+  void TestTriangle(std::uint32_t a, std::uint32_t b, std::uint32_t c,
+                    Span neighbours, Scratch& scratch, std::vector<Contact>& out,
+                    std::size_t& candidates, std::size_t& boundary) const {
+    const Vec& pa = P_[a];
+    const Vec ab = P_[b] - pa, ac = P_[c] - pa;
+    const Vec cross = ab.cross(ac);
+    const double n2 = cross.squaredNorm();
+    const double area = 0.5 * std::sqrt(n2);
+    if (!(area > 0) || area > max_area_) return;
+    ++candidates;
+    const Vec q_rel =
+        (ab.squaredNorm() * ac.cross(cross) + ac.squaredNorm() * cross.cross(ab)) /
+        (2 * n2);
+    const double R = q_rel.norm();
+    if (R > max_R_) return;
+    const bool h_zero = R >= min_R_for_zero_h_;
+    const double h = h_zero ? 0.0 : std::sqrt(std::max(0.0, r_ * r_ - R * R));
+    const Vec m = cross / std::sqrt(n2);
+    const Vec& pb = P_[b];
+    const Vec& pc = P_[c];
+    const int orient = Orient2dSign(pa.x(), pa.y(), pb.x(), pb.y(), pc.x(), pc.y());
+
+    auto try_contact = [&](const Vec& o_rel, const Vec& normal) {
+      if (!BallIsEmpty(a, b, c, o_rel, neighbours, scratch)) return;
+      const Vec o = pa + o_rel;
+      if (IsBoundary(o)) {
+        ++boundary;
+        if (!include_boundary_) return;
+      }
+      out.push_back(Contact{{a, b, c}, o, normal});
+    };
+    if (orient != 0) {
+      if (h_zero) {
+        try_contact(q_rel, m);
+        try_contact(q_rel, -m);
+      } else if (orient > 0) {
+        try_contact(q_rel + h * m, m);
+      } else {
+        try_contact(q_rel - h * m, -m);
+      }
+      return;
+    }
+    for (const Vec& s : {Vec(m), Vec(-m)}) {
+      const Vec o_rel = q_rel + h * s;
+      if (SideIsOpen(pa, s, pa + o_rel)) try_contact(o_rel, s);
+    }
+  }
+
+  void FindChunkContacts(std::size_t chunk, Scratch& scratch, std::vector<Contact>& out,
+                         std::size_t& candidates, std::size_t& boundary) const {
+    const std::uint32_t first = static_cast<std::uint32_t>(chunk * kChunk);
+    const std::uint32_t last =
+        static_cast<std::uint32_t>(std::min(P_.size(), (chunk + 1) * kChunk));
+    for (std::uint32_t a = first; a < last; ++a) {
+      const Span ea = Edges(a);
+      const Span na = Neighbours(a);
+      for (const std::uint32_t* pb = ea.begin; pb != ea.end; ++pb) {
+        const Span eb = Edges(*pb);
+        const std::uint32_t* pc = pb + 1;
+        const std::uint32_t* qb = eb.begin;
+        // Merge: c in S+(a) after b that is also in S+(b).
+        while (pc != ea.end && qb != eb.end) {
+          if (*pc < *qb) {
+            ++pc;
+          } else if (*qb < *pc) {
+            ++qb;
+          } else {
+            TestTriangle(a, *pb, *pc, na, scratch, out, candidates, boundary);
+            ++pc;
+            ++qb;
+          }
+        }
+      }
+    }
+  }
+
+  std::vector<Vec> P_;
+  double r_, tau_;
+  bool include_boundary_;
+  const DiscriminatorOptions& options_;
+  RadiusGrid grid_;
+  double max_side2_ = 0, max_area_ = 0, max_R_ = 0, min_R_for_zero_h_ = 0;
+  double inside2_ = 0, covered2_ = 0, rho_hi_base2_ = 0;
+  FootprintRect box_;
+  std::size_t chunk_count_ = 0;
+  int threads_ = 1;
+  std::vector<ChunkAdjacency> adjacency_;
+  std::atomic<std::size_t> done_chunks_{0};
+  std::mutex progress_mu_;
+  double last_progress_ = 0;
+};
+
+}  // namespace
+
+Result<ContactSet> FindContacts(PointsView points, const DiscriminatorOptions& options) {
+  CLAWPLAN_RETURN_IF_ERROR(ValidateDiscriminatorOptions(options));
+  if (points.size() >= kNone) {
+    return InvalidArgument("too many points: " + std::to_string(points.size()) +
+                           " (at most 4294967294)");
+  }
+  std::vector<Vec> copy(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    copy[i] = points[i];
+    if (!copy[i].allFinite()) {
+      return InvalidArgument("point " + std::to_string(i) +
+                             " has a non-finite coordinate");
+    }
+  }
+  ContactFinder finder(std::move(copy), options);
+  return finder.Run();
+}
+
+}  // namespace clawplan

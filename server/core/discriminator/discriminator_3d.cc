@@ -1,0 +1,35 @@
+#include "core/discriminator/discriminator_3d.h"
+
+#include <chrono>
+
+namespace clawplan {
+
+Result<DiscriminatorResult> Discriminate(PointsView points,
+                                         const DiscriminatorOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  Result<ContactSet> contacts = FindContacts(points, options);
+  if (!contacts.ok()) return contacts.status();
+  DiscriminatorResult result;
+  result.contacts = std::move(contacts).value();
+  for (const Eigen::Vector3d& d : options.drag_directions) {
+    if (options.should_stop && options.should_stop()) {
+      return Cancelled("discrimination cancelled during the grasp test");
+    }
+    result.directions.push_back(EvaluateGrasp(result.contacts, points.size(), d,
+                                              options.theta_min_rad,
+                                              options.num_threads));
+  }
+  result.summary.contact = result.contacts.stats;
+  result.summary.contacts = result.contacts.contacts.size();
+  result.summary.contactable_triangles = result.contacts.contactable_triangle_count;
+  result.summary.total_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+std::vector<Eigen::Vector3d> ClawDragDirections() {
+  return {Eigen::Vector3d(0, -1, 0), Eigen::Vector3d(0, 1, 0),
+          Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(-1, 0, 0)};
+}
+
+}  // namespace clawplan

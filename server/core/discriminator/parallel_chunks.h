@@ -1,0 +1,54 @@
+// ParallelChunks: run `work(chunk)` for chunk = 0 .. chunk_count-1 on up to
+// `threads` threads, handing chunks out one at a time (dynamic scheduling:
+// rough walls make some chunks several times dearer than others).
+#pragma once
+
+#include <algorithm>
+#include <atomic>
+#include <cstddef>
+#include <functional>
+#include <thread>
+#include <vector>
+
+namespace clawplan {
+
+// Number of worker threads to use for a request of `requested` (0 = all
+// hardware threads), never more than `chunks` and never less than 1.
+inline int EffectiveThreads(int requested, std::size_t chunks) {
+  int t = requested > 0 ? requested
+                        : static_cast<int>(std::thread::hardware_concurrency());
+  if (t < 1) t = 1;
+  if (chunks < static_cast<std::size_t>(t)) t = static_cast<int>(std::max<std::size_t>(chunks, 1));
+  return t;
+}
+
+// Calls work(chunk, thread_slot) for every chunk; thread_slot in [0, threads)
+// identifies the calling worker (for per-thread scratch space). Stops handing
+// out chunks once `stop()` returns true (polled before each chunk) and then
+// returns false; returns true when every chunk ran. The calling thread is
+// worker 0.
+template <typename Work>
+bool ParallelChunks(std::size_t chunk_count, int threads,
+                    const std::function<bool()>& stop, Work&& work) {
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> stopped{false};
+  auto worker = [&](int slot) {
+    for (;;) {
+      if (stopped.load(std::memory_order_relaxed)) return;
+      if (stop && stop()) {
+        stopped.store(true, std::memory_order_relaxed);
+        return;
+      }
+      const std::size_t chunk = next.fetch_add(1, std::memory_order_relaxed);
+      if (chunk >= chunk_count) return;
+      work(chunk, slot);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker, t);
+  worker(0);
+  for (std::thread& t : pool) t.join();
+  return !stopped.load();
+}
+
+}  // namespace clawplan
