@@ -44,7 +44,7 @@ double Seconds(std::chrono::steady_clock::time_point since) {
 // Pass-1 output for the points of one chunk, in compressed rows.
 struct ChunkAdjacency {
   std::vector<std::uint32_t> neighbour_offsets;  // chunk length + 1
-  std::vector<std::uint32_t> neighbours;         // N(a), increasing, a excluded
+  std::vector<std::uint32_t> neighbours;         // N(a), nearest first, a excluded
   std::vector<std::uint32_t> edge_offsets;       // chunk length + 1
   std::vector<std::uint32_t> edges;              // surviving b > a, increasing
   std::size_t pairs = 0;
@@ -99,7 +99,7 @@ class ContactFinder {
     }
 
     t0 = std::chrono::steady_clock::now();
-    std::vector<std::vector<Contact>> out(chunk_count_);
+    std::vector<std::vector<Contact>> out(chunk_count_);  // shrunk per chunk
     std::vector<std::size_t> candidates(chunk_count_, 0), boundary(chunk_count_, 0);
     if (!ParallelChunks(chunk_count_, threads_, options_.should_stop,
                         [&](std::size_t chunk, int slot) {
@@ -131,10 +131,30 @@ class ContactFinder {
   }
 
  private:
+  // Per-thread work space. rel_* hold the neighbours of the current point
+  // a relative to a (structure of arrays, so the hot loops stream), rel_n2
+  // their squared distances to a.
   struct Scratch {
     std::vector<std::uint32_t> neighbours;
+    std::vector<double> rel_x, rel_y, rel_z, rel_n2;
+    std::vector<std::pair<double, std::uint32_t>> keyed;
     std::uint32_t last_edge_blocker = kNone;
     std::uint32_t last_ball_blocker = kNone;
+
+    void LoadRelative(const std::vector<Vec>& P, const Vec& pa, Span nb) {
+      const std::size_t k = static_cast<std::size_t>(nb.end - nb.begin);
+      rel_x.resize(k);
+      rel_y.resize(k);
+      rel_z.resize(k);
+      rel_n2.resize(k);
+      for (std::size_t i = 0; i < k; ++i) {
+        const Vec d = P[nb.begin[i]] - pa;
+        rel_x[i] = d.x();
+        rel_y[i] = d.y();
+        rel_z[i] = d.z();
+        rel_n2[i] = d.squaredNorm();
+      }
+    }
   };
 
   static double Square(double v) { return v * v; }
@@ -185,36 +205,60 @@ class ContactFinder {
 
   // True when some point other than a and b lies strictly inside every
   // ball of radius r (circumradius up to r(1+tau)) through a and b.
-  bool EdgeIsCovered(std::uint32_t a, std::uint32_t b,
-                     const std::vector<std::uint32_t>& neighbours,
-                     Scratch& scratch) const {
+  // Precondition: scratch holds N(a) relative to a (LoadRelative), sorted
+  // by distance to a.
+  bool EdgeIsCovered(std::uint32_t a, std::uint32_t b, Span nb, Scratch& scratch) const {
     const Vec e = P_[b] - P_[a];
     const double len2 = e.squaredNorm();
     if (len2 == 0) return true;  // duplicates: every triangle has area 0
-    const Vec mid = 0.5 * e;
-    const Vec u = e / std::sqrt(len2);
+    const double len = std::sqrt(len2);
     const double rho2 = std::max(0.0, rho_hi_base2_ - 0.25 * len2);
-    auto covers = [&](std::uint32_t p) {
-      const Vec w = (P_[p] - P_[a]) - mid;
-      const double w2 = w.squaredNorm();
+    // With w = p - a - e/2: |w|^2 = |p-a|^2 - (p-a).e + len2/4 and
+    // w.u = ((p-a).e - len2/2) / len. The farthest possible centre from p
+    // is at distance^2 |w|^2 + 2*L*rho + rho^2, L = |w - (w.u)u|. Point b
+    // itself never passes (its distance is r), so it needs no skip.
+    auto covers = [&](double dot, double n2) {
+      const double w2 = n2 - dot + 0.25 * len2;
       if (w2 >= covered2_) return false;
-      // max distance^2 to the circle = w2 + 2*L*rho + rho^2, L = |w_perp|.
       const double rhs = covered2_ - w2 - rho2;
       if (rhs <= 0) return false;
-      const double wpar = w.dot(u);
+      const double wpar = (dot - 0.5 * len2) / len;
       const double L2 = std::max(0.0, w2 - wpar * wpar);
       return 4 * L2 * rho2 < rhs * rhs;
     };
     const std::uint32_t last = scratch.last_edge_blocker;
-    if (last != kNone && last != a && last != b && covers(last)) return true;
-    for (std::uint32_t p : neighbours) {
-      if (p == b || p == last) continue;
-      if (covers(p)) {
-        scratch.last_edge_blocker = p;
+    if (last != kNone && last != a && last != b) {
+      const Vec d = P_[last] - P_[a];
+      if (covers(d.dot(e), d.squaredNorm())) return true;
+    }
+    const std::size_t k = static_cast<std::size_t>(nb.end - nb.begin);
+    const double* rx = scratch.rel_x.data();
+    const double* ry = scratch.rel_y.data();
+    const double* rz = scratch.rel_z.data();
+    const double* rn = scratch.rel_n2.data();
+    // A coverer lies within r of the midpoint, so within len/2 + r of a;
+    // the neighbours are sorted by distance to a.
+    const double reach = 0.5 * len + r_;
+    const double reach2 = reach * reach;
+    for (std::size_t i = 0; i < k && rn[i] < reach2; ++i) {
+      const double dot = rx[i] * e.x() + ry[i] * e.y() + rz[i] * e.z();
+      if (covers(dot, rn[i]) && nb.begin[i] != b) {
+        scratch.last_edge_blocker = nb.begin[i];
         return true;
       }
     }
     return false;
+  }
+
+  // Orders `nb` by distance to pa, ties by index (deterministic).
+  void SortByDistance(const Vec& pa, std::vector<std::uint32_t>& nb,
+                      std::vector<std::pair<double, std::uint32_t>>& keyed) const {
+    keyed.resize(nb.size());
+    for (std::size_t i = 0; i < nb.size(); ++i) {
+      keyed[i] = {(P_[nb[i]] - pa).squaredNorm(), nb[i]};
+    }
+    std::sort(keyed.begin(), keyed.end());
+    for (std::size_t i = 0; i < nb.size(); ++i) nb[i] = keyed[i].second;
   }
 
   void BuildAdjacency(std::size_t chunk, Scratch& scratch) {
@@ -231,16 +275,26 @@ class ContactFinder {
       grid_.ForEachCandidate(pa, [&](std::uint32_t j) {
         if (j != a && (P_[j] - pa).squaredNorm() <= max_side2_) nb.push_back(j);
       });
-      std::sort(nb.begin(), nb.end());
+      // Nearest first: near points are the likeliest to cover an edge or
+      // to fill a ball, and both scans stop at the first hit.
+      SortByDistance(pa, nb, scratch.keyed);
       out.neighbours.insert(out.neighbours.end(), nb.begin(), nb.end());
       out.neighbour_offsets.push_back(static_cast<std::uint32_t>(out.neighbours.size()));
+      const Span span{nb.data(), nb.data() + nb.size()};
+      scratch.LoadRelative(P_, pa, span);
+      const std::size_t first_edge = out.edges.size();
       for (std::uint32_t b : nb) {
         if (b < a) continue;
         ++out.pairs;
-        if (!EdgeIsCovered(a, b, nb, scratch)) out.edges.push_back(b);
+        if (!EdgeIsCovered(a, b, span, scratch)) out.edges.push_back(b);
       }
+      std::sort(out.edges.begin() + first_edge, out.edges.end());
       out.edge_offsets.push_back(static_cast<std::uint32_t>(out.edges.size()));
     }
+    // Growth by doubling leaves up to half of each array unused; at 1e6
+    // points that slack is ~100 MB.
+    out.neighbours.shrink_to_fit();
+    out.edges.shrink_to_fit();
   }
 
   // Spec step 3: is side `s` of the vertical triangle through `a` open?
@@ -257,20 +311,23 @@ class ContactFinder {
     return open;
   }
 
+  // Precondition: scratch holds N(a) relative to a (LoadRelative).
   bool BallIsEmpty(std::uint32_t a, std::uint32_t b, std::uint32_t c,
-                   const Vec& o_rel, Span neighbours, Scratch& scratch) const {
-    const Vec& pa = P_[a];
-    auto inside = [&](std::uint32_t k) {
-      return ((P_[k] - pa) - o_rel).squaredNorm() < inside2_;
-    };
+                   const Vec& o_rel, Span nb, Scratch& scratch) const {
     const std::uint32_t last = scratch.last_ball_blocker;
-    if (last != kNone && last != a && last != b && last != c && inside(last)) {
+    if (last != kNone && last != a && last != b && last != c &&
+        ((P_[last] - P_[a]) - o_rel).squaredNorm() < inside2_) {
       return false;
     }
-    for (const std::uint32_t* k = neighbours.begin; k != neighbours.end; ++k) {
-      if (*k == b || *k == c) continue;
-      if (inside(*k)) {
-        scratch.last_ball_blocker = *k;
+    const std::size_t k = static_cast<std::size_t>(nb.end - nb.begin);
+    const double* rx = scratch.rel_x.data();
+    const double* ry = scratch.rel_y.data();
+    const double* rz = scratch.rel_z.data();
+    const double ox = o_rel.x(), oy = o_rel.y(), oz = o_rel.z();
+    for (std::size_t i = 0; i < k; ++i) {
+      const double dx = rx[i] - ox, dy = ry[i] - oy, dz = rz[i] - oz;
+      if (dx * dx + dy * dy + dz * dz < inside2_ && nb.begin[i] != b && nb.begin[i] != c) {
+        scratch.last_ball_blocker = nb.begin[i];
         return false;
       }
     }
@@ -332,7 +389,9 @@ class ContactFinder {
         static_cast<std::uint32_t>(std::min(P_.size(), (chunk + 1) * kChunk));
     for (std::uint32_t a = first; a < last; ++a) {
       const Span ea = Edges(a);
+      if (ea.begin == ea.end) continue;
       const Span na = Neighbours(a);
+      scratch.LoadRelative(P_, P_[a], na);
       for (const std::uint32_t* pb = ea.begin; pb != ea.end; ++pb) {
         const Span eb = Edges(*pb);
         const std::uint32_t* pc = pb + 1;
@@ -351,6 +410,7 @@ class ContactFinder {
         }
       }
     }
+    out.shrink_to_fit();
   }
 
   std::vector<Vec> P_;
