@@ -1,1 +1,4 @@
-# Tests of bench.
+# Benchmarks (Google Benchmark). Built with the project, never run by ctest.
+find_package(benchmark REQUIRED)
+add_executable(discriminator_bench discriminator_bench.cc)
+target_link_libraries(discriminator_bench PRIVATE clawplan_core clawplan_oracle benchmark::benchmark)

@@ -7,3 +7,4 @@ target_link_libraries(discriminator_oracle_test PRIVATE clawplan_oracle_cases)
 
 clawplan_add_test(discriminator_cases_test discriminator_cases_test.cc)
 clawplan_add_test(orient2d_test orient2d_test.cc)
+clawplan_add_test(paper_trends_test paper_trends_test.cc)

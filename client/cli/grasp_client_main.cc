@@ -1,0 +1,40 @@
+// grasp_client: the project's command-line tool.
+//   grasp_client analyze FILE --local [flags]   analyse a scan in-process
+//   grasp_client synth OUT.xyz [flags]          write a synthetic rough wall
+// Run `grasp_client help` or `grasp_client analyze --help` for the flags.
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "cli/analyze_command.h"
+#include "cli/exit_codes.h"
+#include "cli/synth_command.h"
+
+namespace {
+
+const char kUsage[] =
+    "usage: grasp_client COMMAND [args]\n"
+    "commands:\n"
+    "  analyze FILE --local [flags]   find graspable points on a scanned wall\n"
+    "  synth OUT.xyz [flags]          write a seeded Gaussian rough wall\n"
+    "  help                           this text\n"
+    "Run 'grasp_client analyze --help' for the analysis flags.\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fputs(kUsage, stderr);
+    return clawplan::cli::kExitUsage;
+  }
+  const std::string command = argv[1];
+  const std::vector<std::string> args(argv + 2, argv + argc);
+  if (command == "analyze") return clawplan::cli::RunAnalyzeCommand(args);
+  if (command == "synth") return clawplan::cli::RunSynthCommand(args);
+  if (command == "help" || command == "--help" || command == "-h") {
+    std::fputs(kUsage, stdout);
+    return clawplan::cli::kExitOk;
+  }
+  std::fprintf(stderr, "grasp_client: unknown command '%s'\n%s", command.c_str(), kUsage);
+  return clawplan::cli::kExitUsage;
+}

@@ -1,0 +1,1 @@
+target_sources(clawplan_core PRIVATE analysis.cc)

@@ -1,0 +1,211 @@
+// End-to-end tests of `grasp_client analyze --local`: the real binary, real
+// files, exit codes and messages, and JSON equal to the library's answer.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "core/io/scan_reader.h"
+#include "core/pipeline/analysis.h"
+#include "core/synth/synthetic_wall.h"
+
+namespace clawplan {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+struct Outcome {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class GraspClientTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("grasp_client_test_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  fs::path Write(const std::string& name, const std::string& content) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p, std::ios::binary) << content;
+    return p;
+  }
+
+  Outcome Exec(const std::string& args) {
+    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+    const std::string cmd = std::string(GRASP_CLIENT) + " " + args + " >" + out.string() +
+                            " 2>" + err.string() + " </dev/null";
+    const int status = std::system(cmd.c_str());
+    Outcome r;
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = Slurp(out);
+    r.err = Slurp(err);
+    return r;
+  }
+
+  // A 30 x 30 rough wall at 4 µm, written as XYZ in micrometres.
+  fs::path RoughWallFile() {
+    RoughWallOptions o;
+    o.nx = o.ny = 30;
+    o.seed = 11;
+    const PointPatch wall = MakeGaussianRoughWall(o);
+    std::ostringstream s;
+    s.precision(17);
+    s << "Exported selected points by TYScan 2012\n";
+    for (const auto& p : wall.points) s << p.x() * 1e6 << " " << p.y() * 1e6 << " " << p.z() * 1e6 << "\n";
+    return Write("wall.xyz", s.str());
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(GraspClientTest, JsonEqualsTheLibraryAnswer) {
+  const fs::path wall = RoughWallFile();
+  const fs::path json = dir_ / "out.json";
+  const Outcome r = Exec("analyze " + wall.string() + " --local --units um --claw-directions --json " +
+                     json.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("graspable points"));
+  const nlohmann::json doc = nlohmann::json::parse(Slurp(json));
+
+  ScanReadOptions read;
+  read.units = LengthUnit::kMicrometre;
+  Result<PointPatch> patch = ReadScan(wall.string(), read);
+  ASSERT_TRUE(patch.ok());
+  AnalysisOptions options;
+  options.discriminator.drag_directions = ClawDragDirections();
+  Result<AnalysisReport> report = RunAnalysis(*patch, options);
+  ASSERT_TRUE(report.ok());
+
+  EXPECT_EQ(doc["points"], 900);
+  EXPECT_EQ(doc["contactable_triangle_count"], report->discrimination.summary.contactable_triangles);
+  ASSERT_EQ(doc["directions"].size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) {
+    const auto& dir = report->discrimination.directions[k];
+    EXPECT_EQ(doc["directions"][k]["graspable_point_indices"].get<std::vector<std::uint32_t>>(),
+              dir.graspable_points);
+    const auto tris = doc["directions"][k]["graspable_triangles"]
+                          .get<std::vector<std::array<std::uint32_t, 3>>>();
+    ASSERT_EQ(tris.size(), dir.graspable_triangles.size());
+    for (std::size_t i = 0; i < tris.size(); ++i) EXPECT_EQ(tris[i], dir.graspable_triangles[i].triangle);
+    EXPECT_TRUE(std::is_sorted(tris.begin(), tris.end()));
+  }
+  EXPECT_GT(doc["directions"][0]["graspable_point_count"].get<int>(), 0);
+  EXPECT_TRUE(doc["roughness"].is_object());
+  EXPECT_GT(doc["roughness"]["Sq_m"].get<double>(), 0);
+  EXPECT_TRUE(doc["timing_s"]["total"].is_number());
+}
+
+TEST_F(GraspClientTest, HookRadiusAcceptsEveryNotation) {
+  const fs::path wall = RoughWallFile();
+  for (const char* r : {"10um", "0.01mm", "1e-5", "10µm"}) {
+    const Outcome run = Exec("analyze " + wall.string() + " --local --units um --no-roughness "
+                         "--json - --hook-radius " + r);
+    ASSERT_EQ(run.exit_code, 0) << r << ": " << run.err;
+    const auto doc = nlohmann::json::parse(run.out);
+    EXPECT_NEAR(doc["parameters"]["hook_radius_m"].get<double>(), 1e-5, 1e-18) << r;
+  }
+}
+
+TEST_F(GraspClientTest, DumpPointsWritesTheAnalysedCloud) {
+  const fs::path wall = RoughWallFile();
+  const fs::path dump = dir_ / "analysed.xyz";
+  const Outcome r = Exec("analyze " + wall.string() + " --local --units um --quiet --resample 5um "
+                     "--dump-points " + dump.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.out.empty());
+  Result<PointPatch> analysed = ReadScan(dump.string());
+  ASSERT_TRUE(analysed.ok()) << analysed.status().ToString();
+  // 116 µm span at 5 µm: 24 x 24 nodes (resampled, not the 900 points read).
+  EXPECT_GT(analysed->size(), 400u);
+  EXPECT_NE(analysed->size(), 900u);
+}
+
+struct BadCase {
+  std::string name;
+  std::string file_content;  // empty name = no file written
+  std::string file_name;
+  std::string flags;
+  int exit_code;
+  std::string message;
+};
+
+TEST_F(GraspClientTest, BadInputGivesExitCodeAndNamedReason) {
+  const fs::path wall = RoughWallFile();
+  const std::vector<BadCase> cases = {
+      {"missing file", "", "", "", 3, "does-not-exist.xyz"},
+      {"empty file", "", "empty.xyz", "", 3, "empty.xyz"},
+      {"NaN point", "0 0 0\n1 0 0\nnan 1 0\n0 1 0\n", "nan.xyz", "", 3, "point 2"},
+      {"garbage line", "0 0 0\n1 0 0\nhello world\n", "garbage.xyz", "", 3, "garbage.xyz:3"},
+      {"truncated pcd",
+       "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 10\nHEIGHT 1\n"
+       "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 10\nDATA binary\n\x01\x02\x03",
+       "cut.pcd", "", 3, "cut.pcd"},
+      {"wrong field count",
+       "VERSION 0.7\nFIELDS x y z\nSIZE 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 1\nHEIGHT 1\n"
+       "POINTS 1\nDATA ascii\n1 2 3\n",
+       "fields.pcd", "", 3, "SIZE"},
+      {"two points", "0 0 0\n1e-6 0 0\n", "two.xyz", "", 3, "at least 3"},
+      {"unknown units", "", "WALL", "--units furlong", 2, "unknown length unit"},
+      {"negative radius", "", "WALL", "--hook-radius -1um", 2, "--hook-radius"},
+      {"bad radius unit", "", "WALL", "--hook-radius 10parsec", 2, "unknown unit"},
+      {"theta out of range", "", "WALL", "--theta-min 90", 2, "--theta-min"},
+      {"zero direction", "", "WALL", "--direction 0,0,0", 2, "--direction"},
+      {"short direction", "", "WALL", "--direction 0,1", 2, "x,y,z"},
+      {"zero spacing", "", "WALL", "--resample 0", 2, "--resample"},
+      {"too many points", "", "WALL", "--max-points 100", 4, "limit"},
+      {"unknown flag", "", "WALL", "--hook-radios 10um", 2, "--hook-radios"},
+      {"unknown extension", "1 2 3\n", "scan.obj", "", 3, ".obj"},
+  };
+  for (const BadCase& c : cases) {
+    std::string path;
+    if (c.file_name == "WALL") {
+      path = wall.string() + " --units um";
+      if (c.flags.find("--units") != std::string::npos) path = wall.string();
+    } else if (c.file_name.empty()) {
+      path = (dir_ / "does-not-exist.xyz").string();
+    } else {
+      path = Write(c.file_name, c.file_content).string();
+    }
+    const Outcome r = Exec("analyze " + path + " --local " + c.flags);
+    EXPECT_EQ(r.exit_code, c.exit_code) << c.name << ": " << r.err;
+    EXPECT_THAT(r.err, HasSubstr(c.message)) << c.name;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.name << ": one line";
+  }
+}
+
+TEST_F(GraspClientTest, UsageErrors) {
+  EXPECT_EQ(Exec("").exit_code, 2);
+  EXPECT_EQ(Exec("frobnicate").exit_code, 2);
+  const Outcome no_local = Exec("analyze " + RoughWallFile().string());
+  EXPECT_EQ(no_local.exit_code, 2);
+  EXPECT_THAT(no_local.err, HasSubstr("--local"));
+  const Outcome help = Exec("analyze --help");
+  EXPECT_EQ(help.exit_code, 0);
+  for (const char* flag : {"--hook-radius", "--theta-min", "--direction", "--claw-directions",
+                           "--resample", "--units", "--json", "--dump-points", "--wall-frame"}) {
+    EXPECT_THAT(help.out, HasSubstr(flag));
+  }
+}
+
+}  // namespace
+}  // namespace clawplan
