@@ -21,8 +21,10 @@ BUILD_PACKAGES=(
   libpcl-dev               # tests only: PCL writes the reference PCD files
 )
 
+# What the installed binaries load (the core and CLI link statically
+# against the project's own libraries; only the C++ runtime is shared).
 RUNTIME_PACKAGES=(
-  libgrpc++1.51 libprotobuf32 libspdlog1.10 libmodbus5 libstdc++6 ca-certificates
+  libstdc++6 ca-certificates
 )
 
 packages=("${BUILD_PACKAGES[@]}")
