@@ -5,6 +5,7 @@ add_library(clawplan_cli STATIC
   cli/exit_codes.cc
   cli/flag_parser.cc
   cli/json_report.cc
+  cli/profile_command.cc
   cli/synth_command.cc
 )
 target_include_directories(clawplan_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,5 +1,6 @@
 // grasp_client: the project's command-line tool.
 //   grasp_client analyze FILE --local [flags]   analyse a scan in-process
+//   grasp_client profile FILE --local [flags]   2D discriminator on a profile
 //   grasp_client synth OUT.xyz [flags]          write a synthetic rough wall
 // Run `grasp_client help` or `grasp_client analyze --help` for the flags.
 #include <cstdio>
@@ -8,6 +9,7 @@
 
 #include "cli/analyze_command.h"
 #include "cli/exit_codes.h"
+#include "cli/profile_command.h"
 #include "cli/synth_command.h"
 
 namespace {
@@ -16,6 +18,7 @@ const char kUsage[] =
     "usage: grasp_client COMMAND [args]\n"
     "commands:\n"
     "  analyze FILE --local [flags]   find graspable points on a scanned wall\n"
+    "  profile FILE --local [flags]   the paper's 2D method on a line of the wall\n"
     "  synth OUT.xyz [flags]          write a seeded Gaussian rough wall\n"
     "  help                           this text\n"
     "Run 'grasp_client analyze --help' for the analysis flags.\n";
@@ -30,6 +33,7 @@ int main(int argc, char** argv) {
   const std::string command = argv[1];
   const std::vector<std::string> args(argv + 2, argv + argc);
   if (command == "analyze") return clawplan::cli::RunAnalyzeCommand(args);
+  if (command == "profile") return clawplan::cli::RunProfileCommand(args);
   if (command == "synth") return clawplan::cli::RunSynthCommand(args);
   if (command == "help" || command == "--help" || command == "-h") {
     std::fputs(kUsage, stdout);

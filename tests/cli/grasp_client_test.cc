@@ -193,6 +193,34 @@ TEST_F(GraspClientTest, BadInputGivesExitCodeAndNamedReason) {
   }
 }
 
+// An upward-facing ledge seen in profile: dragging down, the hook catches
+// on the ledge's upper face; dragging up there is nothing to catch.
+TEST_F(GraspClientTest, ProfileRunsThe2DMethodOnAScan) {
+  LedgeWallOptions o;
+  o.nx = 9;
+  o.ny = 40;
+  o.step_height_m = 40e-6;
+  const PointPatch wall = MakeLedgeWall(o);
+  ASSERT_FALSE(wall.empty()) << wall.source;
+  std::ostringstream text;
+  text.precision(17);
+  for (const auto& p : wall.points) text << p.x() << " " << p.y() << " " << p.z() << "\n";
+  const fs::path file = Write("ledge.xyz", text.str());
+  const double x_mid = wall.points[4].x();
+  const std::string line = " --through " + std::to_string(x_mid) + ",0 --band 1um --datum 2um";
+  const Outcome down = Exec("profile " + file.string() + " --local --json -" + line);
+  ASSERT_EQ(down.exit_code, 0) << down.err;
+  const auto doc = nlohmann::json::parse(down.out);
+  EXPECT_GT(doc["summary"]["graspable_points"].get<int>(), 0);
+  EXPECT_FALSE(doc["curve_types"].empty());
+  const Outcome up = Exec("profile " + file.string() + " --local --drag-up --json -" + line);
+  ASSERT_EQ(up.exit_code, 0) << up.err;
+  EXPECT_EQ(nlohmann::json::parse(up.out)["summary"]["graspable_points"].get<int>(), 0);
+  const Outcome bad = Exec("profile " + file.string() + " --local --band -1um");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_THAT(bad.err, HasSubstr("half_width"));
+}
+
 TEST_F(GraspClientTest, UsageErrors) {
   EXPECT_EQ(Exec("").exit_code, 2);
   EXPECT_EQ(Exec("frobnicate").exit_code, 2);

@@ -11,8 +11,9 @@
 //  2. For each point a: triangles (a, b, c), a < b < c, whose three edges
 //     survived, tested literally (constraints 1-3, sides, empty ball,
 //     footprint). Every point that can lie inside a ball through a is in
-//     N(a) (locality fact of the spec), so the empty-ball test scans N(a);
-//     the open-side test of vertical triangles scans a column of the grid.
+//     N(a) (locality fact of the spec), so the empty-ball test scans N(a),
+//     recomputed here rather than kept from pass 1 to save memory; the
+//     open-side test of vertical triangles scans a column of the grid.
 // Every skip is of work whose outcome is already decided, so the output
 // equals the brute-force oracle's.
 #include <algorithm>
@@ -43,8 +44,6 @@ double Seconds(std::chrono::steady_clock::time_point since) {
 
 // Pass-1 output for the points of one chunk, in compressed rows.
 struct ChunkAdjacency {
-  std::vector<std::uint32_t> neighbour_offsets;  // chunk length + 1
-  std::vector<std::uint32_t> neighbours;         // N(a), nearest first, a excluded
   std::vector<std::uint32_t> edge_offsets;       // chunk length + 1
   std::vector<std::uint32_t> edges;              // surviving b > a, increasing
   std::size_t pairs = 0;
@@ -191,12 +190,6 @@ class ContactFinder {
     }
   }
 
-  Span Neighbours(std::uint32_t a) const {
-    const ChunkAdjacency& c = adjacency_[a / kChunk];
-    const std::size_t i = a % kChunk;
-    return {c.neighbours.data() + c.neighbour_offsets[i],
-            c.neighbours.data() + c.neighbour_offsets[i + 1]};
-  }
   Span Edges(std::uint32_t a) const {
     const ChunkAdjacency& c = adjacency_[a / kChunk];
     const std::size_t i = a % kChunk;
@@ -261,27 +254,33 @@ class ContactFinder {
     for (std::size_t i = 0; i < nb.size(); ++i) nb[i] = keyed[i].second;
   }
 
+  // Fills scratch.neighbours with N(a) (every other point within
+  // 2r(1+tau) of a), nearest first, and loads their relative coordinates.
+  // Recomputed in both passes: storing N(a) would cost ~200 MB at 1e6
+  // points for a query that is a small part of either pass.
+  void LoadNeighbours(std::uint32_t a, Scratch& scratch) const {
+    std::vector<std::uint32_t>& nb = scratch.neighbours;
+    nb.clear();
+    const Vec pa = P_[a];
+    grid_.ForEachCandidate(pa, [&](std::uint32_t j) {
+      if (j != a && (P_[j] - pa).squaredNorm() <= max_side2_) nb.push_back(j);
+    });
+    // Nearest first: near points are the likeliest to cover an edge or to
+    // fill a ball, and both scans stop at the first hit.
+    SortByDistance(pa, nb, scratch.keyed);
+    scratch.LoadRelative(P_, pa, Span{nb.data(), nb.data() + nb.size()});
+  }
+
   void BuildAdjacency(std::size_t chunk, Scratch& scratch) {
     ChunkAdjacency& out = adjacency_[chunk];
     const std::uint32_t first = static_cast<std::uint32_t>(chunk * kChunk);
     const std::uint32_t last =
         static_cast<std::uint32_t>(std::min(P_.size(), (chunk + 1) * kChunk));
-    out.neighbour_offsets.assign(1, 0);
     out.edge_offsets.assign(1, 0);
-    std::vector<std::uint32_t>& nb = scratch.neighbours;
     for (std::uint32_t a = first; a < last; ++a) {
-      nb.clear();
-      const Vec pa = P_[a];
-      grid_.ForEachCandidate(pa, [&](std::uint32_t j) {
-        if (j != a && (P_[j] - pa).squaredNorm() <= max_side2_) nb.push_back(j);
-      });
-      // Nearest first: near points are the likeliest to cover an edge or
-      // to fill a ball, and both scans stop at the first hit.
-      SortByDistance(pa, nb, scratch.keyed);
-      out.neighbours.insert(out.neighbours.end(), nb.begin(), nb.end());
-      out.neighbour_offsets.push_back(static_cast<std::uint32_t>(out.neighbours.size()));
+      LoadNeighbours(a, scratch);
+      const std::vector<std::uint32_t>& nb = scratch.neighbours;
       const Span span{nb.data(), nb.data() + nb.size()};
-      scratch.LoadRelative(P_, pa, span);
       const std::size_t first_edge = out.edges.size();
       for (std::uint32_t b : nb) {
         if (b < a) continue;
@@ -291,9 +290,7 @@ class ContactFinder {
       std::sort(out.edges.begin() + first_edge, out.edges.end());
       out.edge_offsets.push_back(static_cast<std::uint32_t>(out.edges.size()));
     }
-    // Growth by doubling leaves up to half of each array unused; at 1e6
-    // points that slack is ~100 MB.
-    out.neighbours.shrink_to_fit();
+    // Growth by doubling leaves up to half of the array unused.
     out.edges.shrink_to_fit();
   }
 
@@ -390,8 +387,9 @@ class ContactFinder {
     for (std::uint32_t a = first; a < last; ++a) {
       const Span ea = Edges(a);
       if (ea.begin == ea.end) continue;
-      const Span na = Neighbours(a);
-      scratch.LoadRelative(P_, P_[a], na);
+      LoadNeighbours(a, scratch);
+      const Span na{scratch.neighbours.data(),
+                    scratch.neighbours.data() + scratch.neighbours.size()};
       for (const std::uint32_t* pb = ea.begin; pb != ea.end; ++pb) {
         const Span eb = Edges(*pb);
         const std::uint32_t* pc = pb + 1;
