@@ -130,30 +130,27 @@ class ContactFinder {
   }
 
  private:
-  // Per-thread work space. rel_* hold the neighbours of the current point
-  // a relative to a (structure of arrays, so the hot loops stream), rel_n2
-  // their squared distances to a.
+  // Number of distance rings N(a) is bucketed into (equal-area rings of the
+  // 2r ball's squared radius): cheaper than a sort and enough to scan near
+  // points first and to stop at the edge filter's reach.
+  static constexpr int kRings = 8;
+
+  // Per-thread work space: N(a) of the current point a, ordered by ring,
+  // with coordinates relative to a (structure of arrays, so the hot loops
+  // stream) and squared distances to a.
   struct Scratch {
     std::vector<std::uint32_t> neighbours;
     std::vector<double> rel_x, rel_y, rel_z, rel_n2;
-    std::vector<std::pair<double, std::uint32_t>> keyed;
+    std::size_t ring_end[kRings] = {};  // neighbours[0, ring_end[k]) are in rings 0..k
+    // Unordered neighbours, before bucketing; raw.size() is a capacity.
+    struct Raw {
+      double x, y, z, n2;
+      std::uint32_t index;
+      int ring;
+    };
+    std::vector<Raw> raw = std::vector<Raw>(256);
     std::uint32_t last_edge_blocker = kNone;
     std::uint32_t last_ball_blocker = kNone;
-
-    void LoadRelative(const std::vector<Vec>& P, const Vec& pa, Span nb) {
-      const std::size_t k = static_cast<std::size_t>(nb.end - nb.begin);
-      rel_x.resize(k);
-      rel_y.resize(k);
-      rel_z.resize(k);
-      rel_n2.resize(k);
-      for (std::size_t i = 0; i < k; ++i) {
-        const Vec d = P[nb.begin[i]] - pa;
-        rel_x[i] = d.x();
-        rel_y[i] = d.y();
-        rel_z[i] = d.z();
-        rel_n2[i] = d.squaredNorm();
-      }
-    }
   };
 
   static double Square(double v) { return v * v; }
@@ -198,8 +195,7 @@ class ContactFinder {
 
   // True when some point other than a and b lies strictly inside every
   // ball of radius r (circumradius up to r(1+tau)) through a and b.
-  // Precondition: scratch holds N(a) relative to a (LoadRelative), sorted
-  // by distance to a.
+  // Precondition: scratch holds N(a) (LoadNeighbours).
   bool EdgeIsCovered(std::uint32_t a, std::uint32_t b, Span nb, Scratch& scratch) const {
     const Vec e = P_[b] - P_[a];
     const double len2 = e.squaredNorm();
@@ -224,51 +220,85 @@ class ContactFinder {
       const Vec d = P_[last] - P_[a];
       if (covers(d.dot(e), d.squaredNorm())) return true;
     }
-    const std::size_t k = static_cast<std::size_t>(nb.end - nb.begin);
     const double* rx = scratch.rel_x.data();
     const double* ry = scratch.rel_y.data();
     const double* rz = scratch.rel_z.data();
     const double* rn = scratch.rel_n2.data();
-    // A coverer lies within r of the midpoint, so within len/2 + r of a;
-    // the neighbours are sorted by distance to a.
+    // A coverer lies within r of the midpoint, so within len/2 + r of a:
+    // the rings beyond cannot hold one.
     const double reach = 0.5 * len + r_;
-    const double reach2 = reach * reach;
-    for (std::size_t i = 0; i < k && rn[i] < reach2; ++i) {
-      const double dot = rx[i] * e.x() + ry[i] * e.y() + rz[i] * e.z();
-      if (covers(dot, rn[i]) && nb.begin[i] != b) {
-        scratch.last_edge_blocker = nb.begin[i];
-        return true;
+    const std::size_t k = NeighboursWithin(scratch, reach * reach);
+    // Blocks of 8: a branch-free pre-test (|w| < r, true for about one
+    // candidate in four, too unpredictable to branch on one at a time)
+    // keeps the early exit at block granularity.
+    constexpr std::size_t kBlock = 8;
+    const double quarter_len2 = 0.25 * len2;
+    for (std::size_t base = 0; base < k; base += kBlock) {
+      const std::size_t end = std::min(k, base + kBlock);
+      double dots[kBlock];
+      unsigned near = 0;
+      for (std::size_t i = base; i < end; ++i) {
+        const double dot = rx[i] * e.x() + ry[i] * e.y() + rz[i] * e.z();
+        dots[i - base] = dot;
+        near |= static_cast<unsigned>(rn[i] - dot + quarter_len2 < covered2_) << (i - base);
+      }
+      while (near != 0) {
+        const int bit = __builtin_ctz(near);
+        near &= near - 1;
+        const std::size_t i = base + bit;
+        if (covers(dots[bit], rn[i]) && nb.begin[i] != b) {
+          scratch.last_edge_blocker = nb.begin[i];
+          return true;
+        }
       }
     }
     return false;
   }
 
-  // Orders `nb` by distance to pa, ties by index (deterministic).
-  void SortByDistance(const Vec& pa, std::vector<std::uint32_t>& nb,
-                      std::vector<std::pair<double, std::uint32_t>>& keyed) const {
-    keyed.resize(nb.size());
-    for (std::size_t i = 0; i < nb.size(); ++i) {
-      keyed[i] = {(P_[nb[i]] - pa).squaredNorm(), nb[i]};
+  // Fills scratch with N(a) (every other point within 2r(1+tau) of a),
+  // bucketed by distance rings, nearest ring first, with coordinates
+  // relative to a. Recomputed in both passes: storing N(a) would cost
+  // ~200 MB at 1e6 points.
+  void LoadNeighbours(std::uint32_t a, Scratch& s) const {
+    const Vec pa = P_[a];
+    const double ring_scale = kRings / max_side2_;
+    std::size_t k = 0;
+    grid_.ForEachCandidate(pa, [&](std::uint32_t j, const double* q) {
+      const double dx = q[0] - pa.x(), dy = q[1] - pa.y(), dz = q[2] - pa.z();
+      const double d2 = dx * dx + dy * dy + dz * dz;
+      // Branch-free: write every candidate, keep it by advancing k (about
+      // one candidate in five is kept, too unpredictable for a branch).
+      if (k == s.raw.size()) s.raw.resize(2 * k);
+      s.raw[k] = {dx, dy, dz, d2, j, std::min(kRings - 1, static_cast<int>(d2 * ring_scale))};
+      k += (d2 <= max_side2_) & (j != a);
+    });
+    std::size_t start[kRings + 1] = {};
+    for (std::size_t i = 0; i < k; ++i) ++start[s.raw[i].ring + 1];
+    for (int r = 0; r < kRings; ++r) {
+      start[r + 1] += start[r];
+      s.ring_end[r] = start[r + 1];
     }
-    std::sort(keyed.begin(), keyed.end());
-    for (std::size_t i = 0; i < nb.size(); ++i) nb[i] = keyed[i].second;
+    s.neighbours.resize(k);
+    s.rel_x.resize(k);
+    s.rel_y.resize(k);
+    s.rel_z.resize(k);
+    s.rel_n2.resize(k);
+    for (std::size_t i = 0; i < k; ++i) {
+      const Scratch::Raw& n = s.raw[i];
+      const std::size_t to = start[n.ring]++;
+      s.neighbours[to] = n.index;
+      s.rel_x[to] = n.x;
+      s.rel_y[to] = n.y;
+      s.rel_z[to] = n.z;
+      s.rel_n2[to] = n.n2;
+    }
   }
 
-  // Fills scratch.neighbours with N(a) (every other point within
-  // 2r(1+tau) of a), nearest first, and loads their relative coordinates.
-  // Recomputed in both passes: storing N(a) would cost ~200 MB at 1e6
-  // points for a query that is a small part of either pass.
-  void LoadNeighbours(std::uint32_t a, Scratch& scratch) const {
-    std::vector<std::uint32_t>& nb = scratch.neighbours;
-    nb.clear();
-    const Vec pa = P_[a];
-    grid_.ForEachCandidate(pa, [&](std::uint32_t j) {
-      if (j != a && (P_[j] - pa).squaredNorm() <= max_side2_) nb.push_back(j);
-    });
-    // Nearest first: near points are the likeliest to cover an edge or to
-    // fill a ball, and both scans stop at the first hit.
-    SortByDistance(pa, nb, scratch.keyed);
-    scratch.LoadRelative(P_, pa, Span{nb.data(), nb.data() + nb.size()});
+  // Number of leading neighbours in rings that can hold a point closer
+  // than sqrt(d2) to a.
+  std::size_t NeighboursWithin(const Scratch& s, double d2) const {
+    const int ring = static_cast<int>(d2 * (kRings / max_side2_));
+    return ring >= kRings ? s.neighbours.size() : s.ring_end[ring];
   }
 
   void BuildAdjacency(std::size_t chunk, Scratch& scratch) {
@@ -308,7 +338,7 @@ class ContactFinder {
     return open;
   }
 
-  // Precondition: scratch holds N(a) relative to a (LoadRelative).
+  // Precondition: scratch holds N(a) (LoadNeighbours).
   bool BallIsEmpty(std::uint32_t a, std::uint32_t b, std::uint32_t c,
                    const Vec& o_rel, Span nb, Scratch& scratch) const {
     const std::uint32_t last = scratch.last_ball_blocker;
@@ -321,11 +351,22 @@ class ContactFinder {
     const double* ry = scratch.rel_y.data();
     const double* rz = scratch.rel_z.data();
     const double ox = o_rel.x(), oy = o_rel.y(), oz = o_rel.z();
-    for (std::size_t i = 0; i < k; ++i) {
-      const double dx = rx[i] - ox, dy = ry[i] - oy, dz = rz[i] - oz;
-      if (dx * dx + dy * dy + dz * dz < inside2_ && nb.begin[i] != b && nb.begin[i] != c) {
-        scratch.last_ball_blocker = nb.begin[i];
-        return false;
+    // Blocks of 8 with a branch-free inside test, as in EdgeIsCovered.
+    constexpr std::size_t kBlock = 8;
+    for (std::size_t base = 0; base < k; base += kBlock) {
+      const std::size_t end = std::min(k, base + kBlock);
+      unsigned inside = 0;
+      for (std::size_t i = base; i < end; ++i) {
+        const double dx = rx[i] - ox, dy = ry[i] - oy, dz = rz[i] - oz;
+        inside |= static_cast<unsigned>(dx * dx + dy * dy + dz * dz < inside2_) << (i - base);
+      }
+      while (inside != 0) {
+        const std::size_t i = base + __builtin_ctz(inside);
+        inside &= inside - 1;
+        if (nb.begin[i] != b && nb.begin[i] != c) {
+          scratch.last_ball_blocker = nb.begin[i];
+          return false;
+        }
       }
     }
     return true;

@@ -48,9 +48,14 @@ RadiusGrid::RadiusGrid(PointsView points, double min_cell_size) {
   }
   for (std::size_t c = 0; c < cells; ++c) offsets_[c + 1] += offsets_[c];
   indices_.resize(n);
+  xyz_.resize(3 * n);
   std::vector<std::uint32_t> cursor(offsets_.begin(), offsets_.end() - 1);
   for (std::size_t i = 0; i < n; ++i) {
-    indices_[cursor[cell_of[i]]++] = static_cast<std::uint32_t>(i);
+    const std::uint32_t k = cursor[cell_of[i]]++;
+    indices_[k] = static_cast<std::uint32_t>(i);
+    xyz_[3 * k] = points.x(i);
+    xyz_[3 * k + 1] = points.y(i);
+    xyz_[3 * k + 2] = points.z(i);
   }
 }
 

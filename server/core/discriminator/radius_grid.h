@@ -28,9 +28,10 @@ class RadiusGrid {
 
   double cell_size() const { return cell_; }
 
-  // Calls visit(j) for every point j whose cell is within one cell of the
-  // cell containing `p` in x, y and z: a superset of the points within
-  // cell_size() of p. Order: by cell, then by index.
+  // Calls visit(j, q) for every point j whose cell is within one cell of
+  // the cell containing `p` in x, y and z, q pointing at its x, y, z (a copy
+  // kept in cell order, so the scan reads memory in sequence): a superset of
+  // the points within cell_size() of p. Order: by cell, then by index.
   template <typename Visit>
   void ForEachCandidate(const Eigen::Vector3d& p, Visit&& visit) const {
     const int cx = CellX(p.x()), cy = CellY(p.y()), cz = CellZ(p.z());
@@ -38,11 +39,12 @@ class RadiusGrid {
     const int y0 = cy > 0 ? cy - 1 : 0, y1 = cy + 1 < ny_ ? cy + 1 : ny_ - 1;
     const int z0 = cz > 0 ? cz - 1 : 0, z1 = cz + 1 < nz_ ? cz + 1 : nz_ - 1;
     for (int y = y0; y <= y1; ++y) {
+      // Cells (x0..x1, y, z0..z1) are not contiguous across x; each x is.
       for (int x = x0; x <= x1; ++x) {
         const std::size_t column = (static_cast<std::size_t>(y) * nx_ + x) * nz_;
         const std::uint32_t begin = offsets_[column + z0];
         const std::uint32_t end = offsets_[column + z1 + 1];
-        for (std::uint32_t k = begin; k < end; ++k) visit(indices_[k]);
+        for (std::uint32_t k = begin; k < end; ++k) visit(indices_[k], &xyz_[3 * k]);
       }
     }
   }
@@ -80,6 +82,7 @@ class RadiusGrid {
   int nx_ = 1, ny_ = 1, nz_ = 1;
   std::vector<std::uint32_t> offsets_;  // nx*ny*nz + 1, cell order (y, x, z)
   std::vector<std::uint32_t> indices_;  // point indices grouped by cell
+  std::vector<double> xyz_;             // their coordinates, same order
 };
 
 }  // namespace clawplan
