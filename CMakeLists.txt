@@ -22,6 +22,8 @@ find_package(nlohmann_json 3.10 REQUIRED)
 # Geometry core: no gRPC, no PCL in its headers. Linked by the server, the
 # client tools and the tests alike.
 add_subdirectory(server/core)
+add_subdirectory(proto)
+add_subdirectory(server)
 add_subdirectory(client)
 
 if(CLAWPLAN_BUILD_TESTS)

@@ -18,6 +18,7 @@ BUILD_PACKAGES=(
   nlohmann-json3-dev       # JSON output and claw-model files (client tools)
   libgtest-dev libgmock-dev googletest
   libbenchmark-dev
+  python3-grpcio python3-grpc-tools  # tests: a Python client from proto/ unchanged
   libpcl-dev               # tests only: PCL writes the reference PCD files
 )
 

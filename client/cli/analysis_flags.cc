@@ -1,50 +1,15 @@
 #include "cli/analysis_flags.h"
 
-#include <cmath>
-#include <sstream>
+#include <vector>
 
+#include "cli/flag_values.h"
 #include "core/units.h"
 
 namespace clawplan::cli {
 namespace {
 
-std::vector<std::string> SplitCommas(const std::string& s) {
-  std::vector<std::string> parts;
-  std::stringstream in(s);
-  std::string part;
-  while (std::getline(in, part, ',')) parts.push_back(part);
-  return parts;
-}
-
-Result<Eigen::Vector3d> ParseVector(const std::string& flag, const std::string& text) {
-  const auto parts = SplitCommas(text);
-  if (parts.size() != 3) {
-    return InvalidArgument("--" + flag + ": expected x,y,z (got '" + text + "')");
-  }
-  Eigen::Vector3d v;
-  for (int k = 0; k < 3; ++k) {
-    Result<double> c = ParseNumber(parts[k], "--" + flag);
-    if (!c.ok()) return c.status();
-    v[k] = *c;
-  }
-  if (v.squaredNorm() == 0) return InvalidArgument("--" + flag + ": vector must be non-zero");
-  return v;
-}
-
-Result<double> ParseLengthFlag(const std::string& flag, const std::string& text) {
-  Result<double> v = ParseLengthMetres(text);
-  if (!v.ok()) return InvalidArgument("--" + flag + ": " + v.status().message());
-  return v;
-}
-
-Result<std::size_t> ParseCount(const std::string& flag, const std::string& text) {
-  Result<double> v = ParseNumber(text, "--" + flag);
-  if (!v.ok()) return v.status();
-  if (*v < 0 || *v != std::floor(*v) || *v > 4e9) {
-    return InvalidArgument("--" + flag + ": expected a whole number >= 0 (got '" + text + "')");
-  }
-  return static_cast<std::size_t>(*v);
-}
+// The largest --threads and --max-points accepted.
+constexpr std::size_t kMaxCountFlag = 4'000'000'000;
 
 }  // namespace
 
@@ -97,14 +62,14 @@ Result<AnalysisConfig> ParseAnalysisFlags(const FlagParser& f) {
   std::vector<Eigen::Vector3d> directions;
   if (f.Has("claw-directions")) directions = ClawDragDirections();
   for (const std::string& v : f.GetAll("direction")) {
-    Result<Eigen::Vector3d> dir = ParseVector("direction", v);
+    Result<Eigen::Vector3d> dir = ParseVectorFlag("direction", v);
     if (!dir.ok()) return dir.status();
     directions.push_back(*dir);
   }
   if (!directions.empty()) d.drag_directions = directions;
   d.include_boundary = f.Has("include-boundary");
   if (auto v = f.Get("threads")) {
-    Result<std::size_t> t = ParseCount("threads", *v);
+    Result<std::size_t> t = ParseCountFlag("threads", *v, 0, 1024);
     if (!t.ok()) return t.status();
     d.num_threads = static_cast<int>(*t);
   }
@@ -125,14 +90,9 @@ Result<AnalysisConfig> ParseAnalysisFlags(const FlagParser& f) {
     return InvalidArgument("--resample-method needs --resample SPACING");
   }
   if (auto v = f.Get("crop")) {
-    const auto parts = SplitCommas(*v);
-    if (parts.size() != 4) return InvalidArgument("--crop: expected X0,X1,Y0,Y1 (got '" + *v + "')");
     double b[4];
-    for (int k = 0; k < 4; ++k) {
-      Result<double> x = ParseLengthFlag("crop", parts[k]);
-      if (!x.ok()) return x.status();
-      b[k] = *x;
-    }
+    CLAWPLAN_RETURN_IF_ERROR(
+        ParseListFlag("crop", *v, FlagValueKind::kLength, "X0,X1,Y0,Y1", b));
     if (b[0] >= b[1] || b[2] >= b[3]) {
       return InvalidArgument("--crop: need X0 < X1 and Y0 < Y1 (got '" + *v + "')");
     }
@@ -141,7 +101,7 @@ Result<AnalysisConfig> ParseAnalysisFlags(const FlagParser& f) {
   c.analysis.estimate_wall_frame = f.Has("wall-frame");
   if (auto v = f.Get("up")) {
     if (!c.analysis.estimate_wall_frame) return InvalidArgument("--up needs --wall-frame");
-    Result<Eigen::Vector3d> up = ParseVector("up", *v);
+    Result<Eigen::Vector3d> up = ParseVectorFlag("up", *v);
     if (!up.ok()) return up.status();
     c.analysis.wall_frame.up = *up;
   }
@@ -153,7 +113,7 @@ Result<AnalysisConfig> ParseAnalysisFlags(const FlagParser& f) {
   }
   c.analysis.compute_roughness = !f.Has("no-roughness");
   if (auto v = f.Get("max-points")) {
-    Result<std::size_t> m = ParseCount("max-points", *v);
+    Result<std::size_t> m = ParseCountFlag("max-points", *v, 0, kMaxCountFlag);
     if (!m.ok()) return m.status();
     c.analysis.max_points = *m;
     if (c.analysis.resample) c.analysis.resample->max_points = *m;

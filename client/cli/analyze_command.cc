@@ -3,12 +3,11 @@
 #include <unistd.h>
 
 #include <cstdio>
-#include <fstream>
-#include <iostream>
 
 #include "cli/analysis_flags.h"
 #include "cli/exit_codes.h"
 #include "cli/json_report.h"
+#include "cli/text_output.h"
 #include "core/units.h"
 
 namespace clawplan::cli {
@@ -130,14 +129,7 @@ int RunAnalyzeCommand(const std::vector<std::string>& args) {
     json_options.input_file = file;
     json_options.input_units = config->units_name;
     const std::string text = AnalysisToJson(*report, options, json_options).dump(1) + "\n";
-    if (*out == "-") {
-      std::fwrite(text.data(), 1, text.size(), stdout);
-    } else {
-      std::ofstream os(*out, std::ios::binary | std::ios::trunc);
-      os << text;
-      os.close();
-      if (!os) return Fail(Status(StatusCode::kUnavailable, "cannot write " + *out), false);
-    }
+    if (Status s = WriteTextOutput(*out, text); !s.ok()) return Fail(s, false);
   }
   if (!quiet && flags.Get("json").value_or("") != "-") PrintSummary(file, *config, *report);
   return kExitOk;

@@ -1,13 +1,14 @@
 #include "cli/profile_command.h"
 
 #include <cstdio>
-#include <fstream>
-#include <sstream>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 
 #include "cli/exit_codes.h"
 #include "cli/flag_parser.h"
+#include "cli/flag_values.h"
+#include "cli/text_output.h"
 #include "core/frame/wall_frame.h"
 #include "core/io/scan_reader.h"
 #include "core/profile/curve_typing.h"
@@ -40,28 +41,11 @@ int Fail(const Status& s, bool input_error = false) {
   return ExitCodeFor(s, input_error);
 }
 
-Result<Eigen::Vector2d> ParsePair(const std::string& flag, const std::string& text, bool lengths) {
-  std::stringstream in(text);
-  std::string a, b, extra;
-  if (!std::getline(in, a, ',') || !std::getline(in, b, ',') || std::getline(in, extra, ',')) {
-    return InvalidArgument("--" + flag + ": expected two comma-separated values (got '" + text + "')");
-  }
-  Eigen::Vector2d v;
-  for (int k = 0; k < 2; ++k) {
-    Result<double> x = lengths ? ParseLengthMetres(k == 0 ? a : b)
-                               : ParseNumber(k == 0 ? a : b, "--" + flag);
-    if (!x.ok()) return InvalidArgument("--" + flag + ": " + x.status().message());
-    v[k] = *x;
-  }
-  return v;
-}
-
+// The length given with --FLAG, or `fallback` if the flag is absent.
 Result<double> Length(const FlagParser& f, const std::string& flag, double fallback) {
   const auto v = f.Get(flag);
   if (!v) return fallback;
-  Result<double> x = ParseLengthMetres(*v);
-  if (!x.ok()) return InvalidArgument("--" + flag + ": " + x.status().message());
-  return x;
+  return ParseLengthFlag(flag, *v);
 }
 
 }  // namespace
@@ -86,12 +70,12 @@ int RunProfileCommand(const std::vector<std::string>& args) {
   ProfileExtractionOptions extraction;
   Discriminator2DOptions disc;
   if (auto v = f.Get("through")) {
-    Result<Eigen::Vector2d> p = ParsePair("through", *v, true);
+    Result<Eigen::Vector2d> p = ParsePairFlag("through", *v, FlagValueKind::kLength);
     if (!p.ok()) return Fail(p.status());
     extraction.line_point = *p;
   }
   if (auto v = f.Get("line-direction")) {
-    Result<Eigen::Vector2d> d = ParsePair("line-direction", *v, false);
+    Result<Eigen::Vector2d> d = ParsePairFlag("line-direction", *v, FlagValueKind::kNumber);
     if (!d.ok()) return Fail(d.status());
     extraction.line_direction = *d;
   }
@@ -169,15 +153,7 @@ int RunProfileCommand(const std::vector<std::string>& args) {
                                     {"v_min_m", s.v_min},
                                     {"v_max_m", s.v_max}});
     }
-    const std::string text = doc.dump(1) + "\n";
-    if (*out == "-") {
-      std::fwrite(text.data(), 1, text.size(), stdout);
-    } else {
-      std::ofstream os(*out, std::ios::binary | std::ios::trunc);
-      os << text;
-      os.close();
-      if (!os) return Fail(Status(StatusCode::kUnavailable, "cannot write " + *out));
-    }
+    if (Status s = WriteTextOutput(*out, doc.dump(1) + "\n"); !s.ok()) return Fail(s);
   }
   return kExitOk;
 }

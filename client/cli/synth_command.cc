@@ -4,9 +4,9 @@
 
 #include "cli/exit_codes.h"
 #include "cli/flag_parser.h"
+#include "cli/flag_values.h"
 #include "core/io/scan_reader.h"
 #include "core/synth/synthetic_wall.h"
-#include "core/units.h"
 
 namespace clawplan::cli {
 namespace {
@@ -41,19 +41,16 @@ int RunSynthCommand(const std::vector<std::string>& args) {
   RoughWallOptions o;
   auto count = [&](const char* name, std::size_t& out) -> Status {
     if (auto v = f.Get(name)) {
-      Result<double> n = ParseNumber(*v, std::string("--") + name);
+      Result<std::size_t> n = ParseCountFlag(name, *v, 1, 100'000);
       if (!n.ok()) return n.status();
-      if (*n < 1 || *n > 1e5 || *n != static_cast<double>(static_cast<std::size_t>(*n))) {
-        return InvalidArgument(std::string("--") + name + " must be a whole number in [1, 100000]");
-      }
-      out = static_cast<std::size_t>(*n);
+      out = *n;
     }
     return Status::Ok();
   };
   auto length = [&](const char* name, double& out) -> Status {
     if (auto v = f.Get(name)) {
-      Result<double> l = ParseLengthMetres(*v);
-      if (!l.ok()) return InvalidArgument(std::string("--") + name + ": " + l.status().message());
+      Result<double> l = ParseLengthFlag(name, *v);
+      if (!l.ok()) return l.status();
       out = *l;
     }
     return Status::Ok();

@@ -4,6 +4,7 @@
 add_library(clawplan_core STATIC
   status.cc
   point_patch.cc
+  number_text.cc
   units.cc
 )
 target_include_directories(clawplan_core PUBLIC ${PROJECT_SOURCE_DIR}/server)

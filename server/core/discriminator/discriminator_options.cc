@@ -2,28 +2,20 @@
 
 #include <cmath>
 #include <numbers>
-#include <sstream>
+#include <string>
+
+#include "core/number_text.h"
 
 namespace clawplan {
-namespace {
-
-std::string Num(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
-
-}  // namespace
 
 Status ValidateDiscriminatorOptions(const DiscriminatorOptions& o) {
   if (!std::isfinite(o.hook_radius_m) || o.hook_radius_m <= 0) {
     return InvalidArgument("hook_radius_m must be finite and > 0 (got " +
-                           Num(o.hook_radius_m) + ")");
+                           NumberText(o.hook_radius_m) + ")");
   }
   if (!(o.theta_min_rad >= 0 && o.theta_min_rad < std::numbers::pi / 2)) {
     return InvalidArgument("theta_min_rad must be in [0, pi/2) (got " +
-                           Num(o.theta_min_rad) + ")");
+                           NumberText(o.theta_min_rad) + ")");
   }
   if (o.drag_directions.empty()) {
     return InvalidArgument("drag_directions is empty: give at least one direction");
@@ -36,7 +28,7 @@ Status ValidateDiscriminatorOptions(const DiscriminatorOptions& o) {
     }
   }
   if (!(o.tolerance >= 0 && o.tolerance <= 1e-3)) {
-    return InvalidArgument("tolerance must be in [0, 1e-3] (got " + Num(o.tolerance) + ")");
+    return InvalidArgument("tolerance must be in [0, 1e-3] (got " + NumberText(o.tolerance) + ")");
   }
   if (o.footprint) {
     const FootprintRect& f = *o.footprint;
@@ -55,14 +47,15 @@ Status ValidateDiscriminatorOptions(const DiscriminatorOptions& o) {
 Result<double> ThetaMinFromFriction(double mu, double alpha) {
   if (!std::isfinite(mu) || mu < 0) {
     return InvalidArgument("friction coefficient mu must be finite and >= 0 (got " +
-                           Num(mu) + ")");
+                           NumberText(mu) + ")");
   }
   if (!(alpha >= 0 && alpha <= std::numbers::pi / 2)) {
-    return InvalidArgument("grasp force angle must be in [0, pi/2] (got " + Num(alpha) + ")");
+    return InvalidArgument("grasp force angle must be in [0, pi/2] (got " + NumberText(alpha) +
+                           ")");
   }
   const double theta_min = std::max(0.0, alpha - std::atan(mu));
   if (theta_min >= std::numbers::pi / 2) {
-    return OutOfRange("mu = " + Num(mu) +
+    return OutOfRange("mu = " + NumberText(mu) +
                       " with a force along the wall leaves no graspable contact");
   }
   return theta_min;

@@ -1,20 +1,41 @@
 #include "core/io/patch_builder.h"
 
 #include <charconv>
-#include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <string>
 #include <system_error>
+#include <type_traits>
+
+#include "core/number_text.h"
 
 namespace clawplan {
+namespace {
 
-std::string FormatCoordinate(double v) {
-  char buf[64];
-  const auto [end, ec] = std::to_chars(buf, buf + sizeof(buf), v, std::chars_format::general, 17);
-  if (ec != std::errc()) return "?";
-  return std::string(buf, end);
+// ParseScanNumber for a token without its leading '+', read as a T (float or
+// double) and widened to double.
+template <typename T>
+bool ParseAs(std::string_view token, double* value) {
+  const char* const begin = token.data();
+  const char* const end = begin + token.size();
+  T t = 0;
+  const auto [ptr, ec] = std::from_chars(begin, end, t);
+  if (ptr != end) return false;
+  if (ec == std::errc()) {
+    *value = t;
+    return true;
+  }
+  if (ec != std::errc::result_out_of_range) return false;
+  // Overflow or underflow: strtof / strtod give +-HUGE_VAL(F) or the tiny value.
+  const std::string copy(token);
+  if constexpr (std::is_same_v<T, float>) {
+    *value = std::strtof(copy.c_str(), nullptr);
+  } else {
+    *value = std::strtod(copy.c_str(), nullptr);
+  }
+  return true;
 }
+
+}  // namespace
 
 PatchBuilder::PatchBuilder(const ScanReadOptions& options, std::string_view name)
     : name_(name), scale_(MetresPer(options.units)), drop_non_finite_(options.drop_non_finite) {}
@@ -26,8 +47,8 @@ Status PatchBuilder::AddNonFinite(double x, double y, double z, std::size_t inde
     return Status();
   }
   return InvalidArgument(Where(line) + ": point " + std::to_string(index) +
-                         " has a non-finite coordinate (" + FormatCoordinate(x) + ", " +
-                         FormatCoordinate(y) + ", " + FormatCoordinate(z) +
+                         " has a non-finite coordinate (" + NumberText(x) + ", " +
+                         NumberText(y) + ", " + NumberText(z) +
                          "); set drop_non_finite to drop such points (PCL marks the missing "
                          "points of organized clouds with NaN)");
 }
@@ -62,33 +83,26 @@ bool ParseScanNumber(std::string_view token, bool as_float, double* value) {
     }
   }
   if (token.empty()) return false;
-  const char* const begin = token.data();
-  const char* const end = begin + token.size();
-  if (as_float) {
-    float f = 0;
-    const auto [ptr, ec] = std::from_chars(begin, end, f);
-    if (ptr != end) return false;
-    if (ec == std::errc()) {
-      *value = f;
-      return true;
-    }
-    if (ec != std::errc::result_out_of_range) return false;
-    // Overflow or underflow: strtof gives +-HUGE_VALF or the tiny value.
-    const std::string copy(token);
-    *value = std::strtof(copy.c_str(), nullptr);
-    return true;
+  return as_float ? ParseAs<float>(token, value) : ParseAs<double>(token, value);
+}
+
+std::optional<std::uint64_t> ParseScanUint(std::string_view token) {
+  std::uint64_t v = 0;
+  if (token.empty()) return std::nullopt;
+  for (char c : token) {
+    if (c < '0' || c > '9') return std::nullopt;
+    const std::uint64_t digit = static_cast<std::uint64_t>(c - '0');
+    if (v > (UINT64_MAX - digit) / 10) return std::nullopt;
+    v = v * 10 + digit;
   }
-  double d = 0;
-  const auto [ptr, ec] = std::from_chars(begin, end, d);
-  if (ptr != end) return false;
-  if (ec == std::errc()) {
-    *value = d;
-    return true;
-  }
-  if (ec != std::errc::result_out_of_range) return false;
-  const std::string copy(token);
-  *value = std::strtod(copy.c_str(), nullptr);
-  return true;
+  return v;
+}
+
+void SplitScanTokens(std::string_view line, std::vector<std::string_view>* tokens) {
+  tokens->clear();
+  ScanTokenCursor cursor(line);
+  std::string_view token;
+  while (cursor.Next(&token)) tokens->push_back(token);
 }
 
 std::string QuoteForMessage(std::string_view text, std::size_t max_chars) {

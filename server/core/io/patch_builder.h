@@ -1,11 +1,13 @@
 // Building blocks shared by the format readers (pcd_reader, ply_reader,
 // xyz_reader): point collection with the unit and non-finite policy of
-// ScanReadOptions, number parsing and message formatting. Callers of
-// ReadScan do not need them.
+// ScanReadOptions, splitting lines into tokens, number parsing and message
+// formatting. Callers of ReadScan do not need them.
 #pragma once
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -58,9 +60,6 @@ class PatchBuilder {
   std::vector<Eigen::Vector3d> points_;
 };
 
-// `v` with 17 significant digits (round-trips exactly), "?" if unprintable.
-std::string FormatCoordinate(double v);
-
 // "name" or "name:line" (line is 1-based; 0 means no line).
 std::string ScanLocation(std::string_view name, std::size_t line = 0);
 
@@ -70,6 +69,43 @@ std::string ScanLocation(std::string_view name, std::size_t line = 0);
 // +-inf, underflow a denormal or zero. Returns false when `token` is not
 // exactly one number (empty, trailing characters, "1,5", hex).
 bool ParseScanNumber(std::string_view token, bool as_float, double* value);
+
+// Parses all of `token` as a count: one or more decimal digits and nothing
+// else (no sign, blank, or hex), at most 2^64 - 1. Returns nullopt for
+// anything else, including a value that overflows 64 bits.
+std::optional<std::uint64_t> ParseScanUint(std::string_view token);
+
+// True for the bytes that separate tokens on a line of a text format: space,
+// tab, CR, VT and FF. ('\n' ends the line and is never inside one.)
+inline bool IsScanBlank(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
+}
+
+// Yields the tokens of one line in order: the maximal runs of bytes that are
+// not IsScanBlank. The tokens are views into the line.
+class ScanTokenCursor {
+ public:
+  explicit ScanTokenCursor(std::string_view line) : line_(line) {}
+
+  // Sets *token to the next token and returns true; returns false (leaving
+  // *token alone) once the line has no more.
+  bool Next(std::string_view* token) {
+    while (i_ < line_.size() && IsScanBlank(line_[i_])) ++i_;
+    if (i_ == line_.size()) return false;
+    const std::size_t start = i_;
+    while (i_ < line_.size() && !IsScanBlank(line_[i_])) ++i_;
+    *token = line_.substr(start, i_ - start);
+    return true;
+  }
+
+ private:
+  std::string_view line_;
+  std::size_t i_ = 0;
+};
+
+// Replaces *tokens with all the tokens of `line`, as ScanTokenCursor yields
+// them (views into `line`).
+void SplitScanTokens(std::string_view line, std::vector<std::string_view>* tokens);
 
 // `text` shortened to at most `max_chars` characters with non-printable bytes
 // replaced by '?', for quoting input in messages.

@@ -40,21 +40,6 @@ constexpr std::uint64_t kMaxCount = std::uint64_t{1} << 24;
 constexpr std::size_t kMaxHeaderLine = std::size_t{1} << 20;
 constexpr const char* kAxisName[3] = {"x", "y", "z"};
 
-bool IsSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
-
-// Splits on runs of spaces and tabs.
-void Tokenize(std::string_view line, std::vector<std::string_view>* tokens) {
-  tokens->clear();
-  std::size_t i = 0;
-  while (true) {
-    while (i < line.size() && IsSpace(line[i])) ++i;
-    if (i == line.size()) return;
-    const std::size_t start = i;
-    while (i < line.size() && !IsSpace(line[i])) ++i;
-    tokens->push_back(line.substr(start, i - start));
-  }
-}
-
 bool EqualsIgnoreCase(std::string_view a, std::string_view b) {
   if (a.size() != b.size()) return false;
   for (std::size_t i = 0; i < a.size(); ++i) {
@@ -64,18 +49,6 @@ bool EqualsIgnoreCase(std::string_view a, std::string_view b) {
     if (x != y) return false;
   }
   return true;
-}
-
-std::optional<std::uint64_t> ParseUint(std::string_view token) {
-  std::uint64_t v = 0;
-  if (token.empty()) return std::nullopt;
-  for (char c : token) {
-    if (c < '0' || c > '9') return std::nullopt;
-    const std::uint64_t digit = static_cast<std::uint64_t>(c - '0');
-    if (v > (UINT64_MAX - digit) / 10) return std::nullopt;
-    v = v * 10 + digit;
-  }
-  return v;
 }
 
 template <typename T>
@@ -172,7 +145,7 @@ Status PcdParser::ParseHeader(Header* h) {
                    "header line of " + std::to_string(line.size()) + " bytes is longer than " +
                        std::to_string(kMaxHeaderLine) + " (is this a PCD file?)");
     }
-    Tokenize(line, &tok);
+    SplitScanTokens(line, &tok);
     if (tok.empty() || tok[0].front() == '#') continue;
     const std::string_view key = tok[0];
     const std::size_t nvalues = tok.size() - 1;
@@ -187,7 +160,7 @@ Status PcdParser::ParseHeader(Header* h) {
         return Error(StatusCode::kInvalidArgument, line_no,
                      std::string(key) + " needs one value, got " + std::to_string(nvalues));
       }
-      const std::optional<std::uint64_t> v = ParseUint(tok[1]);
+      const std::optional<std::uint64_t> v = ParseScanUint(tok[1]);
       if (!v) {
         return Error(StatusCode::kInvalidArgument, line_no,
                      std::string(key) + " value '" + QuoteForMessage(tok[1]) +
@@ -337,7 +310,7 @@ Status PcdParser::ValidateFields(Header* h, const std::vector<std::string>& size
   for (std::size_t i = 0; i < n; ++i) {
     Field& f = h->fields[i];
     if (size_line != 0) {
-      const std::optional<std::uint64_t> s = ParseUint(sizes[i]);
+      const std::optional<std::uint64_t> s = ParseScanUint(sizes[i]);
       if (!s || (*s != 1 && *s != 2 && *s != 4 && *s != 8)) {
         return Error(StatusCode::kInvalidArgument, size_line,
                      "field '" + QuoteForMessage(f.name) + "' has SIZE '" +
@@ -361,7 +334,7 @@ Status PcdParser::ValidateFields(Header* h, const std::vector<std::string>& size
                        std::to_string(f.size) + " (expected 4 or 8)");
     }
     if (count_line != 0) {
-      const std::optional<std::uint64_t> c = ParseUint(counts[i]);
+      const std::optional<std::uint64_t> c = ParseScanUint(counts[i]);
       if (!c || *c == 0 || *c > kMaxCount) {
         return Error(StatusCode::kInvalidArgument, count_line,
                      "field '" + QuoteForMessage(f.name) + "' has COUNT '" +
@@ -434,13 +407,9 @@ Status PcdParser::ReadAscii(const Header& h) {
 
     double xyz[3] = {0, 0, 0};
     std::size_t nvalues = 0;
-    std::size_t i = 0;
-    while (true) {
-      while (i < line.size() && IsSpace(line[i])) ++i;
-      if (i == line.size()) break;
-      const std::size_t start = i;
-      while (i < line.size() && !IsSpace(line[i])) ++i;
-      const std::string_view token = line.substr(start, i - start);
+    ScanTokenCursor tokens(line);
+    std::string_view token;
+    while (tokens.Next(&token)) {
       for (int axis = 0; axis < 3; ++axis) {
         if (nvalues != value_index[axis]) continue;
         if (!ParseScanNumber(token, as_float[axis], &xyz[axis])) {

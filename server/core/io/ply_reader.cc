@@ -66,32 +66,6 @@ constexpr const char* kAxisName[3] = {"x", "y", "z"};
 // from being tokenized into a huge vector.
 constexpr std::size_t kMaxHeaderLine = std::size_t{1} << 20;
 
-bool IsSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
-
-void Tokenize(std::string_view line, std::vector<std::string_view>* tokens) {
-  tokens->clear();
-  std::size_t i = 0;
-  while (true) {
-    while (i < line.size() && IsSpace(line[i])) ++i;
-    if (i == line.size()) return;
-    const std::size_t start = i;
-    while (i < line.size() && !IsSpace(line[i])) ++i;
-    tokens->push_back(line.substr(start, i - start));
-  }
-}
-
-std::optional<std::uint64_t> ParseUint(std::string_view token) {
-  std::uint64_t v = 0;
-  if (token.empty()) return std::nullopt;
-  for (char c : token) {
-    if (c < '0' || c > '9') return std::nullopt;
-    const std::uint64_t digit = static_cast<std::uint64_t>(c - '0');
-    if (v > (UINT64_MAX - digit) / 10) return std::nullopt;
-    v = v * 10 + digit;
-  }
-  return v;
-}
-
 template <typename U>
 U LoadUnsigned(const char* p, bool big_endian) {
   U u;
@@ -165,7 +139,7 @@ class LineCursor {
       terminated_ = nl != nullptr;
       ++line_no_;
       for (char c : *line) {
-        if (!IsSpace(c)) return true;
+        if (!IsScanBlank(c)) return true;
       }
     }
     return false;
@@ -179,24 +153,6 @@ class LineCursor {
   std::size_t pos_;
   std::size_t line_no_;
   bool terminated_ = true;
-};
-
-// Yields the whitespace-separated tokens of one line.
-class TokenCursor {
- public:
-  explicit TokenCursor(std::string_view line) : line_(line) {}
-  bool Next(std::string_view* token) {
-    while (i_ < line_.size() && IsSpace(line_[i_])) ++i_;
-    if (i_ == line_.size()) return false;
-    const std::size_t start = i_;
-    while (i_ < line_.size() && !IsSpace(line_[i_])) ++i_;
-    *token = line_.substr(start, i_ - start);
-    return true;
-  }
-
- private:
-  std::string_view line_;
-  std::size_t i_ = 0;
 };
 
 class PlyParser {
@@ -264,7 +220,7 @@ Status PlyParser::ParseHeader() {
       }
       continue;
     }
-    Tokenize(line, &tok);
+    SplitScanTokens(line, &tok);
     if (tok.empty()) continue;
     const std::string_view key = tok[0];
     if (key == "comment" || key == "obj_info") continue;
@@ -299,7 +255,7 @@ Status PlyParser::ParseHeader() {
                      "malformed element line '" + QuoteForMessage(line) +
                          "' (expected 'element <name> <count>')");
       }
-      const std::optional<std::uint64_t> count = ParseUint(tok[2]);
+      const std::optional<std::uint64_t> count = ParseScanUint(tok[2]);
       if (!count) {
         return Error(StatusCode::kInvalidArgument, line_no,
                      "element '" + QuoteForMessage(tok[1]) + "' has count '" +
@@ -440,7 +396,7 @@ Status PlyParser::ReadAscii() {
                        std::to_string(v.count) + " vertices (truncated file?)");
     }
     const std::size_t line_no = lines.line_no();
-    TokenCursor tokens(line);
+    ScanTokenCursor tokens(line);
     std::string_view token;
     double xyz[3] = {0, 0, 0};
     std::size_t nvalues = 0;
@@ -459,7 +415,7 @@ Status PlyParser::ReadAscii() {
       if (!tokens.Next(&token)) return too_few();
       ++nvalues;
       if (prop.is_list) {
-        const std::optional<std::uint64_t> n = ParseUint(token);
+        const std::optional<std::uint64_t> n = ParseScanUint(token);
         if (!n) {
           return Error(StatusCode::kInvalidArgument, line_no,
                        "vertex " + std::to_string(index) + ": list length '" +

@@ -11,8 +11,6 @@ namespace {
 
 constexpr const char* kAxisName[3] = {"x", "y", "z"};
 
-bool IsBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
-
 // Yields the fields of one line: separated by runs of blanks, or by one
 // `delim` (',' or ';') with optional blanks around it. Two delimiters in a
 // row give an empty field.
@@ -22,11 +20,11 @@ class FieldCursor {
 
   bool Next(std::string_view* field) {
     if (done_) return false;
-    while (i_ < line_.size() && IsBlank(line_[i_])) ++i_;
+    while (i_ < line_.size() && IsScanBlank(line_[i_])) ++i_;
     const std::size_t start = i_;
-    while (i_ < line_.size() && !IsBlank(line_[i_]) && line_[i_] != delim_) ++i_;
+    while (i_ < line_.size() && !IsScanBlank(line_[i_]) && line_[i_] != delim_) ++i_;
     *field = line_.substr(start, i_ - start);
-    while (i_ < line_.size() && IsBlank(line_[i_])) ++i_;
+    while (i_ < line_.size() && IsScanBlank(line_[i_])) ++i_;
     if (i_ < line_.size() && line_[i_] == delim_) {
       ++i_;
     } else if (i_ == line_.size()) {
@@ -76,8 +74,8 @@ Result<PointPatch> ReadXyz(std::string_view bytes, const ScanReadOptions& option
     std::string_view line = bytes.substr(pos, end - pos);
     pos = nl == nullptr ? bytes.size() : end + 1;
     ++line_no;
-    while (!line.empty() && IsBlank(line.front())) line.remove_prefix(1);
-    while (!line.empty() && IsBlank(line.back())) line.remove_suffix(1);
+    while (!line.empty() && IsScanBlank(line.front())) line.remove_prefix(1);
+    while (!line.empty() && IsScanBlank(line.back())) line.remove_suffix(1);
     if (line.empty() || line.front() == '#' || line.substr(0, 2) == "//") continue;
 
     const char delim = line.find(';') != std::string_view::npos ? ';' : ',';

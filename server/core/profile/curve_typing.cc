@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <string>
 #include <utility>
 
 #include <Eigen/Core>
 
+#include "core/number_text.h"
 #include "core/profile/discriminator_2d.h"
 
 namespace clawplan {
@@ -84,10 +84,8 @@ const char* CurveTypeName(CurveType type) {
 
 Status CurveTypingOptions::Validate() const {
   if (!(theta_min >= 0 && theta_min < kPi / 2)) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.17g", theta_min);
-    return InvalidArgument(std::string("theta_min must be in [0, pi/2) "
-                                       "radians (got ") + buf + ")");
+    return InvalidArgument("theta_min must be in [0, pi/2) radians (got " +
+                           NumberText(theta_min) + ")");
   }
   return Status::Ok();
 }

@@ -2,21 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <numeric>
 #include <string>
 
+#include "core/number_text.h"
 #include "core/profile/datum_interpolation.h"
 
 namespace clawplan {
 namespace {
-
-std::string Num(double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
-}
 
 // One circle to test: the centre of segment `segment`, first or second.
 struct CircleQuery {
@@ -31,31 +25,31 @@ struct CircleQuery {
 Status Discriminator2DOptions::Validate() const {
   if (!std::isfinite(hook_radius) || hook_radius <= 0) {
     return InvalidArgument("hook_radius must be finite and > 0 (got " +
-                           Num(hook_radius) + ")");
+                           NumberText(hook_radius) + ")");
   }
   if (!(theta_min >= 0 && theta_min < kPi / 2)) {
     return InvalidArgument("theta_min must be in [0, pi/2) radians (got " +
-                           Num(theta_min) + ")");
+                           NumberText(theta_min) + ")");
   }
   if (!std::isfinite(drag_direction.x()) ||
       !std::isfinite(drag_direction.y())) {
     return InvalidArgument("drag_direction must be finite (got (" +
-                           Num(drag_direction.x()) + ", " +
-                           Num(drag_direction.y()) + "))");
+                           NumberText(drag_direction.x()) + ", " +
+                           NumberText(drag_direction.y()) + "))");
   }
   const double d_norm = std::hypot(drag_direction.x(), drag_direction.y());
   if (!(d_norm > 0) || !std::isfinite(d_norm)) {
     return InvalidArgument("drag_direction must be non-zero (got (" +
-                           Num(drag_direction.x()) + ", " +
-                           Num(drag_direction.y()) + "))");
+                           NumberText(drag_direction.x()) + ", " +
+                           NumberText(drag_direction.y()) + "))");
   }
   if (!std::isfinite(datum_length) || datum_length < 0) {
     return InvalidArgument("datum_length must be finite and >= 0 (got " +
-                           Num(datum_length) + ")");
+                           NumberText(datum_length) + ")");
   }
   if (!std::isfinite(tau) || tau < 0 || tau >= 1) {
     return InvalidArgument("tau must be finite and in [0, 1) (got " +
-                           Num(tau) + ")");
+                           NumberText(tau) + ")");
   }
   if (max_points < 2) {
     return InvalidArgument("max_points must be >= 2 (got " +

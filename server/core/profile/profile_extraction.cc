@@ -2,18 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <string>
 #include <vector>
 
+#include "core/number_text.h"
+
 namespace clawplan {
 namespace {
-
-std::string Num(double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
-}
 
 struct BandSample {
   double v;
@@ -32,20 +27,20 @@ Status ProfileExtractionOptions::Validate() const {
       !std::isfinite(line_direction.y()) || !(norm > 0) ||
       !std::isfinite(norm)) {
     return InvalidArgument("line_direction must be finite and non-zero (got (" +
-                           Num(line_direction.x()) + ", " +
-                           Num(line_direction.y()) + "))");
+                           NumberText(line_direction.x()) + ", " +
+                           NumberText(line_direction.y()) + "))");
   }
   if (!std::isfinite(half_width) || half_width < 0) {
     return InvalidArgument("half_width must be finite and >= 0 (got " +
-                           Num(half_width) + ")");
+                           NumberText(half_width) + ")");
   }
   if (!std::isfinite(bin_length) || bin_length < 0) {
     return InvalidArgument("bin_length must be finite and >= 0 (got " +
-                           Num(bin_length) + ")");
+                           NumberText(bin_length) + ")");
   }
   if (!std::isfinite(tau) || tau < 0 || tau >= 1) {
     return InvalidArgument("tau must be finite and in [0, 1) (got " +
-                           Num(tau) + ")");
+                           NumberText(tau) + ")");
   }
   return Status::Ok();
 }
@@ -107,8 +102,8 @@ Result<Profile> ExtractProfile(const PointPatch& patch,
     while (i < band.size()) {
       const double bin = std::floor(band[i].v / b);
       if (!(std::abs(bin) < kMaxBin)) {
-        return InvalidArgument("bin_length " + Num(b) +
-                               " m is too small for v = " + Num(band[i].v) +
+        return InvalidArgument("bin_length " + NumberText(b) +
+                               " m is too small for v = " + NumberText(band[i].v) +
                                " m (bin number beyond 2^52)");
       }
       // Mean relative to the bin's first sample, to keep the precision of
@@ -131,8 +126,8 @@ Result<Profile> ExtractProfile(const PointPatch& patch,
   st.num_samples = out.points.size();
   if (out.points.size() < 2) {
     return InvalidArgument(
-        "profile band of half_width " + Num(options.half_width) +
-        " m around the line through (" + Num(x0) + ", " + Num(y0) +
+        "profile band of half_width " + NumberText(options.half_width) +
+        " m around the line through (" + NumberText(x0) + ", " + NumberText(y0) +
         ") holds " + std::to_string(band.size()) + " points and gives " +
         std::to_string(out.points.size()) + " samples (need >= 2)" +
         (patch.source.empty() ? std::string() : " in " + patch.source));

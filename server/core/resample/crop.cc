@@ -6,16 +6,9 @@
 #include <limits>
 #include <string>
 
+#include "core/number_text.h"
+
 namespace clawplan {
-namespace {
-
-std::string Num(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
-
-}  // namespace
 
 Status ValidateRect(const Rect& rect, std::string_view what) {
   const std::string p(what);
@@ -29,29 +22,31 @@ Status ValidateRect(const Rect& rect, std::string_view what) {
   for (const auto& f : fields) {
     if (!std::isfinite(f.value)) {
       return InvalidArgument(p + "." + f.name + " must be finite (got " +
-                             Num(f.value) + ")");
+                             NumberText(f.value) + ")");
     }
   }
   if (rect.x_min > rect.x_max) {
     return InvalidArgument(p + ".x_min must be <= " + p + ".x_max (got " +
-                           Num(rect.x_min) + " > " + Num(rect.x_max) +
+                           NumberText(rect.x_min) + " > " + NumberText(rect.x_max) +
                            "): the rectangle is empty");
   }
   if (rect.y_min > rect.y_max) {
     return InvalidArgument(p + ".y_min must be <= " + p + ".y_max (got " +
-                           Num(rect.y_min) + " > " + Num(rect.y_max) +
+                           NumberText(rect.y_min) + " > " + NumberText(rect.y_max) +
                            "): the rectangle is empty");
   }
   return Status::Ok();
 }
 
 std::string RectToString(const Rect& rect) {
-  // snprintf rather than operator+ chains: GCC 12 -O3 gives a false
+  // append rather than operator+ chains: GCC 12 -O3 gives a false
   // -Wrestrict on "literal" + std::string&&.
-  char buf[128];
-  std::snprintf(buf, sizeof buf, "[%.9g, %.9g] x [%.9g, %.9g] m", rect.x_min,
-                rect.x_max, rect.y_min, rect.y_max);
-  return buf;
+  std::string s = "[";
+  s.append(NumberText(rect.x_min)).append(", ").append(NumberText(rect.x_max));
+  s.append("] x [");
+  s.append(NumberText(rect.y_min)).append(", ").append(NumberText(rect.y_max));
+  s.append("] m");
+  return s;
 }
 
 Rect XYBounds(const PointPatch& patch) {

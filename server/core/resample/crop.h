@@ -36,7 +36,8 @@ struct Rect {
 // (e.g. "crop.x_min must be finite (got nan)").
 Status ValidateRect(const Rect& rect, std::string_view what);
 
-// "[x_min, x_max] x [y_min, y_max] m" with 9 significant digits.
+// "[x_min, x_max] x [y_min, y_max] m", each bound as NumberText gives it
+// (the shortest text that reads back exactly).
 std::string RectToString(const Rect& rect);
 
 // The x, y bounding box of the points (relative coordinates). Precondition:

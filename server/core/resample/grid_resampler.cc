@@ -6,16 +6,11 @@
 #include <string>
 #include <utility>
 
+#include "core/number_text.h"
 #include "core/resample/bicubic.h"
 
 namespace clawplan {
 namespace {
-
-std::string Num(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
 
 // Nodes along an extent: floor(extent / s + 1e-9) + 1, as a double so that
 // absurd spacings cannot overflow before the limit check.
@@ -60,14 +55,14 @@ Result<PointPatch> Resample(const PointPatch& input, const ResampleOptions& opti
   const std::string in = input.source.empty() ? "" : " in " + input.source;
   if (!std::isfinite(options.spacing_m) || !(options.spacing_m > 0.0)) {
     return InvalidArgument("resample: spacing_m must be finite and > 0 (got " +
-                           Num(options.spacing_m) + ")");
+                           NumberText(options.spacing_m) + ")");
   }
   if (options.max_points == 0) {
     return InvalidArgument("resample: max_points must be > 0");
   }
   if (!std::isfinite(options.grid_tolerance) || !(options.grid_tolerance >= 0.0)) {
     return InvalidArgument("resample: grid_tolerance must be finite and >= 0 (got " +
-                           Num(options.grid_tolerance) + ")");
+                           NumberText(options.grid_tolerance) + ")");
   }
   if (options.crop) CLAWPLAN_RETURN_IF_ERROR(ValidateRect(*options.crop, "crop"));
   if (input.empty()) return InvalidArgument("resample: the input patch is empty" + in);
@@ -104,8 +99,8 @@ Result<PointPatch> Resample(const PointPatch& input, const ResampleOptions& opti
       std::snprintf(b, sizeof b, v < 1e15 ? "%.0f" : "%.3g", v);
       return std::string(b);
     };
-    return ResourceExhausted("resample: spacing_m " + Num(s) + " over " +
-                             Num(domain.width()) + " x " + Num(domain.height()) +
+    return ResourceExhausted("resample: spacing_m " + NumberText(s) + " over " +
+                             NumberText(domain.width()) + " x " + NumberText(domain.height()) +
                              " m gives " + count_str(w_nodes) + " x " + count_str(h_nodes) +
                              " = " + count_str(count) + " points, more than max_points " +
                              std::to_string(options.max_points) + in);
@@ -147,7 +142,7 @@ Result<PointPatch> Resample(const PointPatch& input, const ResampleOptions& opti
   if (out.points.empty()) {
     return InvalidArgument("resample: every node of the " + std::to_string(rep.grid_width) +
                            " x " + std::to_string(rep.grid_height) +
-                           " grid is a hole (farther than max_gap_m " + Num(rep.max_gap_m) +
+                           " grid is a hole (farther than max_gap_m " + NumberText(rep.max_gap_m) +
                            " from the data)" + in);
   }
   if (rep.holes == 0) {

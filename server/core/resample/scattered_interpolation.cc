@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "core/number_text.h"
+
 namespace clawplan {
 namespace {
 
@@ -81,7 +83,7 @@ Result<ScatteredInterpolator> ScatteredInterpolator::Create(
   }
   if (!(options.max_gap_m >= 0.0)) {
     return InvalidArgument("scattered interpolation: max_gap_m must be >= 0 (got " +
-                           std::to_string(options.max_gap_m) + ")");
+                           NumberText(options.max_gap_m) + ")");
   }
   if (patch.points.size() >= (std::size_t{1} << 32)) {
     return InvalidArgument("scattered interpolation: too many points (" +

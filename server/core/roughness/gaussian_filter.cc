@@ -2,24 +2,18 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <string>
 
+#include "core/number_text.h"
 #include "core/units.h"
 
 namespace clawplan {
 namespace {
 
-std::string Micrometres(double metres) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%g \xC2\xB5m", metres * 1e6);
-  return buf;
-}
-
 Status CheckCutoff(double cutoff_m) {
   if (!std::isfinite(cutoff_m) || !(cutoff_m > 0)) {
     return InvalidArgument("Gaussian filter: cut-off must be finite and > 0 (got " +
-                           std::to_string(cutoff_m) + " m)");
+                           NumberText(cutoff_m) + " m)");
   }
   return Status::Ok();
 }
@@ -27,10 +21,10 @@ Status CheckCutoff(double cutoff_m) {
 Status CheckSampling(double spacing_m, double cutoff_m, const char* what) {
   if (spacing_m * kMinSamplesPerCutoff > cutoff_m) {
     return InvalidArgument(
-        std::string("Gaussian filter: ") + what + " " + Micrometres(spacing_m) +
-        " is too coarse for cut-off " + Micrometres(cutoff_m) +
+        std::string("Gaussian filter: ") + what + " " + MicrometreText(spacing_m) +
+        " is too coarse for cut-off " + MicrometreText(cutoff_m) +
         " (need at least 4 samples per cut-off, spacing <= " +
-        Micrometres(cutoff_m / kMinSamplesPerCutoff) + ")");
+        MicrometreText(cutoff_m / kMinSamplesPerCutoff) + ")");
   }
   return Status::Ok();
 }

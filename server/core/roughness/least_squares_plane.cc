@@ -6,12 +6,14 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "core/number_text.h"
+
 namespace clawplan {
 namespace {
 
 std::string PointLabel(std::size_t i, const Eigen::Vector3d& p) {
-  return "point " + std::to_string(i) + " (" + std::to_string(p.x()) + ", " +
-         std::to_string(p.y()) + ", " + std::to_string(p.z()) + ")";
+  return "point " + std::to_string(i) + " (" + NumberText(p.x()) + ", " + NumberText(p.y()) +
+         ", " + NumberText(p.z()) + ")";
 }
 
 Status CheckFinite(PointsView points) {
@@ -136,7 +138,7 @@ Result<HeightPlane> FitHeightPlane(PointsView points) {
     return InvalidArgument(
         "height plane fit: the x,y of the " + std::to_string(n) +
         " points are collinear or coincident (xy variance ratio " +
-        std::to_string(lambda_max > 0 ? lambda_min / lambda_max : 0.0) +
+        NumberText(lambda_max > 0 ? lambda_min / lambda_max : 0.0) +
         " <= 1e-12); heights over a line define no plane (use FitPlane for "
         "a vertical strip)");
   }

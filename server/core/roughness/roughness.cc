@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/number_text.h"
 #include "core/roughness/gaussian_filter.h"
 #include "core/roughness/least_squares_plane.h"
 
@@ -24,15 +25,13 @@ std::string FormatMicrometres(double metres, const char* format = "%.1f") {
 }
 
 std::string SignalName(double cutoff_m) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%g", cutoff_m * 1e6);
-  return std::string("roughness (Gaussian \xCE\xBB" "c=") + buf + " " + kMicro + ")";
+  return std::string("roughness (Gaussian \xCE\xBB" "c=") + MicrometreText(cutoff_m) + ")";
 }
 
 Status CheckOptions(const RoughnessOptions& options) {
   if (!std::isfinite(options.gaussian_cutoff_m) || options.gaussian_cutoff_m < 0) {
     return InvalidArgument("roughness: gaussian_cutoff_m must be finite and >= 0 (got " +
-                           std::to_string(options.gaussian_cutoff_m) + "; 0 disables the filter)");
+                           NumberText(options.gaussian_cutoff_m) + "; 0 disables the filter)");
   }
   return Status::Ok();
 }

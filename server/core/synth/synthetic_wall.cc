@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/number_text.h"
 #include "core/roughness/least_squares_plane.h"
 
 // This file is compiled with -ffp-contract=off (see CMakeLists.txt): no
@@ -107,12 +108,6 @@ class NormalSource {
   bool has_spare_ = false;
 };
 
-std::string Um(double metres) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%g \xC2\xB5m", metres * 1e6);
-  return buf;
-}
-
 PointPatch InvalidPatch(const Status& status) {
   PointPatch patch;
   patch.source = "invalid synthetic wall options: " + status.ToString();
@@ -131,7 +126,7 @@ Status CheckGrid(std::size_t nx, std::size_t ny, double spacing_m, std::size_t m
   }
   if (!std::isfinite(spacing_m) || !(spacing_m > 0)) {
     return InvalidArgument("spacing_m must be finite and > 0 (got " +
-                           std::to_string(spacing_m) + ")");
+                           NumberText(spacing_m) + ")");
   }
   return Status::Ok();
 }
@@ -171,7 +166,7 @@ Status ValidateRoughWallOptions(const RoughWallOptions& o) {
   auto non_negative = [](double v, const char* name) {
     if (!std::isfinite(v) || v < 0) {
       return InvalidArgument(std::string("RoughWallOptions: ") + name +
-                             " must be finite and >= 0 (got " + std::to_string(v) + ")");
+                             " must be finite and >= 0 (got " + NumberText(v) + ")");
     }
     return Status::Ok();
   };
@@ -183,8 +178,8 @@ Status ValidateRoughWallOptions(const RoughWallOptions& o) {
                         (static_cast<double>(o.ny) + 2 * std::ceil(cells));
   if (!(padded <= static_cast<double>(kMaxSyntheticGridValues))) {
     return InvalidArgument("RoughWallOptions: correlation_length_m " +
-                           Um(o.correlation_length_m) + " is too long for spacing_m " +
-                           Um(o.spacing_m) + " and a " + std::to_string(o.nx) + " x " +
+                           MicrometreText(o.correlation_length_m) + " is too long for spacing_m " +
+                           MicrometreText(o.spacing_m) + " and a " + std::to_string(o.nx) + " x " +
                            std::to_string(o.ny) + " grid (padded noise grid over " +
                            std::to_string(kMaxSyntheticGridValues) + " values)");
   }
@@ -263,9 +258,10 @@ PointPatch MakeGaussianRoughWall(const RoughWallOptions& o) {
   for (Eigen::Vector3d& p : patch.points) p.z() *= scale;
 
   patch.source = "synthetic: Gaussian rough wall " + std::to_string(o.nx) + "x" +
-                 std::to_string(o.ny) + ", spacing " + Um(o.spacing_m) + ", Sq " +
-                 Um(o.rms_height_m) + ", correlation length " + Um(o.correlation_length_m) +
-                 ", xy jitter " + Um(o.xy_jitter_m) + ", seed " + std::to_string(o.seed);
+                 std::to_string(o.ny) + ", spacing " + MicrometreText(o.spacing_m) + ", Sq " +
+                 MicrometreText(o.rms_height_m) + ", correlation length " +
+                 MicrometreText(o.correlation_length_m) + ", xy jitter " +
+                 MicrometreText(o.xy_jitter_m) + ", seed " + std::to_string(o.seed);
   return patch;
 }
 
@@ -285,7 +281,7 @@ PointPatch MakeHeightFieldWall(std::size_t nx, std::size_t ny, double spacing_m,
     }
   }
   patch.source = "synthetic: height field " + std::to_string(nx) + "x" + std::to_string(ny) +
-                 ", spacing " + Um(spacing_m);
+                 ", spacing " + MicrometreText(spacing_m);
   return patch;
 }
 
@@ -319,8 +315,8 @@ PointPatch MakeSineWall(const SineWallOptions& o) {
   });
   if (patch.empty()) return patch;
   patch.source = "synthetic: sine " + std::to_string(o.nx) + "x" + std::to_string(o.ny) +
-                 ", amplitude " + Um(o.amplitude_m) + ", wavelength " + Um(o.wavelength_m) +
-                 (o.along_y ? " along y" : " along x");
+                 ", amplitude " + MicrometreText(o.amplitude_m) + ", wavelength " +
+                 MicrometreText(o.wavelength_m) + (o.along_y ? " along y" : " along x");
   return patch;
 }
 
@@ -370,8 +366,8 @@ PointPatch MakeLedgeWall(const LedgeWallOptions& o) {
   }
   for (double y : above) add_row(y, 0.0);
   patch.source = "synthetic: ledge " + std::to_string(o.nx) + "x" + std::to_string(o.ny) +
-                 ", step " + Um(o.step_height_m) + " at y=" + Um(o.step_y_m) + ", " +
-                 std::to_string(intervals + 1) + " face rows";
+                 ", step " + MicrometreText(o.step_height_m) + " at y=" +
+                 MicrometreText(o.step_y_m) + ", " + std::to_string(intervals + 1) + " face rows";
   return patch;
 }
 

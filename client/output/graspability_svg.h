@@ -1,0 +1,72 @@
+// Top-view SVG of an analysed patch and its graspable points, in the style
+// of Figs. 12-14 of Xu et al. (2020).
+//
+// The drawing (x to the right, y UP: the SVG y axis is flipped) shows:
+//  * every analysed point as a small dot coloured by its height z on a
+//    viridis-like ramp (dark purple = lowest, yellow = highest); dots are
+//    drawn lowest first, so higher points lie on top as seen from above;
+//  * per drag direction, every graspable point as a filled triangle pointing
+//    along the drag direction's xy projection (a square when that projection
+//    is zero, e.g. drag (0,0,-1)), in DirectionColour(k) (graspable_sets.h)
+//    with a thin outline;
+//  * a title, a scale bar (µm, mm or m), a horizontal colour bar with the
+//    absolute z range in µm, a note on how many height dots are drawn, and a
+//    legend line per direction: "drag (0,-1,0): 123 points".
+// Coordinates are absolute (origin + point); the view is the bounding box of
+// the points' x and y.
+//
+// Structure (stable, for tools and tests): the file starts with "<svg"; the
+// height dots are <path> elements (one per colour bucket, each dot a
+// zero-length "M x yh0" subpath with round caps) inside <g id="heights">;
+// the markers of direction k are one <path id="markers-k">, one "M" subpath
+// per marker. Coordinates are rounded to 0.1 px.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "core/point_patch.h"
+#include "core/status.h"
+#include "output/graspable_sets.h"
+
+namespace clawplan {
+
+struct SvgOptions {
+  // Drawn at the top; empty draws "Graspable points". Escaped for XML.
+  std::string title;
+  // Width of the drawing in px, in [200, 20000]. The height follows from the
+  // patch's aspect ratio (the plot is at most 1.5 x width_px tall).
+  double width_px = 900;
+  // At most this many height dots: a larger patch draws every k-th point
+  // (k = ceil(size / max_dots), indices 0, k, 2k, ...) and says so. 0 draws
+  // no height dots.
+  std::size_t max_dots = 200000;
+  // At most this many markers per direction: a larger set draws every k-th
+  // of its (sorted, de-duplicated) points and the legend says so.
+  std::size_t max_markers_per_direction = 100000;
+};
+
+// Writes the top view of `analysed` with the graspable points of each entry
+// of `directions` to `path` (replacing an existing file). Duplicate indices
+// within a direction count and draw once. Any number of directions; colours
+// cycle after kDirectionColourCount.
+//
+// Errors (messages start with `path`): INVALID_ARGUMENT for an empty patch,
+// a non-finite point, origin or direction, an index out of range (naming the
+// direction, the position and the index), or options out of range;
+// UNAVAILABLE when the file cannot be created or written completely (a
+// partly written file is removed). Nothing is written on INVALID_ARGUMENT.
+Status WriteGraspabilitySvg(const std::string& path, const PointPatch& analysed,
+                            const std::vector<DirectionPoints>& directions,
+                            const SvgOptions& options = {});
+
+// The same drawing as a string (what WriteGraspabilitySvg writes), for
+// callers that send it elsewhere. Same INVALID_ARGUMENT errors; `name` is
+// used in messages instead of the path.
+Result<std::string> RenderGraspabilitySvg(const PointPatch& analysed,
+                                          const std::vector<DirectionPoints>& directions,
+                                          const SvgOptions& options = {},
+                                          const std::string& name = "svg");
+
+}  // namespace clawplan
