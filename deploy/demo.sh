@@ -19,7 +19,8 @@ echo "   wall frame fitted, resampled to 0.1 mm, hook radius 0.25 mm, theta_min 
 echo "   the four secondary claws' drag directions (see deploy/sample/README.md)"
 "$client" analyze "$root/deploy/sample/rock_fracture_izok.xyz" --local --units mm \
   --wall-frame --resample 0.1mm --hook-radius 0.25mm --theta-min 30 --claw-directions \
-  --json "$out/rock.json" --dump-points "$out/rock_analysed.xyz"
+  --json "$out/rock.json" --dump-points "$out/rock_analysed.xyz" --svg "$out/rock.svg" \
+  --ply "$out/rock.ply"
 
 echo
 echo "== 2. Generated rough wall at the paper's scale (4 um grid, RMS 30 um)"
@@ -31,5 +32,6 @@ for r in 10um 20um; do
 done
 
 echo
-echo "Results: $out/ (rock.json, paper_wall_r10um.json, paper_wall_r20um.json;"
-echo "         rock_analysed.xyz is the cloud the indices in rock.json refer to)"
+echo "Results in $out/: rock.svg (open it in a browser: top view, graspable points per"
+echo "  drag direction), rock.ply (CloudCompare/MeshLab), rock.json, paper_wall_r10um.json,"
+echo "  paper_wall_r20um.json; rock_analysed.xyz is the cloud the indices in rock.json refer to"

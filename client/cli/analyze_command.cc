@@ -8,7 +8,10 @@
 #include "cli/exit_codes.h"
 #include "cli/json_report.h"
 #include "cli/text_output.h"
+#include "core/number_text.h"
 #include "core/units.h"
+#include "output/graspability_ply.h"
+#include "output/graspability_svg.h"
 
 namespace clawplan::cli {
 namespace {
@@ -19,6 +22,8 @@ void DeclareFlags(FlagParser& f) {
   f.AddValue("json", "OUT", "write the JSON report to OUT ('-' for standard output)");
   f.AddSwitch("triangle-details", "add centre, normal and theta of each graspable triangle to the JSON");
   f.AddValue("dump-points", "OUT.xyz", "write the cloud actually analysed (analysis order) as XYZ");
+  f.AddValue("svg", "OUT.svg", "top view coloured by height, graspable points marked per direction");
+  f.AddValue("ply", "OUT.ply", "the analysed cloud with graspable points coloured (CloudCompare, MeshLab)");
   f.AddSwitch("quiet", "print nothing but errors");
   f.AddSwitch("help", "show this help");
 }
@@ -122,6 +127,26 @@ int RunAnalyzeCommand(const std::vector<std::string>& args) {
 
   if (auto out = flags.Get("dump-points")) {
     if (Status s = WriteXyz(*out, report->analysed); !s.ok()) return Fail(s, false);
+  }
+  if (flags.Has("svg") || flags.Has("ply")) {
+    std::vector<DirectionPoints> sets;
+    for (const DirectionResult& d : report->discrimination.directions) {
+      sets.push_back({d.direction, d.graspable_points});
+    }
+    if (auto out = flags.Get("svg")) {
+      SvgOptions svg;
+      svg.title = "r = " + MicrometreText(options.discriminator.hook_radius_m) +
+                  ", theta_min " + NumberText(RadToDeg(options.discriminator.theta_min_rad)) +
+                  " deg";
+      if (Status s = WriteGraspabilitySvg(*out, report->analysed, sets, svg); !s.ok()) {
+        return Fail(s, false);
+      }
+    }
+    if (auto out = flags.Get("ply")) {
+      if (Status s = WriteGraspabilityPly(*out, report->analysed, sets); !s.ok()) {
+        return Fail(s, false);
+      }
+    }
   }
   if (auto out = flags.Get("json")) {
     JsonReportOptions json_options;

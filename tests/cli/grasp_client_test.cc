@@ -140,6 +140,24 @@ TEST_F(GraspClientTest, DumpPointsWritesTheAnalysedCloud) {
   EXPECT_NE(analysed->size(), 900u);
 }
 
+TEST_F(GraspClientTest, SvgAndPlyShowTheAnalysedCloud) {
+  const fs::path wall = RoughWallFile();
+  const fs::path svg = dir_ / "wall.svg", ply = dir_ / "wall.ply";
+  const Outcome r = Exec("analyze " + wall.string() + " --local --units um --quiet "
+                         "--claw-directions --svg " + svg.string() + " --ply " + ply.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string text = Slurp(svg);
+  EXPECT_EQ(text.rfind("<svg", 0), 0u);
+  EXPECT_THAT(text, HasSubstr("drag (0,-1,0)"));
+  Result<PointPatch> cloud = ReadScan(ply.string());
+  ASSERT_TRUE(cloud.ok()) << cloud.status().ToString();
+  EXPECT_EQ(cloud->size(), 900u);
+  const Outcome bad = Exec("analyze " + wall.string() + " --local --units um --svg " +
+                           (dir_ / "no/such/dir/x.svg").string());
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_THAT(bad.err, HasSubstr("x.svg"));
+}
+
 struct BadCase {
   std::string name;
   std::string file_content;  // empty name = no file written
