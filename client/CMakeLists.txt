@@ -11,7 +11,7 @@ add_library(clawplan_cli STATIC
   cli/text_output.cc
 )
 target_include_directories(clawplan_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(clawplan_cli PUBLIC clawplan_core nlohmann_json::nlohmann_json)
+target_link_libraries(clawplan_cli PUBLIC clawplan_core clawplan_output nlohmann_json::nlohmann_json)
 
 add_executable(grasp_client cli/grasp_client_main.cc)
 target_link_libraries(grasp_client PRIVATE clawplan_cli)
