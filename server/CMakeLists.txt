@@ -1,3 +1,4 @@
-# server/: the geometry core (core/, added by the top level) and the
-# wire-format codecs (api/).
+# server/: the geometry core (core/), the wire-format codecs (api/) and the
+# gRPC service (service/, grasp_server).
 add_subdirectory(api)
+add_subdirectory(service)

@@ -14,6 +14,9 @@ int ExitCodeFor(const Status& status, bool input_error) {
     case StatusCode::kDeadlineExceeded: return kExitInterrupted;
     case StatusCode::kUnavailable: return kExitUnavailable;
     case StatusCode::kInternal: return kExitInternal;
+    case StatusCode::kUnauthenticated:
+    case StatusCode::kPermissionDenied: return kExitNotAuthorised;
+    case StatusCode::kUnimplemented: return kExitUnavailable;
   }
   return kExitInternal;
 }

@@ -14,6 +14,7 @@ enum ExitCode : int {
   kExitLimit = 4,          // a size limit would be exceeded
   kExitInterrupted = 5,    // cancelled or past its deadline
   kExitUnavailable = 6,    // a server or file could not be reached
+  kExitNotAuthorised = 7,  // the server refused the token or certificate
 };
 
 // kInvalidArgument maps to kExitUsage unless `input_error` says the

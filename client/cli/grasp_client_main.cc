@@ -1,5 +1,7 @@
 // grasp_client: the project's command-line tool.
 //   grasp_client analyze FILE --local [flags]   analyse a scan in-process
+//   grasp_client analyze FILE --server ADDR     ... on a grasp_server
+//   grasp_client stream|info|health|bench --server ADDR
 //   grasp_client profile FILE --local [flags]   2D discriminator on a profile
 //   grasp_client synth OUT.xyz [flags]          write a synthetic rough wall
 // Run `grasp_client help` or `grasp_client analyze --help` for the flags.
@@ -10,6 +12,9 @@
 #include "cli/analyze_command.h"
 #include "cli/exit_codes.h"
 #include "cli/profile_command.h"
+#include "cli/remote_bench.h"
+#include "cli/remote_info.h"
+#include "cli/remote_stream.h"
 #include "cli/synth_command.h"
 
 namespace {
@@ -20,6 +25,11 @@ const char kUsage[] =
     "  analyze FILE --local [flags]   find graspable points on a scanned wall\n"
     "  profile FILE --local [flags]   the paper's 2D method on a line of the wall\n"
     "  synth OUT.xyz [flags]          write a seeded Gaussian rough wall\n"
+    "  analyze FILE --server ADDR     the same analysis on a grasp_server\n"
+    "  stream DIR --server ADDR       stream every scan of DIR to a grasp_server\n"
+    "  info --server ADDR             the server's version, limits and defaults\n"
+    "  health --server ADDR           exit 0 when the server is SERVING, 6 otherwise\n"
+    "  bench --server ADDR [flags]    load test: --clients N --requests M --points P\n"
     "  help                           this text\n"
     "Run 'grasp_client analyze --help' for the analysis flags.\n";
 
@@ -33,6 +43,10 @@ int main(int argc, char** argv) {
   const std::string command = argv[1];
   const std::vector<std::string> args(argv + 2, argv + argc);
   if (command == "analyze") return clawplan::cli::RunAnalyzeCommand(args);
+  if (command == "stream") return clawplan::cli::RunStreamCommand(args);
+  if (command == "info") return clawplan::cli::RunInfoCommand(args);
+  if (command == "health") return clawplan::cli::RunHealthCommand(args);
+  if (command == "bench") return clawplan::cli::RunBenchCommand(args);
   if (command == "profile") return clawplan::cli::RunProfileCommand(args);
   if (command == "synth") return clawplan::cli::RunSynthCommand(args);
   if (command == "help" || command == "--help" || command == "-h") {

@@ -233,7 +233,7 @@ grasp::v1::AnalyzeRequest EncodeAnalyzeRequest(const PointPatch& patch,
   const DiscriminatorOptions& d = o.discriminator;
   grasp::v1::DiscriminatorParams* p = request.mutable_discriminator();
   p->set_hook_radius_m(d.hook_radius_m);
-  p->set_theta_min_deg(RadToDeg(d.theta_min_rad));
+  p->set_theta_min_deg(RadToDegRoundTrip(d.theta_min_rad));
   for (const Eigen::Vector3d& v : d.drag_directions) ToProto(v, p->add_drag_directions());
   p->set_include_boundary(d.include_boundary);
   p->set_tolerance(d.tolerance);

@@ -28,6 +28,9 @@ void EncodeAnalyzeResponse(const AnalysisReport& report, const AnalysisOptions& 
   out->set_contact_count(result.summary.contacts);
   out->set_boundary_contact_count(result.summary.contact.boundary_contacts);
   out->set_threads(static_cast<std::uint32_t>(result.summary.contact.threads));
+  out->mutable_stats()->set_neighbour_pairs(result.summary.contact.neighbour_pairs);
+  out->mutable_stats()->set_surviving_edges(result.summary.contact.surviving_edges);
+  out->mutable_stats()->set_candidate_triangles(result.summary.contact.candidate_triangles);
 
   for (const DirectionResult& dir : result.directions) {
     grasp::v1::DirectionResult* d = out->add_directions();
@@ -134,7 +137,7 @@ void EncodeAnalyzeResponse(const AnalysisReport& report, const AnalysisOptions& 
   const DiscriminatorOptions& d = options.discriminator;
   grasp::v1::DiscriminatorParams* e = out->mutable_effective();
   e->set_hook_radius_m(d.hook_radius_m);
-  e->set_theta_min_deg(RadToDeg(d.theta_min_rad));
+  e->set_theta_min_deg(RadToDegRoundTrip(d.theta_min_rad));
   for (const Eigen::Vector3d& v : d.drag_directions) ToProto(v, e->add_drag_directions());
   e->set_include_boundary(d.include_boundary);
   e->set_tolerance(d.tolerance);

@@ -15,6 +15,9 @@ grpc::Status ToGrpcStatus(const Status& status) {
     case StatusCode::kInternal: code = grpc::StatusCode::INTERNAL; break;
     case StatusCode::kUnavailable: code = grpc::StatusCode::UNAVAILABLE; break;
     case StatusCode::kDataLoss: code = grpc::StatusCode::DATA_LOSS; break;
+    case StatusCode::kUnauthenticated: code = grpc::StatusCode::UNAUTHENTICATED; break;
+    case StatusCode::kPermissionDenied: code = grpc::StatusCode::PERMISSION_DENIED; break;
+    case StatusCode::kUnimplemented: code = grpc::StatusCode::UNIMPLEMENTED; break;
   }
   return grpc::Status(code, status.message());
 }
@@ -31,6 +34,9 @@ Status FromGrpcStatus(const grpc::Status& status) {
     case grpc::StatusCode::DEADLINE_EXCEEDED: code = StatusCode::kDeadlineExceeded; break;
     case grpc::StatusCode::UNAVAILABLE: code = StatusCode::kUnavailable; break;
     case grpc::StatusCode::DATA_LOSS: code = StatusCode::kDataLoss; break;
+    case grpc::StatusCode::UNAUTHENTICATED: code = StatusCode::kUnauthenticated; break;
+    case grpc::StatusCode::PERMISSION_DENIED: code = StatusCode::kPermissionDenied; break;
+    case grpc::StatusCode::UNIMPLEMENTED: code = StatusCode::kUnimplemented; break;
     default: code = StatusCode::kInternal; break;
   }
   return Status(code, status.error_message());

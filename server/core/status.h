@@ -25,6 +25,9 @@ enum class StatusCode {
   kInternal,           // a broken invariant: a bug, never a user error
   kUnavailable,
   kDataLoss,           // a truncated or corrupt file
+  kUnauthenticated,    // a service call without valid credentials
+  kPermissionDenied,   // credentials valid but not allowed
+  kUnimplemented,      // the peer does not offer that call
 };
 
 // Short upper-case name of a code, e.g. "INVALID_ARGUMENT".

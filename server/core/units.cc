@@ -24,6 +24,19 @@ double MetresPer(LengthUnit unit) {
   return 1.0;
 }
 
+double RadToDegRoundTrip(double rad) {
+  const double guess = RadToDeg(rad);
+  if (DegToRad(guess) == rad) return guess;
+  double up = guess, down = guess;
+  for (int i = 0; i < 8; ++i) {
+    up = std::nextafter(up, HUGE_VAL);
+    if (DegToRad(up) == rad) return up;
+    down = std::nextafter(down, -HUGE_VAL);
+    if (DegToRad(down) == rad) return down;
+  }
+  return guess;
+}
+
 Result<LengthUnit> ParseLengthUnit(std::string_view text) {
   text = Trim(text);
   if (text == "m") return LengthUnit::kMetre;

@@ -32,4 +32,10 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double DegToRad(double deg) { return deg * (kPi / 180.0); }
 constexpr double RadToDeg(double rad) { return rad * (180.0 / kPi); }
 
+// Degrees d, within a few ulps of RadToDeg(rad), with DegToRad(d) == rad
+// exactly when such a d exists (else RadToDeg(rad)). Lets an angle travel
+// as degrees (the API's theta_min_deg) and come back bit-identical, so a
+// remote analysis equals a local one.
+double RadToDegRoundTrip(double rad);
+
 }  // namespace clawplan

@@ -1,0 +1,102 @@
+#include "cli/remote_analyze.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "api/request_codec.h"
+#include "cli/analysis_flags.h"
+#include "cli/analyze_outputs.h"
+#include "cli/exit_codes.h"
+#include "cli/remote_common.h"
+#include "core/io/scan_reader.h"
+#include "core/units.h"
+#include "lib/planner_client.h"
+
+namespace clawplan::cli {
+namespace {
+
+constexpr double kDefaultDeadlineS = 300;
+constexpr int kDefaultAttempts = 4;
+
+void DeclareFlags(FlagParser& f) {
+  f.AddSwitch("local", "run the analysis in this process (not with --server)");
+  AddConnectionFlags(f, kDefaultDeadlineS, kDefaultAttempts);
+  AddAnalysisFlags(f);
+  AddAnalyzeOutputFlags(f);
+  f.AddSwitch("float", "send coordinates as float32 (half the bytes, rounded to ~1e-7 relative)");
+  f.AddSwitch("help", "show this help");
+}
+
+int Fail(const Status& status, bool input_error) {
+  return PrintError("analyze", status.message(), ExitCodeFor(status, input_error));
+}
+
+
+}  // namespace
+
+std::string RemoteAnalyzeHelp() {
+  FlagParser f;
+  DeclareFlags(f);
+  return "usage: grasp_client analyze FILE --server HOST:PORT [flags]\n"
+         "Reads the scan FILE (.pcd, .ply, .xyz/.txt/.csv/.asc) here and has a grasp_server\n"
+         "find where the claw's hook tips can hold; same summary and JSON as --local.\n"
+         "--threads has no effect remotely (the server chooses); --max-points is checked\n"
+         "here on the points read, the server applies its own limit too.\n\nflags:\n" +
+         f.Help();
+}
+
+int RunRemoteAnalyze(const std::vector<std::string>& args) {
+  FlagParser flags;
+  DeclareFlags(flags);
+  if (Status s = flags.Parse(args); !s.ok()) return Fail(s, false);
+  if (flags.Has("help")) {
+    std::fputs(RemoteAnalyzeHelp().c_str(), stdout);
+    return kExitOk;
+  }
+  if (flags.positional().size() != 1) {
+    return Fail(InvalidArgument("expected exactly one input FILE (see --help)"), false);
+  }
+  if (flags.Has("local")) {
+    return Fail(InvalidArgument("give --local or --server, not both"), false);
+  }
+  Result<client::ClientOptions> connection =
+      ParseConnectionFlags(flags, kDefaultDeadlineS, kDefaultAttempts);
+  if (!connection.ok()) return Fail(connection.status(), false);
+  Result<AnalysisConfig> config = ParseAnalysisFlags(flags);
+  if (!config.ok()) return Fail(config.status(), false);
+  const std::string& file = flags.positional()[0];
+
+  Result<PointPatch> patch = ReadScan(file, config->read);
+  if (!patch.ok()) return Fail(patch.status(), true);
+  const AnalysisOptions& options = config->analysis;
+  if (!options.resample && options.max_points > 0 && patch->size() > options.max_points) {
+    return Fail(ResourceExhausted(file + ": " + std::to_string(patch->size()) +
+                                  " points, more than --max-points " +
+                                  std::to_string(options.max_points)),
+                false);
+  }
+
+  const grasp::v1::ResultDetail detail = DetailForOutputs(flags);
+  const grasp::v1::AnalyzeRequest request =
+      api::EncodeAnalyzeRequest(*patch, options, detail, flags.Has("float"));
+
+  Result<std::unique_ptr<client::PlannerClient>> client =
+      client::PlannerClient::Connect(*connection);
+  if (!client.ok()) return Fail(client.status(), false);
+  Result<grasp::v1::AnalyzeResponse> response = (*client)->Analyze(request);
+  if (!response.ok()) {
+    const Status& s = response.status();
+    // As --local: a cloud too small after cropping is a fact about the input.
+    const bool input_error = s.code() == StatusCode::kInvalidArgument &&
+                             s.message().find("points") != std::string::npos;
+    return PrintError("analyze", ServerError(*connection, s), ExitCodeFor(s, input_error));
+  }
+
+  if (Status s = EmitAnalyzeOutputs(flags, file, *config, *response); !s.ok()) {
+    return Fail(s, false);
+  }
+  return kExitOk;
+}
+
+}  // namespace clawplan::cli

@@ -1,0 +1,63 @@
+// ClientOptions: how a PlannerClient reaches a grasp_server and how hard it
+// tries. Every field has a usable default except `address`.
+//
+// Deadline and retries
+//   `deadline` is the TOTAL time one call may take, all attempts and the
+//   backoff sleeps between them included (not a per-attempt budget): each
+//   attempt runs with the call's remaining time as its gRPC deadline, and no
+//   retry is started whose backoff would end past the deadline. So a caller
+//   that says 5 s gets an answer or an error within about 5 s, whatever
+//   max_attempts is.
+//   A call is retried only when the server (or the channel) answered
+//   UNAVAILABLE (not reachable yet, restarting, connection lost) or
+//   RESOURCE_EXHAUSTED (its queue is full), up to max_attempts attempts in
+//   all. Every other code (INVALID_ARGUMENT, DEADLINE_EXCEEDED,
+//   UNAUTHENTICATED, ...) is returned at once. The sleep before retry k
+//   (k = 1, 2, ...) is min(max_backoff, initial_backoff * multiplier^(k-1))
+//   scaled by a uniform random factor in [1 - jitter, 1 + jitter]; a
+//   server that sends trailing metadata "grpc-retry-pushback-ms: N" gets N
+//   ms instead (a negative N: no retry).
+//   Streams (AnalyzeStream) are never retried: their state is the caller's.
+#pragma once
+
+#include <chrono>
+#include <cstddef>
+#include <string>
+
+namespace clawplan::client {
+
+struct ClientOptions {
+  // "host:port" (IPv6: "[::1]:port"), any gRPC target string.
+  std::string address;
+
+  // Total time of one unary call, retries included; 0 = no deadline.
+  std::chrono::milliseconds deadline{30'000};
+
+  // Attempts per unary call, >= 1 (1 = no retry).
+  int max_attempts = 4;
+  std::chrono::milliseconds initial_backoff{100};
+  std::chrono::milliseconds max_backoff{2'000};
+  double backoff_multiplier = 2.0;  // >= 1
+  double jitter = 0.2;              // in [0, 1]
+
+  // Sent as metadata "authorization: Bearer <token>" on every call when not
+  // empty. Prefer TLS: over plaintext the token travels in the clear.
+  std::string token;
+
+  // TLS. `tls` is implied by any of the files below. An empty root CA file
+  // with TLS uses the system's roots. The client certificate and key (both
+  // or neither) are for servers that require client authentication.
+  bool tls = false;
+  std::string tls_root_ca_file;
+  std::string tls_client_cert_file;
+  std::string tls_client_key_file;
+  // Name to check the server's certificate against instead of the host of
+  // `address` (e.g. "localhost" when dialling 127.0.0.1). Empty: the host.
+  std::string tls_server_name;
+
+  // Largest message sent or received, bytes. 128 MiB holds a 1e6-point
+  // patch in double precision (24 MB) with its full answer many times over.
+  std::size_t max_message_bytes = std::size_t{128} << 20;
+};
+
+}  // namespace clawplan::client

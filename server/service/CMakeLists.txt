@@ -1,0 +1,27 @@
+# grasp_server (issue 3): the grasp.v1.GraspPlanner gRPC service.
+# clawplan_service holds everything but main(), so tests can link the
+# pieces (config parsing, admission, the chunk protocol) directly.
+find_package(gRPC CONFIG REQUIRED)
+find_package(spdlog REQUIRED)
+
+add_library(clawplan_service STATIC
+  admission_control.cc
+  call_cancellation.cc
+  call_log.cc
+  grasp_server.cc
+  grasp_service.cc
+  patch_analyzer.cc
+  patch_assembler.cc
+  server_config.cc
+  server_credentials.cc
+  shutdown_signal.cc
+  token_auth.cc
+)
+target_include_directories(clawplan_service PUBLIC ${PROJECT_SOURCE_DIR}/server)
+target_link_libraries(clawplan_service
+  PUBLIC clawplan_api gRPC::grpc++ spdlog::spdlog Threads::Threads
+  PRIVATE gRPC::grpc++_reflection)
+target_compile_definitions(clawplan_service PRIVATE CLAWPLAN_VERSION="${PROJECT_VERSION}")
+
+add_executable(grasp_server grasp_server_main.cc)
+target_link_libraries(grasp_server PRIVATE clawplan_service)

@@ -1,0 +1,18 @@
+# Client library and grasp_client's remote commands, against a real
+# grasp_server on loopback (tests/support/server_process.h).
+clawplan_add_test(client_retry_policy_test retry_policy_test.cc)
+target_link_libraries(client_retry_policy_test PRIVATE clawplan_client)
+
+clawplan_add_test(planner_client_test planner_client_test.cc test_util.cc)
+target_link_libraries(planner_client_test PRIVATE clawplan_client clawplan_test_server)
+target_compile_definitions(planner_client_test PRIVATE
+  GRASP_SERVER="$<TARGET_FILE:grasp_server>")
+add_dependencies(planner_client_test grasp_server)
+
+clawplan_add_test(remote_cli_test remote_cli_test.cc test_util.cc)
+target_link_libraries(remote_cli_test PRIVATE clawplan_cli clawplan_test_server
+                      nlohmann_json::nlohmann_json)
+target_compile_definitions(remote_cli_test PRIVATE
+  GRASP_SERVER="$<TARGET_FILE:grasp_server>"
+  GRASP_CLIENT="$<TARGET_FILE:grasp_client>")
+add_dependencies(remote_cli_test grasp_server grasp_client)

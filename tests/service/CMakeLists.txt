@@ -1,0 +1,44 @@
+# grasp_server tests: unit tests of the service's pieces, the real binary end
+# to end through the generated C++ stub, and a Python client built from
+# proto/ unchanged. Every server listens on 127.0.0.1 only.
+find_package(gRPC CONFIG REQUIRED)
+
+clawplan_add_test(service_unit_test
+  admission_control_test.cc
+  patch_assembler_test.cc
+  server_config_test.cc
+)
+target_link_libraries(service_unit_test PRIVATE clawplan_service)
+
+clawplan_add_test(grasp_service_test grasp_service_test.cc service_test_util.cc)
+target_link_libraries(grasp_service_test PRIVATE clawplan_api clawplan_test_server gRPC::grpc++)
+target_compile_definitions(grasp_service_test PRIVATE
+  CLAWPLAN_GRASP_SERVER="$<TARGET_FILE:grasp_server>"
+  CLAWPLAN_EXPECTED_VERSION="${PROJECT_VERSION}")
+add_dependencies(grasp_service_test grasp_server)
+
+# The Python client needs Debian's python3-grpcio and python3-protobuf, and
+# python3-grpc-tools or (as on Debian 12, whose grpc_tools is too old for
+# proto3 `optional`) protoc + grpc_python_plugin. Prefer the system
+# interpreter: a pyenv or venv python3 first on PATH may lack them.
+set(CLAWPLAN_SERVICE_PYTHON "")
+foreach(candidate /usr/bin/python3 python3)
+  execute_process(COMMAND ${candidate} -c "import grpc, google.protobuf"
+                  RESULT_VARIABLE import_failed OUTPUT_QUIET ERROR_QUIET)
+  if(import_failed EQUAL 0)
+    set(CLAWPLAN_SERVICE_PYTHON ${candidate})
+    break()
+  endif()
+endforeach()
+if(CLAWPLAN_SERVICE_PYTHON)
+  add_test(NAME python_client
+           COMMAND ${CLAWPLAN_SERVICE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python_client_test.py
+                   --server $<TARGET_FILE:grasp_server>
+                   --proto-dir ${PROJECT_SOURCE_DIR}/proto)
+else()
+  message(WARNING "python_client test: no python3 can import grpc and google.protobuf "
+                  "(apt-get install python3-grpcio python3-protobuf); it will fail")
+  add_test(NAME python_client
+           COMMAND sh -c "echo 'python_client: no python3 with grpc and google.protobuf (install python3-grpcio python3-protobuf)' >&2; exit 1")
+endif()
+set_tests_properties(python_client PROPERTIES TIMEOUT 120)
