@@ -1,37 +1,60 @@
 #!/usr/bin/env bash
-# One command from a fresh Debian 12 machine to a graspability analysis:
-# installs what is missing, builds, and runs the main job on the bundled
-# sample wall (a real rock scan), then on a generated wall at the paper's
-# scale. Results land in ./demo-out/ (JSON and the analysed clouds).
+# One command from a fresh Debian 12 machine to a graspability analysis over
+# the network: installs what is missing, builds, starts grasp_server on
+# loopback, has grasp_client analyse the bundled sample wall (a real rock
+# scan) through it, prints the summary, writes an SVG top view, stops the
+# server. Then the paper's scale on a generated wall, in-process.
+# Results land in ./demo-out/.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${CLAWPLAN_BUILD_DIR:-$root/build}"
 out="${CLAWPLAN_DEMO_OUT:-$root/demo-out}"
 "$root/deploy/install-deps.sh"
-"$root/deploy/build.sh" > "$out.build.log" 2>&1 || { cat "$out.build.log"; exit 1; }
+echo "building (log: $out.build.log) ..."
+"$root/deploy/build.sh" > "$out.build.log" 2>&1 || { tail -50 "$out.build.log"; exit 1; }
 rm -f "$out.build.log"
 mkdir -p "$out"
 client="$build/client/grasp_client"
+server="$build/server/service/grasp_server"
+
+# Start the server on a free loopback port; it prints "listening on ADDR".
+"$server" --listen 127.0.0.1:0 --log-level warn > "$out/server.stdout" 2> "$out/server.log" &
+server_pid=$!
+trap 'kill -TERM $server_pid 2>/dev/null || true; wait $server_pid 2>/dev/null || true' EXIT
+for _ in $(seq 1 100); do
+  grep -q "^listening on " "$out/server.stdout" 2>/dev/null && break
+  sleep 0.1
+done
+address=$(sed -n 's/^listening on //p' "$out/server.stdout")
+[[ -n "$address" ]] || { echo "grasp_server did not start:"; cat "$out/server.log"; exit 1; }
+"$client" health --server "$address" > /dev/null
+echo
+echo "== grasp_server on $address ($("$client" info --server "$address" | head -1))"
 
 echo
-echo "== 1. Real rock scan (deploy/sample), analysed at its millimetre scale"
+echo "== 1. Real rock scan (deploy/sample) through the server, at its millimetre scale"
 echo "   wall frame fitted, resampled to 0.1 mm, hook radius 0.25 mm, theta_min 30 deg,"
 echo "   the four secondary claws' drag directions (see deploy/sample/README.md)"
-"$client" analyze "$root/deploy/sample/rock_fracture_izok.xyz" --local --units mm \
+"$client" analyze "$root/deploy/sample/rock_fracture_izok.xyz" --server "$address" --units mm \
   --wall-frame --resample 0.1mm --hook-radius 0.25mm --theta-min 30 --claw-directions \
   --json "$out/rock.json" --dump-points "$out/rock_analysed.xyz" --svg "$out/rock.svg" \
   --ply "$out/rock.ply"
 
+kill -TERM "$server_pid"
+wait "$server_pid" && echo "   (server stopped cleanly)"
+trap - EXIT
+
 echo
-echo "== 2. Generated rough wall at the paper's scale (4 um grid, RMS 30 um)"
+echo "== 2. Generated rough wall at the paper's scale (4 um grid, RMS 30 um), in-process"
 "$client" synth "$out/paper_wall.xyz" --nx 100 --ny 100 --spacing 4um --rms 30um \
   --correlation 30um --seed 2020
 for r in 10um 20um; do
   "$client" analyze "$out/paper_wall.xyz" --local --hook-radius "$r" --theta-min 40 \
-    --claw-directions --json "$out/paper_wall_r$r.json"
+    --claw-directions --json "$out/paper_wall_r$r.json" --svg "$out/paper_wall_r$r.svg"
 done
 
 echo
-echo "Results in $out/: rock.svg (open it in a browser: top view, graspable points per"
-echo "  drag direction), rock.ply (CloudCompare/MeshLab), rock.json, paper_wall_r10um.json,"
-echo "  paper_wall_r20um.json; rock_analysed.xyz is the cloud the indices in rock.json refer to"
+echo "Results in $out/: rock.svg (open it in a browser: top view coloured by height, graspable"
+echo "  points marked per drag direction), rock.ply (CloudCompare/MeshLab), rock.json,"
+echo "  paper_wall_r10um.{json,svg}, paper_wall_r20um.{json,svg}; rock_analysed.xyz is the cloud"
+echo "  the indices in rock.json refer to"

@@ -23,10 +23,11 @@ BUILD_PACKAGES=(
   libpcl-dev               # tests only: PCL writes the reference PCD files
 )
 
-# What the installed binaries load (the core and CLI link statically
-# against the project's own libraries; only the C++ runtime is shared).
+# What the installed binaries (grasp_server, grasp_client) load; the
+# project's own libraries are linked statically.
 RUNTIME_PACKAGES=(
   libstdc++6 ca-certificates
+  libgrpc++1.51 libgrpc29 libprotobuf32 libabsl20220623 libspdlog1.10 libfmt9
 )
 
 packages=("${BUILD_PACKAGES[@]}")

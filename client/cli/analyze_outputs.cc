@@ -76,9 +76,11 @@ void PrintSummary(const std::string& file, const std::string& units,
   } else {
     std::printf("  roughness: %s\n", r.roughness_note().c_str());
   }
-  std::printf("  time %.3f s (discriminator %.3f s on %u threads; server queue %.3f s)\n",
-              r.timings().total_s(), r.timings().discriminate_s(), r.threads(),
-              r.timings().queue_s());
+  std::printf("  time %.3f s (discriminator %.3f s on %u threads", r.timings().total_s(),
+              r.timings().discriminate_s(), r.threads());
+  // Only a server queues; an in-process run reports no queue time.
+  if (r.timings().queue_s() > 0) std::printf("; server queue %.3f s", r.timings().queue_s());
+  std::printf(")\n");
 }
 
 }  // namespace

@@ -1,8 +1,12 @@
 #include "cli/remote_analyze.h"
 
+#include <unistd.h>
+
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <thread>
 
 #include "api/request_codec.h"
 #include "cli/analysis_flags.h"
@@ -84,7 +88,25 @@ int RunRemoteAnalyze(const std::vector<std::string>& args) {
   Result<std::unique_ptr<client::PlannerClient>> client =
       client::PlannerClient::Connect(*connection);
   if (!client.ok()) return Fail(client.status(), false);
+  // Progress for a person at a terminal: a unary call has no progress
+  // messages, so show the time waited until the answer arrives.
+  std::atomic<bool> done{false};
+  std::thread ticker;
+  if (!flags.Has("quiet") && isatty(STDERR_FILENO)) {
+    ticker = std::thread([&done] {
+      const auto start = std::chrono::steady_clock::now();
+      while (!done.load()) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(250));
+        if (done.load()) break;
+        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        std::fprintf(stderr, "\r  waiting for the server: %.1f s", s);
+      }
+      std::fputs("\r                                      \r", stderr);
+    });
+  }
   Result<grasp::v1::AnalyzeResponse> response = (*client)->Analyze(request);
+  done.store(true);
+  if (ticker.joinable()) ticker.join();
   if (!response.ok()) {
     const Status& s = response.status();
     // As --local: a cloud too small after cropping is a fact about the input.

@@ -151,12 +151,17 @@ int RunBenchCommand(const std::vector<std::string>& args) {
 
   std::vector<double> ok_latencies;
   std::map<StatusCode, std::size_t> counts;
+  std::map<StatusCode, std::vector<double>> failed_latencies;
   std::size_t total = 0;
   for (const auto& per_client : outcomes) {
     for (const Outcome& o : per_client) {
       ++total;
       ++counts[o.code];
-      if (o.code == StatusCode::kOk) ok_latencies.push_back(o.seconds);
+      if (o.code == StatusCode::kOk) {
+        ok_latencies.push_back(o.seconds);
+      } else {
+        failed_latencies[o.code].push_back(o.seconds);
+      }
     }
   }
   std::sort(ok_latencies.begin(), ok_latencies.end());
@@ -172,7 +177,17 @@ int RunBenchCommand(const std::vector<std::string>& args) {
                 ok, Percentile(ok_latencies, 50), Percentile(ok_latencies, 95),
                 Percentile(ok_latencies, 99), ok_latencies.front(), sum / ok, ok_latencies.back());
   }
-  for (const auto& [code, n] : counts) std::printf("  status %s: %zu\n", StatusCodeName(code), n);
+  for (const auto& [code, n] : counts) {
+    if (code == StatusCode::kOk) {
+      std::printf("  status %s: %zu\n", StatusCodeName(code), n);
+      continue;
+    }
+    // How fast a refusal comes back matters as much as how many there are.
+    std::vector<double>& lat = failed_latencies[code];
+    std::sort(lat.begin(), lat.end());
+    std::printf("  status %s: %zu (answered in p50 %.4f s, p99 %.4f s)\n", StatusCodeName(code),
+                n, Percentile(lat, 50), Percentile(lat, 99));
+  }
   client::ClientStats sum;
   for (const client::ClientStats& s : stats) {
     sum.attempts += s.attempts;
