@@ -1,4 +1,4 @@
 clawplan_add_test(grasp_client_test grasp_client_test.cc)
-target_link_libraries(grasp_client_test PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(grasp_client_test PRIVATE clawplan_test_support nlohmann_json::nlohmann_json)
 target_compile_definitions(grasp_client_test PRIVATE GRASP_CLIENT="$<TARGET_FILE:grasp_client>")
 add_dependencies(grasp_client_test grasp_client)

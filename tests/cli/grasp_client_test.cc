@@ -1,12 +1,11 @@
 // End-to-end tests of `grasp_client analyze --local`: the real binary, real
 // files, exit codes and messages, and JSON equal to the library's answer.
-#include <sys/wait.h>
-
-#include <cstdio>
+#include <algorithm>
+#include <array>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -15,51 +14,22 @@
 #include "core/io/scan_reader.h"
 #include "core/pipeline/analysis.h"
 #include "core/synth/synthetic_wall.h"
+#include "support/command_run.h"
+#include "support/temp_dir.h"
 
 namespace clawplan {
 namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
-
-struct Outcome {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::CommandRun;
+using testing::ReadFile;
 
 class GraspClientTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("grasp_client_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  fs::path Write(const std::string& name, const std::string& content) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p, std::ios::binary) << content;
-    return p;
-  }
-
-  Outcome Exec(const std::string& args) {
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string cmd = std::string(GRASP_CLIENT) + " " + args + " >" + out.string() +
-                            " 2>" + err.string() + " </dev/null";
-    const int status = std::system(cmd.c_str());
-    Outcome r;
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = Slurp(out);
-    r.err = Slurp(err);
-    return r;
+  // grasp_client `args`.
+  CommandRun Exec(const std::string& args) const {
+    return testing::RunCommand(std::string(GRASP_CLIENT) + " " + args);
   }
 
   // A 30 x 30 rough wall at 4 µm, written as XYZ in micrometres.
@@ -72,20 +42,20 @@ class GraspClientTest : public ::testing::Test {
     s.precision(17);
     s << "Exported selected points by TYScan 2012\n";
     for (const auto& p : wall.points) s << p.x() * 1e6 << " " << p.y() * 1e6 << " " << p.z() * 1e6 << "\n";
-    return Write("wall.xyz", s.str());
+    return dir_.Write("wall.xyz", s.str());
   }
 
-  fs::path dir_;
+  const testing::TempDir dir_;
 };
 
 TEST_F(GraspClientTest, JsonEqualsTheLibraryAnswer) {
   const fs::path wall = RoughWallFile();
-  const fs::path json = dir_ / "out.json";
-  const Outcome r = Exec("analyze " + wall.string() + " --local --units um --claw-directions --json " +
-                     json.string());
+  const fs::path json = dir_.File("out.json");
+  const CommandRun r = Exec("analyze " + wall.string() +
+                            " --local --units um --claw-directions --json " + json.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("graspable points"));
-  const nlohmann::json doc = nlohmann::json::parse(Slurp(json));
+  const nlohmann::json doc = nlohmann::json::parse(ReadFile(json));
 
   ScanReadOptions read;
   read.units = LengthUnit::kMicrometre;
@@ -118,8 +88,8 @@ TEST_F(GraspClientTest, JsonEqualsTheLibraryAnswer) {
 TEST_F(GraspClientTest, HookRadiusAcceptsEveryNotation) {
   const fs::path wall = RoughWallFile();
   for (const char* r : {"10um", "0.01mm", "1e-5", "10µm"}) {
-    const Outcome run = Exec("analyze " + wall.string() + " --local --units um --no-roughness "
-                         "--json - --hook-radius " + r);
+    const CommandRun run = Exec("analyze " + wall.string() + " --local --units um --no-roughness "
+                                "--json - --hook-radius " + r);
     ASSERT_EQ(run.exit_code, 0) << r << ": " << run.err;
     const auto doc = nlohmann::json::parse(run.out);
     EXPECT_NEAR(doc["parameters"]["hook_radius_m"].get<double>(), 1e-5, 1e-18) << r;
@@ -128,9 +98,10 @@ TEST_F(GraspClientTest, HookRadiusAcceptsEveryNotation) {
 
 TEST_F(GraspClientTest, DumpPointsWritesTheAnalysedCloud) {
   const fs::path wall = RoughWallFile();
-  const fs::path dump = dir_ / "analysed.xyz";
-  const Outcome r = Exec("analyze " + wall.string() + " --local --units um --quiet --resample 5um "
-                     "--dump-points " + dump.string());
+  const fs::path dump = dir_.File("analysed.xyz");
+  const CommandRun r = Exec("analyze " + wall.string() +
+                            " --local --units um --quiet --resample 5um --dump-points " +
+                            dump.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(r.out.empty());
   Result<PointPatch> analysed = ReadScan(dump.string());
@@ -142,18 +113,18 @@ TEST_F(GraspClientTest, DumpPointsWritesTheAnalysedCloud) {
 
 TEST_F(GraspClientTest, SvgAndPlyShowTheAnalysedCloud) {
   const fs::path wall = RoughWallFile();
-  const fs::path svg = dir_ / "wall.svg", ply = dir_ / "wall.ply";
-  const Outcome r = Exec("analyze " + wall.string() + " --local --units um --quiet "
-                         "--claw-directions --svg " + svg.string() + " --ply " + ply.string());
+  const fs::path svg = dir_.File("wall.svg"), ply = dir_.File("wall.ply");
+  const CommandRun r = Exec("analyze " + wall.string() + " --local --units um --quiet "
+                            "--claw-directions --svg " + svg.string() + " --ply " + ply.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const std::string text = Slurp(svg);
+  const std::string text = ReadFile(svg);
   EXPECT_EQ(text.rfind("<svg", 0), 0u);
   EXPECT_THAT(text, HasSubstr("drag (0,-1,0)"));
   Result<PointPatch> cloud = ReadScan(ply.string());
   ASSERT_TRUE(cloud.ok()) << cloud.status().ToString();
   EXPECT_EQ(cloud->size(), 900u);
-  const Outcome bad = Exec("analyze " + wall.string() + " --local --units um --svg " +
-                           (dir_ / "no/such/dir/x.svg").string());
+  const CommandRun bad = Exec("analyze " + wall.string() + " --local --units um --svg " +
+                              dir_.File("no/such/dir/x.svg"));
   EXPECT_NE(bad.exit_code, 0);
   EXPECT_THAT(bad.err, HasSubstr("x.svg"));
 }
@@ -200,11 +171,11 @@ TEST_F(GraspClientTest, BadInputGivesExitCodeAndNamedReason) {
       path = wall.string() + " --units um";
       if (c.flags.find("--units") != std::string::npos) path = wall.string();
     } else if (c.file_name.empty()) {
-      path = (dir_ / "does-not-exist.xyz").string();
+      path = dir_.File("does-not-exist.xyz");
     } else {
-      path = Write(c.file_name, c.file_content).string();
+      path = dir_.Write(c.file_name, c.file_content);
     }
-    const Outcome r = Exec("analyze " + path + " --local " + c.flags);
+    const CommandRun r = Exec("analyze " + path + " --local " + c.flags);
     EXPECT_EQ(r.exit_code, c.exit_code) << c.name << ": " << r.err;
     EXPECT_THAT(r.err, HasSubstr(c.message)) << c.name;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.name << ": one line";
@@ -223,18 +194,18 @@ TEST_F(GraspClientTest, ProfileRunsThe2DMethodOnAScan) {
   std::ostringstream text;
   text.precision(17);
   for (const auto& p : wall.points) text << p.x() << " " << p.y() << " " << p.z() << "\n";
-  const fs::path file = Write("ledge.xyz", text.str());
+  const fs::path file = dir_.Write("ledge.xyz", text.str());
   const double x_mid = wall.points[4].x();
   const std::string line = " --through " + std::to_string(x_mid) + ",0 --band 1um --datum 2um";
-  const Outcome down = Exec("profile " + file.string() + " --local --json -" + line);
+  const CommandRun down = Exec("profile " + file.string() + " --local --json -" + line);
   ASSERT_EQ(down.exit_code, 0) << down.err;
   const auto doc = nlohmann::json::parse(down.out);
   EXPECT_GT(doc["summary"]["graspable_points"].get<int>(), 0);
   EXPECT_FALSE(doc["curve_types"].empty());
-  const Outcome up = Exec("profile " + file.string() + " --local --drag-up --json -" + line);
+  const CommandRun up = Exec("profile " + file.string() + " --local --drag-up --json -" + line);
   ASSERT_EQ(up.exit_code, 0) << up.err;
   EXPECT_EQ(nlohmann::json::parse(up.out)["summary"]["graspable_points"].get<int>(), 0);
-  const Outcome bad = Exec("profile " + file.string() + " --local --band -1um");
+  const CommandRun bad = Exec("profile " + file.string() + " --local --band -1um");
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_THAT(bad.err, HasSubstr("half_width"));
 }
@@ -242,10 +213,10 @@ TEST_F(GraspClientTest, ProfileRunsThe2DMethodOnAScan) {
 TEST_F(GraspClientTest, UsageErrors) {
   EXPECT_EQ(Exec("").exit_code, 2);
   EXPECT_EQ(Exec("frobnicate").exit_code, 2);
-  const Outcome no_local = Exec("analyze " + RoughWallFile().string());
+  const CommandRun no_local = Exec("analyze " + RoughWallFile().string());
   EXPECT_EQ(no_local.exit_code, 2);
   EXPECT_THAT(no_local.err, HasSubstr("--local"));
-  const Outcome help = Exec("analyze --help");
+  const CommandRun help = Exec("analyze --help");
   EXPECT_EQ(help.exit_code, 0);
   for (const char* flag : {"--hook-radius", "--theta-min", "--direction", "--claw-directions",
                            "--resample", "--units", "--json", "--dump-points", "--wall-frame"}) {

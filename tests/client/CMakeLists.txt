@@ -3,15 +3,16 @@
 clawplan_add_test(client_retry_policy_test retry_policy_test.cc)
 target_link_libraries(client_retry_policy_test PRIVATE clawplan_client)
 
-clawplan_add_test(planner_client_test planner_client_test.cc test_util.cc)
-target_link_libraries(planner_client_test PRIVATE clawplan_client clawplan_test_server)
+clawplan_add_test(planner_client_test planner_client_test.cc unused_loopback_address.cc)
+target_link_libraries(planner_client_test PRIVATE clawplan_client clawplan_test_support
+                      clawplan_test_wall_requests)
 target_compile_definitions(planner_client_test PRIVATE
   GRASP_SERVER="$<TARGET_FILE:grasp_server>")
 add_dependencies(planner_client_test grasp_server)
 
-clawplan_add_test(remote_cli_test remote_cli_test.cc test_util.cc)
-target_link_libraries(remote_cli_test PRIVATE clawplan_cli clawplan_test_server
-                      nlohmann_json::nlohmann_json)
+clawplan_add_test(remote_cli_test remote_cli_test.cc unused_loopback_address.cc)
+target_link_libraries(remote_cli_test PRIVATE clawplan_cli clawplan_test_support
+                      clawplan_test_wall_requests nlohmann_json::nlohmann_json)
 target_compile_definitions(remote_cli_test PRIVATE
   GRASP_SERVER="$<TARGET_FILE:grasp_server>"
   GRASP_CLIENT="$<TARGET_FILE:grasp_client>")

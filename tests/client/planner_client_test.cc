@@ -7,11 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <signal.h>
-#include <unistd.h>
 
 #include <atomic>
 #include <chrono>
-#include <filesystem>
 #include <map>
 #include <mutex>
 #include <thread>
@@ -21,16 +19,18 @@
 #include "core/pipeline/analysis.h"
 #include "lib/analyze_stream.h"
 #include "support/server_process.h"
-#include "test_util.h"
+#include "support/temp_dir.h"
+#include "support/test_certificates.h"
+#include "support/wall_requests.h"
+#include "unused_loopback_address.h"
 
 namespace clawplan::client {
 namespace {
 
+using clawplan::testing::AnalyzeRequestFor;
+using clawplan::testing::RoughWall;
 using clawplan::testing::ServerProcess;
 using clawplan::testing::UnusedLoopbackAddress;
-using clawplan::testing::Wall;
-using clawplan::testing::WallRequest;
-using clawplan::testing::WithoutTimings;
 using google::protobuf::util::MessageDifferencer;
 using std::chrono::milliseconds;
 using Clock = std::chrono::steady_clock;
@@ -46,6 +46,14 @@ ClientOptions OptionsFor(const std::string& address) {
   o.initial_backoff = milliseconds(20);
   o.max_backoff = milliseconds(200);
   return o;
+}
+
+// `response` without its timings (Timings and each direction's grasp_s),
+// for comparing two answers to the same request.
+grasp::v1::AnalyzeResponse WithoutTimings(grasp::v1::AnalyzeResponse response) {
+  response.clear_timings();
+  for (grasp::v1::DirectionResult& d : *response.mutable_directions()) d.clear_grasp_s();
+  return response;
 }
 
 std::unique_ptr<PlannerClient> MustConnect(const ClientOptions& o) {
@@ -66,7 +74,7 @@ TEST(PlannerClientRetryTest, UnreachableServerFailsUnavailableAfterMaxAttempts) 
   auto client = MustConnect(o);
   ASSERT_NE(client, nullptr);
   const auto start = Clock::now();
-  auto r = client->Analyze(WallRequest(Wall(10, 10)));
+  auto r = client->Analyze(AnalyzeRequestFor(RoughWall(10, 10, 3)));
   const double seconds = SecondsSince(start);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.status().code(), StatusCode::kUnavailable) << r.status().ToString();
@@ -108,7 +116,7 @@ TEST(PlannerClientRetryTest, InvalidArgumentIsNotRetried) {
   o.initial_backoff = milliseconds(1000);  // a retry would show in the time
   auto client = MustConnect(o);
   ASSERT_NE(client, nullptr);
-  grasp::v1::AnalyzeRequest request = WallRequest(Wall(10, 10));
+  grasp::v1::AnalyzeRequest request = AnalyzeRequestFor(RoughWall(10, 10, 3));
   request.mutable_cloud()->mutable_xyz_f64()->Truncate(6);  // two points
   const auto start = Clock::now();
   auto r = client->Analyze(request);
@@ -123,7 +131,7 @@ TEST(PlannerClientRetryTest, InvalidArgumentIsNotRetried) {
 TEST(PlannerClientRetryTest, FullQueueIsRetriedUntilEveryRequestSucceeds) {
   ServerProcess server(GRASP_SERVER, {"--workers", "1", "--queue", "0"});
   ASSERT_SERVER(server);
-  const grasp::v1::AnalyzeRequest request = WallRequest(Wall(60, 60));
+  const grasp::v1::AnalyzeRequest request = AnalyzeRequestFor(RoughWall(60, 60, 3));
   constexpr int kThreads = 6, kRequests = 3;
 
   // Flood(max_attempts): per thread, its own client; returns the successes
@@ -175,14 +183,14 @@ TEST(PlannerClientTest, BearerTokenIsSent) {
   ClientOptions o = OptionsFor(server.address());
   auto anonymous = MustConnect(o);
   ASSERT_NE(anonymous, nullptr);
-  auto refused = anonymous->Analyze(WallRequest(Wall(10, 10)));
+  auto refused = anonymous->Analyze(AnalyzeRequestFor(RoughWall(10, 10, 3)));
   ASSERT_FALSE(refused.ok());
   EXPECT_EQ(anonymous->stats().attempts, 1u) << "UNAUTHENTICATED must not be retried";
 
   o.token = "s3cret";
   auto client = MustConnect(o);
   ASSERT_NE(client, nullptr);
-  auto r = client->Analyze(WallRequest(Wall(10, 10)));
+  auto r = client->Analyze(AnalyzeRequestFor(RoughWall(10, 10, 3)));
   EXPECT_TRUE(r.ok()) << r.status().ToString();
   auto info = client->GetServerInfo();
   ASSERT_TRUE(info.ok()) << info.status().ToString();
@@ -204,7 +212,7 @@ TEST(PlannerClientTest, ServerInfoHealthAndAnalyzeEqualToLocal) {
   ASSERT_TRUE(healthy.ok()) << healthy.status().ToString();
   EXPECT_TRUE(*healthy);
 
-  const PointPatch wall = Wall(30, 30);
+  const PointPatch wall = RoughWall(30, 30, 3);
   AnalysisOptions options;
   options.discriminator.drag_directions = ClawDragDirections();
   grasp::v1::ResultDetail detail;
@@ -225,9 +233,10 @@ TEST(PlannerClientTest, ServerInfoHealthAndAnalyzeEqualToLocal) {
 }
 
 TEST(PlannerClientTest, TlsAndMutualTls) {
-  const std::string dir = ::testing::TempDir() + "client_tls_" + std::to_string(::getpid());
-  std::filesystem::create_directories(dir);
-  const clawplan::testing::TestCertificates pki = clawplan::testing::MakeTestCertificates(dir);
+  const clawplan::testing::TempDir dir;
+  const clawplan::testing::TestCertificates pki =
+      clawplan::testing::MakeTestCertificates(dir.path());
+  if (pki.openssl_missing) GTEST_SKIP() << pki.error;
   ASSERT_TRUE(pki.error.empty()) << pki.error;
   {
     ServerProcess server(GRASP_SERVER, {"--tls-cert", pki.server_cert, "--tls-key", pki.server_key});
@@ -242,7 +251,7 @@ TEST(PlannerClientTest, TlsAndMutualTls) {
     auto info = tls->GetServerInfo();
     ASSERT_TRUE(info.ok()) << info.status().ToString();
     EXPECT_TRUE(info->tls());
-    auto analysed = tls->Analyze(WallRequest(Wall(10, 10)));
+    auto analysed = tls->Analyze(AnalyzeRequestFor(RoughWall(10, 10, 3)));
     EXPECT_TRUE(analysed.ok()) << analysed.status().ToString();
     o.tls_server_name = "localhost";  // the certificate names both
     EXPECT_TRUE(MustConnect(o)->CheckHealth().ok());
@@ -261,7 +270,6 @@ TEST(PlannerClientTest, TlsAndMutualTls) {
     auto info = MustConnect(o)->GetServerInfo();
     EXPECT_TRUE(info.ok()) << info.status().ToString();
   }
-  std::filesystem::remove_all(dir);
 }
 
 TEST(PlannerClientTest, OversizedRequestFailsAtOnceWithoutACall) {
@@ -269,7 +277,7 @@ TEST(PlannerClientTest, OversizedRequestFailsAtOnceWithoutACall) {
   o.max_message_bytes = 64 * 1024;
   auto client = MustConnect(o);
   ASSERT_NE(client, nullptr);
-  auto r = client->Analyze(WallRequest(Wall(100, 100)));  // 240 kB of doubles
+  auto r = client->Analyze(AnalyzeRequestFor(RoughWall(100, 100, 3)));  // 240 kB of doubles
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.status().code(), StatusCode::kResourceExhausted);
   EXPECT_NE(r.status().message().find("max_message_bytes"), std::string::npos);
@@ -281,10 +289,10 @@ TEST(AnalyzeStreamTest, ChunkedPatchGivesTheSameAnswerAsAnalyze) {
   ASSERT_SERVER(server);
   auto client = MustConnect(OptionsFor(server.address()));
   ASSERT_NE(client, nullptr);
-  const PointPatch wall = Wall(448, 448);  // 200,704 points
+  const PointPatch wall = RoughWall(448, 448, 3);  // 200,704 points
   grasp::v1::ResultDetail detail;
   detail.set_triangles(true);
-  const grasp::v1::AnalyzeRequest request = WallRequest(wall, detail);
+  const grasp::v1::AnalyzeRequest request = AnalyzeRequestFor(wall, AnalysisOptions(), detail);
 
   auto direct = client->Analyze(request);
   ASSERT_TRUE(direct.ok()) << direct.status().ToString();
@@ -327,7 +335,7 @@ TEST(AnalyzeStreamTest, AnswersComeInOrderAndAPatchErrorDoesNotEndTheStream) {
   ASSERT_TRUE(stream.ok());
   std::map<std::uint64_t, std::uint64_t> expected_points;
   for (std::uint64_t id = 1; id <= 5; ++id) {
-    const PointPatch wall = Wall(20 + id, 20, id);
+    const PointPatch wall = RoughWall(20 + id, 20, id);
     grasp::v1::AnalyzeRequest request =
         api::EncodeAnalyzeRequest(wall, AnalysisOptions(), {}, /*use_float=*/id == 4);
     if (id == 3) request.mutable_cloud()->mutable_xyz_f64()->Truncate(6);
@@ -354,7 +362,8 @@ TEST(AnalyzeStreamTest, AnswersComeInOrderAndAPatchErrorDoesNotEndTheStream) {
       EXPECT_EQ(r.response().points_received(), expected_points[id]);
     }
   }
-  EXPECT_EQ((*stream)->Send(7, WallRequest(Wall(10, 10))).code(), StatusCode::kUnavailable);
+  EXPECT_EQ((*stream)->Send(7, AnalyzeRequestFor(RoughWall(10, 10, 3))).code(),
+            StatusCode::kUnavailable);
 }
 
 TEST(AnalyzeStreamTest, ServerGoneEndsTheStreamWithUnavailable) {
@@ -364,17 +373,18 @@ TEST(AnalyzeStreamTest, ServerGoneEndsTheStreamWithUnavailable) {
   ASSERT_NE(client, nullptr);
   auto stream = client->OpenStream(StreamOptions());
   ASSERT_TRUE(stream.ok());
-  ASSERT_TRUE((*stream)->Send(1, WallRequest(Wall(10, 10))).ok());
+  ASSERT_TRUE((*stream)->Send(1, AnalyzeRequestFor(RoughWall(10, 10, 3))).ok());
   auto first = (*stream)->Receive();
   ASSERT_TRUE(first.ok()) << first.status().ToString();
   server->SignalAndWait(SIGKILL, std::chrono::seconds(5));
   // Writes may still be buffered; the stream's end says what happened.
   for (std::uint64_t id = 2; id < 50; ++id) {
-    if (!(*stream)->Send(id, WallRequest(Wall(10, 10))).ok()) break;
+    if (!(*stream)->Send(id, AnalyzeRequestFor(RoughWall(10, 10, 3))).ok()) break;
   }
   const Status final_status = (*stream)->Finish();
   EXPECT_EQ(final_status.code(), StatusCode::kUnavailable) << final_status.ToString();
-  EXPECT_EQ((*stream)->Send(99, WallRequest(Wall(10, 10))).code(), StatusCode::kUnavailable);
+  EXPECT_EQ((*stream)->Send(99, AnalyzeRequestFor(RoughWall(10, 10, 3))).code(),
+            StatusCode::kUnavailable);
 }
 
 TEST(AnalyzeStreamTest, MillionPointPatchPassesTheDefaultMessageLimits) {
@@ -384,7 +394,7 @@ TEST(AnalyzeStreamTest, MillionPointPatchPassesTheDefaultMessageLimits) {
   ASSERT_SERVER(server);
   auto client = MustConnect(OptionsFor(server.address()));
   ASSERT_NE(client, nullptr);
-  const PointPatch wall = Wall(1000, 1000);
+  const PointPatch wall = RoughWall(1000, 1000, 3);
   AnalysisOptions options;
   options.crop = Rect{-40e-6, 40e-6, -40e-6, 40e-6};
   options.compute_roughness = false;

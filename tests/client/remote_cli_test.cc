@@ -1,25 +1,27 @@
 // grasp_client's remote commands as a user runs them: the real binary
 // against a real grasp_server, exit codes, one-line errors, and the JSON of
 // `analyze --server` equal to that of `analyze --local`.
-#include <sys/wait.h>
-#include <unistd.h>
+#include <signal.h>
 
-#include <cstdio>
+#include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <memory>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "cli/remote_analyze.h"
-#include "core/synth/synthetic_wall.h"
 #include "core/units.h"
+#include "support/command_run.h"
 #include "support/server_process.h"
-#include "test_util.h"
+#include "support/temp_dir.h"
+#include "support/wall_requests.h"
+#include "unused_loopback_address.h"
 
 namespace clawplan {
 namespace {
@@ -28,18 +30,8 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::MatchesRegex;
 using nlohmann::json;
-
-struct Outcome {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::CommandRun;
+using testing::ReadFile;
 
 class RemoteCliTest : public ::testing::Test {
  protected:
@@ -51,32 +43,18 @@ class RemoteCliTest : public ::testing::Test {
     server_ = nullptr;
   }
 
-  void SetUp() override {
-    ASSERT_TRUE(server_->ok()) << server_->error();
-    dir_ = fs::temp_directory_path() /
-           ("remote_cli_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
+  void SetUp() override { ASSERT_TRUE(server_->ok()) << server_->error(); }
 
   const std::string& address() const { return server_->address(); }
 
-  Outcome Exec(const std::string& args) {
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string cmd = std::string(GRASP_CLIENT) + " " + args + " >" + out.string() +
-                            " 2>" + err.string() + " </dev/null";
-    const int status = std::system(cmd.c_str());
-    Outcome r;
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = Slurp(out);
-    r.err = Slurp(err);
-    return r;
+  // grasp_client `args`.
+  CommandRun Exec(const std::string& args) const {
+    return testing::RunCommand(std::string(GRASP_CLIENT) + " " + args);
   }
 
   // A rough wall written as XYZ text in micrometres (17 digits).
   fs::path WallFile(const fs::path& path, std::size_t n, std::uint64_t seed) {
-    const PointPatch wall = testing::Wall(n, n, seed);
+    const PointPatch wall = testing::RoughWall(n, n, seed);
     std::ofstream s(path);
     s.precision(17);
     s << "# synthetic wall, micrometres\n";
@@ -85,7 +63,7 @@ class RemoteCliTest : public ::testing::Test {
   }
 
   static testing::ServerProcess* server_;
-  fs::path dir_;
+  const testing::TempDir dir_;
 };
 
 testing::ServerProcess* RemoteCliTest::server_ = nullptr;
@@ -100,17 +78,17 @@ class RemoteAnalyzeJsonTest : public RemoteCliTest,
                               public ::testing::WithParamInterface<const char*> {};
 
 TEST_P(RemoteAnalyzeJsonTest, ServerJsonEqualsLocalJson) {
-  const fs::path wall = WallFile(dir_ / "wall.xyz", 36, 5);
+  const fs::path wall = WallFile(dir_.File("wall.xyz"), 36, 5);
   const std::string flags = std::string("--units um ") + GetParam();
-  const Outcome local = Exec("analyze " + wall.string() + " --local " + flags + " --json " +
-                             (dir_ / "local.json").string() + " --quiet");
+  const CommandRun local = Exec("analyze " + wall.string() + " --local " + flags + " --json " +
+                                dir_.File("local.json") + " --quiet");
   ASSERT_EQ(local.exit_code, 0) << local.err;
-  const Outcome remote = Exec("analyze " + wall.string() + " --server " + address() + " " +
-                              flags + " --json " + (dir_ / "remote.json").string() + " --quiet");
+  const CommandRun remote = Exec("analyze " + wall.string() + " --server " + address() + " " +
+                                 flags + " --json " + dir_.File("remote.json") + " --quiet");
   ASSERT_EQ(remote.exit_code, 0) << remote.err;
   EXPECT_EQ(remote.out, "");
-  json l = json::parse(Slurp(dir_ / "local.json"));
-  json r = json::parse(Slurp(dir_ / "remote.json"));
+  json l = json::parse(ReadFile(dir_.File("local.json")));
+  json r = json::parse(ReadFile(dir_.File("remote.json")));
   ASSERT_TRUE(r.contains("timing_s"));
   ASSERT_TRUE(r["timing_s"].contains("total"));
   Normalise(l, r);
@@ -127,8 +105,8 @@ INSTANTIATE_TEST_SUITE_P(
                       "--no-roughness --theta-min 10.6"  /* RadToDeg(DegToRad(10.6)) round trip is off by an ulp */));
 
 TEST_F(RemoteCliTest, AnalyzeServerPrintsTheSummary) {
-  const fs::path wall = WallFile(dir_ / "wall.xyz", 20, 2);
-  const Outcome r = Exec("analyze " + wall.string() + " --server " + address() + " --units um");
+  const fs::path wall = WallFile(dir_.File("wall.xyz"), 20, 2);
+  const CommandRun r = Exec("analyze " + wall.string() + " --server " + address() + " --units um");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("points read 400 (units um), analysed 400"));
   EXPECT_THAT(r.out, HasSubstr("drag (+0, -1, +0): "));
@@ -136,13 +114,14 @@ TEST_F(RemoteCliTest, AnalyzeServerPrintsTheSummary) {
 }
 
 TEST_F(RemoteCliTest, AnalyzeServerErrorsAreOneLineWithExitCodes) {
-  const fs::path wall = WallFile(dir_ / "wall.xyz", 10, 2);
+  const fs::path wall = WallFile(dir_.File("wall.xyz"), 10, 2);
   const std::string dead = testing::UnusedLoopbackAddress();
-  Outcome r = Exec("analyze " + wall.string() + " --server " + dead + " --attempts 2 --deadline-s 5");
+  CommandRun r =
+      Exec("analyze " + wall.string() + " --server " + dead + " --attempts 2 --deadline-s 5");
   EXPECT_EQ(r.exit_code, 6);
   EXPECT_THAT(r.err, MatchesRegex("grasp_client analyze: cannot reach server 127\\.0\\.0\\.1:[0-9]+: [^\n]*\n"));
 
-  r = Exec("analyze " + (dir_ / "missing.xyz").string() + " --server " + address());
+  r = Exec("analyze " + dir_.File("missing.xyz") + " --server " + address());
   EXPECT_EQ(r.exit_code, 3);
   EXPECT_THAT(r.err, HasSubstr("missing.xyz"));
 
@@ -156,7 +135,7 @@ TEST_F(RemoteCliTest, AnalyzeServerErrorsAreOneLineWithExitCodes) {
   // Errors of the analysis itself: the server's message, the exit code of --local.
   for (const char* crop : {"-1um,5um,-1um,3um" /* 1 point left */, "0,1um,0,1um" /* none */}) {
     const std::string tail = " --units um --crop " + std::string(crop);
-    const Outcome local = Exec("analyze " + wall.string() + " --local" + tail);
+    const CommandRun local = Exec("analyze " + wall.string() + " --local" + tail);
     r = Exec("analyze " + wall.string() + " --server " + address() + tail);
     EXPECT_NE(r.exit_code, 0);
     EXPECT_EQ(r.exit_code, local.exit_code) << crop << ": " << r.err << local.err;
@@ -166,7 +145,7 @@ TEST_F(RemoteCliTest, AnalyzeServerErrorsAreOneLineWithExitCodes) {
 }
 
 TEST_F(RemoteCliTest, InfoAndHealthExitCodes) {
-  Outcome r = Exec("info --server " + address());
+  CommandRun r = Exec("info --server " + address());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("workers 2, queue 8"));
   EXPECT_THAT(r.out, HasSubstr("theta_min 40 deg"));
@@ -200,39 +179,40 @@ TEST_F(RemoteCliTest, HealthIsNotServingWhileTheServerShutsDown) {
   ASSERT_TRUE(server.ok()) << server.error();
   EXPECT_EQ(Exec("health --server " + server.address()).exit_code, 0);
   server.SignalAndWait(SIGTERM, std::chrono::seconds(10));
-  const Outcome r = Exec("health --server " + server.address() + " --deadline-s 2 --attempts 1");
+  const CommandRun r =
+      Exec("health --server " + server.address() + " --deadline-s 2 --attempts 1");
   EXPECT_EQ(r.exit_code, 6);
 }
 
 TEST_F(RemoteCliTest, RefusedTokenExitsNotAuthorised) {
   testing::ServerProcess server(GRASP_SERVER, {"--token", "s3cret"});
   ASSERT_TRUE(server.ok()) << server.error();
-  const fs::path wall = WallFile(dir_ / "wall.xyz", 12, 3);
+  const fs::path wall = WallFile(dir_.File("wall.xyz"), 12, 3);
   const std::string base = "analyze " + wall.string() + " --units um --quiet --server " +
                            server.address();
-  const Outcome none = Exec(base);
+  const CommandRun none = Exec(base);
   EXPECT_EQ(none.exit_code, 7) << none.err;
-  const Outcome wrong = Exec(base + " --token nope");
+  const CommandRun wrong = Exec(base + " --token nope");
   EXPECT_EQ(wrong.exit_code, 7) << wrong.err;
   EXPECT_EQ(Exec(base + " --token s3cret").exit_code, 0);
 }
 
 TEST_F(RemoteCliTest, BenchPrintsThroughputPercentilesAndStatusCounts) {
-  const Outcome r = Exec("bench --server " + address() +
-                         " --clients 2 --requests 3 --points 900 --no-roughness");
+  const CommandRun r = Exec("bench --server " + address() +
+                            " --clients 2 --requests 3 --points 900 --no-roughness");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("2 clients x 3 requests, 900 points each (30 x 30 rough wall)"));
   EXPECT_THAT(r.out, MatchesRegex("(.|\n)*throughput [0-9.]+ requests/s(.|\n)*"));
   EXPECT_THAT(r.out, MatchesRegex("(.|\n)*p50 [0-9.]+ p95 [0-9.]+ p99 [0-9.]+(.|\n)*"));
   EXPECT_THAT(r.out, HasSubstr("status OK: 6"));
 
-  const Outcome usage = Exec("bench --server " + address() + " --clients 0");
+  const CommandRun usage = Exec("bench --server " + address() + " --clients 0");
   EXPECT_EQ(usage.exit_code, 2);
   EXPECT_THAT(usage.err, HasSubstr("--clients"));
 }
 
 TEST_F(RemoteCliTest, StreamSendsTheDirectorysScansInNameOrder) {
-  const fs::path scans = dir_ / "scans";
+  const fs::path scans = dir_.File("scans");
   fs::create_directories(scans);
   // Not readable here: reported before anything is sent, so its line comes first.
   std::ofstream(scans / "a_broken.ply") << "not a ply file\n";
@@ -240,8 +220,8 @@ TEST_F(RemoteCliTest, StreamSendsTheDirectorysScansInNameOrder) {
   WallFile(scans / "b_wall.xyz", 20, 2);
   std::ofstream(scans / "d_tiny.txt") << "0 0 0\n1 0 0\n";  // 2 points: refused by the server
   std::ofstream(scans / "notes.md") << "not a scan\n";       // ignored
-  const Outcome r = Exec("stream " + scans.string() + " --server " + address() +
-                         " --units um --chunk-points 100 --json-dir " + (dir_ / "json").string());
+  const CommandRun r = Exec("stream " + scans.string() + " --server " + address() +
+                            " --units um --chunk-points 100 --json-dir " + dir_.File("json"));
   EXPECT_EQ(r.exit_code, 3) << r.err;  // the first failure is bad input
   std::vector<std::string> lines;
   std::istringstream in(r.out);
@@ -252,9 +232,9 @@ TEST_F(RemoteCliTest, StreamSendsTheDirectorysScansInNameOrder) {
   EXPECT_THAT(lines[2], MatchesRegex("\\[3\\] c_wall\\.xyz: 625 points, .*"));
   EXPECT_THAT(lines[3], MatchesRegex("\\[4\\] d_tiny\\.txt: INVALID_ARGUMENT: .*2 points.*"));
   EXPECT_THAT(lines[4], HasSubstr("stream: 4 files, 3 sent, 3 answered, 2 failed"));
-  EXPECT_EQ(json::parse(Slurp(dir_ / "json" / "b_wall.xyz.json"))["points"], 400);
+  EXPECT_EQ(json::parse(ReadFile(dir_.File("json/b_wall.xyz.json")))["points"], 400);
 
-  const Outcome empty = Exec("stream " + (dir_ / "json").string() + " --server " + address());
+  const CommandRun empty = Exec("stream " + dir_.File("json") + " --server " + address());
   EXPECT_EQ(empty.exit_code, 3);
   EXPECT_THAT(empty.err, HasSubstr("no scan files"));
 }

@@ -14,6 +14,7 @@ if(CLAWPLAN_TESTS_USE_PCL)
 endif()
 
 clawplan_add_test(io_test ${io_test_sources})
+target_link_libraries(io_test PRIVATE clawplan_test_support)
 
 if(CLAWPLAN_TESTS_USE_PCL)
   # The imported pcl_* targets bring their include directories as system

@@ -9,7 +9,6 @@
 #include <pcl/io/pcd_io.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdint>
@@ -22,6 +21,7 @@
 
 #include "core/io/lzf.h"
 #include "core/io/scan_reader.h"
+#include "support/temp_dir.h"
 
 // A point with a multi-count descriptor, a double and a 16-bit field.
 struct EIGEN_ALIGN16 PointXYZDescriptor {
@@ -49,6 +49,7 @@ namespace clawplan {
 namespace {
 
 using ::testing::HasSubstr;
+using testing::TempDir;
 
 enum class Writer { kAscii, kBinary, kCompressed };
 constexpr Writer kWriters[] = {Writer::kAscii, Writer::kBinary, Writer::kCompressed};
@@ -81,26 +82,6 @@ void Save(const std::string& path, const pcl::PointCloud<PointT>& cloud, Writer 
   }
   ASSERT_EQ(rc, 0) << "PCL failed to write " << path;
 }
-
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string("clawplan_pcl_") + info->test_suite_name() + "_" + info->name() +
-                       "_" + std::to_string(::getpid());
-    for (char& c : name) {
-      if (c == '/') c = '_';
-    }
-    dir_ = std::filesystem::path(::testing::TempDir()) / name;
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
-  }
-  ~TempDir() { std::filesystem::remove_all(dir_); }
-  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
-
- private:
-  std::filesystem::path dir_;
-};
 
 // Random coordinates over several binary exponents, random bytes in every
 // other field (including NaN patterns in float fields, which we skip).
@@ -142,7 +123,7 @@ TYPED_TEST(PclRoundTripTest, UnorganizedCloudMatchesExactly) {
   const pcl::PointCloud<TypeParam> cloud = RandomCloud<TypeParam>(2000, 17);
   for (Writer w : kWriters) {
     SCOPED_TRACE(WriterName(w));
-    const std::string path = dir.Path(std::string("cloud_") + WriterName(w) + ".pcd");
+    const std::string path = dir.File(std::string("cloud_") + WriterName(w) + ".pcd");
     Save(path, cloud, w);
     Result<PointPatch> r = ReadScan(path);
     ASSERT_TRUE(r.ok()) << r.status().ToString();
@@ -175,7 +156,7 @@ TYPED_TEST(PclRoundTripTest, AsciiWithShortDecimalsIsExact) {
     cloud[i].y = -static_cast<float>(i % 37) / 64;
     cloud[i].z = static_cast<float>(i) / 8;
   }
-  const std::string path = dir.Path("short.pcd");
+  const std::string path = dir.File("short.pcd");
   Save(path, cloud, Writer::kAscii);
   Result<PointPatch> r = ReadScan(path);
   ASSERT_TRUE(r.ok()) << r.status().ToString();
@@ -190,7 +171,7 @@ TYPED_TEST(PclRoundTripTest, OrganizedCloudKeepsGrid) {
   cloud.height = 30;
   for (Writer w : {Writer::kBinary, Writer::kCompressed}) {
     SCOPED_TRACE(WriterName(w));
-    const std::string path = dir.Path(std::string("grid_") + WriterName(w) + ".pcd");
+    const std::string path = dir.File(std::string("grid_") + WriterName(w) + ".pcd");
     Save(path, cloud, w);
     Result<PointPatch> r = ReadScan(path);
     ASSERT_TRUE(r.ok()) << r.status().ToString();
@@ -223,7 +204,7 @@ TYPED_TEST(PclRoundTripTest, OrganizedCloudWithNaNs) {
   ASSERT_EQ(first_nan, 3u);
   for (Writer w : kWriters) {
     SCOPED_TRACE(WriterName(w));
-    const std::string path = dir.Path(std::string("nan_") + WriterName(w) + ".pcd");
+    const std::string path = dir.File(std::string("nan_") + WriterName(w) + ".pcd");
     Save(path, cloud, w);
 
     Result<PointPatch> r = ReadScan(path);
@@ -248,7 +229,7 @@ TYPED_TEST(PclRoundTripTest, OrganizedCloudWithNaNs) {
 TYPED_TEST(PclRoundTripTest, UnitsApplyToPclFiles) {
   TempDir dir;
   const pcl::PointCloud<TypeParam> cloud = RandomCloud<TypeParam>(100, 31);
-  const std::string path = dir.Path("mm.pcd");
+  const std::string path = dir.File("mm.pcd");
   Save(path, cloud, Writer::kCompressed);
   ScanReadOptions options;
   options.units = LengthUnit::kMillimetre;
@@ -264,7 +245,7 @@ TEST(PclRoundTripTest, EmptyCloud) {
   pcl::PointCloud<pcl::PointXYZ> cloud;
   for (Writer w : kWriters) {
     SCOPED_TRACE(WriterName(w));
-    const std::string path = dir.Path(std::string("empty_") + WriterName(w) + ".pcd");
+    const std::string path = dir.File(std::string("empty_") + WriterName(w) + ".pcd");
     Save(path, cloud, w);
     Result<PointPatch> r = ReadScan(path);
     ASSERT_TRUE(r.ok()) << r.status().ToString();
@@ -287,7 +268,7 @@ TEST(PclRoundTripTest, LargeCompressedCloud) {
       p.z = 0.25f + ((col / 50) % 2) * 1e-5f;
     }
   }
-  const std::string path = dir.Path("large.pcd");
+  const std::string path = dir.File("large.pcd");
   Save(path, cloud, Writer::kCompressed);
   Result<PointPatch> r = ReadScan(path);
   ASSERT_TRUE(r.ok()) << r.status().ToString();
@@ -300,14 +281,14 @@ TEST(PclRoundTripTest, TruncatedPclFilesAreDataLoss) {
   const pcl::PointCloud<pcl::PointXYZRGB> cloud = RandomCloud<pcl::PointXYZRGB>(300, 41);
   for (Writer w : {Writer::kBinary, Writer::kCompressed}) {
     SCOPED_TRACE(WriterName(w));
-    const std::string path = dir.Path("full.pcd");
+    const std::string path = dir.File("full.pcd");
     Save(path, cloud, w);
     const std::uintmax_t size = std::filesystem::file_size(path);
     for (std::uintmax_t cut : {size - 1, size - 100, size / 2}) {
-      std::filesystem::copy_file(path, dir.Path("cut.pcd"),
+      std::filesystem::copy_file(path, dir.File("cut.pcd"),
                                  std::filesystem::copy_options::overwrite_existing);
-      std::filesystem::resize_file(dir.Path("cut.pcd"), cut);
-      Result<PointPatch> r = ReadScan(dir.Path("cut.pcd"));
+      std::filesystem::resize_file(dir.File("cut.pcd"), cut);
+      Result<PointPatch> r = ReadScan(dir.File("cut.pcd"));
       ASSERT_FALSE(r.ok()) << cut;
       EXPECT_EQ(r.status().code(), StatusCode::kDataLoss) << r.status().ToString();
       EXPECT_THAT(r.status().message(), HasSubstr("cut.pcd"));

@@ -5,7 +5,6 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdint>
@@ -15,6 +14,8 @@
 #include <random>
 #include <string>
 #include <vector>
+
+#include "support/temp_dir.h"
 
 namespace clawplan {
 namespace {
@@ -27,24 +28,7 @@ const std::string kDataDir = std::string(CLAWPLAN_TEST_DATA_DIR) + "/io/";
 // A fresh directory per test, removed afterwards.
 class ScanFileTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = std::filesystem::path(::testing::TempDir()) /
-           ("clawplan_io_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
-            std::to_string(::getpid()));
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-
-  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
-  std::string Write(const std::string& name, const std::string& bytes) const {
-    const std::string path = Path(name);
-    std::ofstream(path, std::ios::binary) << bytes;
-    return path;
-  }
-
-  std::filesystem::path dir_;
+  const testing::TempDir dir_;
 };
 
 void ExpectError(const Status& st, StatusCode code, std::initializer_list<std::string> parts) {
@@ -77,25 +61,26 @@ TEST(ScanFormatTest, UnknownExtensionNamesItAndTheAcceptedOnes) {
 }
 
 TEST_F(ScanFileTest, UnknownExtensionIsCheckedBeforeOpening) {
-  ExpectError(ReadScan(Path("missing.e57")).status(), StatusCode::kInvalidArgument, {"'.e57'"});
+  ExpectError(ReadScan(dir_.File("missing.e57")).status(), StatusCode::kInvalidArgument,
+              {"'.e57'"});
 }
 
 TEST_F(ScanFileTest, MissingFileIsNotFound) {
   for (const char* name : {"missing.pcd", "missing.ply", "missing.xyz", "no/dir/x.csv"}) {
-    const std::string path = Path(name);
+    const std::string path = dir_.File(name);
     ExpectError(ReadScan(path).status(), StatusCode::kNotFound, {path, "no such file"});
   }
 }
 
 TEST_F(ScanFileTest, DirectoryIsInvalidArgument) {
-  std::filesystem::create_directories(Path("folder.pcd"));
-  ExpectError(ReadScan(Path("folder.pcd")).status(), StatusCode::kInvalidArgument,
+  std::filesystem::create_directories(dir_.File("folder.pcd"));
+  ExpectError(ReadScan(dir_.File("folder.pcd")).status(), StatusCode::kInvalidArgument,
               {"folder.pcd", "is a directory"});
 }
 
 TEST_F(ScanFileTest, EmptyFileOfEveryFormat) {
   for (const char* name : {"empty.pcd", "empty.ply", "empty.xyz", "empty.csv"}) {
-    const std::string path = Write(name, "");
+    const std::string path = dir_.Write(name, "");
     ExpectError(ReadScan(path).status(), StatusCode::kInvalidArgument, {path, "file is empty"});
   }
 }
@@ -107,14 +92,15 @@ TEST_F(ScanFileTest, DispatchesOnExtension) {
       "property double z\nend_header\n1 2 3\n";
   for (const auto& [name, bytes] : {std::pair{"a.PCD", pcd}, std::pair{"b.ply", ply},
                                     std::pair{"c.Csv", std::string("1,2,3\n")}}) {
-    const std::string path = Write(name, bytes);
+    const std::string path = dir_.Write(name, bytes);
     Result<PointPatch> r = ReadScan(path);
     ASSERT_TRUE(r.ok()) << r.status().ToString();
     EXPECT_EQ(r->points.at(0), Eigen::Vector3d(1, 2, 3));
     EXPECT_EQ(r->source, path);
   }
   // A PLY file named .pcd is read as PCD and rejected clearly.
-  ExpectError(ReadScan(Write("mislabelled.pcd", ply)).status(), StatusCode::kInvalidArgument,
+  ExpectError(ReadScan(dir_.Write("mislabelled.pcd", ply)).status(),
+              StatusCode::kInvalidArgument,
               {"mislabelled.pcd:1", "unknown PCD header keyword 'ply'"});
 }
 
@@ -182,7 +168,7 @@ TEST_F(ScanFileTest, WriteXyzRoundTripsExactly) {
   patch.source = "synthetic\nwall";
   for (int i = 0; i < 1000; ++i) patch.points.emplace_back(u(rng), u(rng), u(rng) * 1e-3);
   patch.points.emplace_back(0, 0, 0);
-  const std::string path = Path("out.xyz");
+  const std::string path = dir_.File("out.xyz");
   ASSERT_TRUE(WriteXyz(path, patch).ok());
 
   std::ifstream in(path);
@@ -202,10 +188,10 @@ TEST_F(ScanFileTest, WriteXyzRoundTripsExactly) {
 TEST_F(ScanFileTest, WriteXyzErrors) {
   PointPatch patch;
   patch.points.emplace_back(1, 2, 3);
-  ExpectError(WriteXyz(Path("no/such/dir/out.xyz"), patch), StatusCode::kNotFound,
+  ExpectError(WriteXyz(dir_.File("no/such/dir/out.xyz"), patch), StatusCode::kNotFound,
               {"no/such/dir/out.xyz", "cannot create"});
-  std::filesystem::create_directories(Path("taken"));
-  const Status st = WriteXyz(Path("taken"), patch);
+  std::filesystem::create_directories(dir_.File("taken"));
+  const Status st = WriteXyz(dir_.File("taken"), patch);
   EXPECT_FALSE(st.ok());
   EXPECT_THAT(st.message(), HasSubstr("taken"));
 }
@@ -230,7 +216,7 @@ TEST_F(ScanFileTest, MillionPointBinaryPcdReadsCompletely) {
     Put(&pcd, 1e-6f * (i % 77));
     Put(&pcd, std::uint32_t{0xff00ff00u});
   }
-  const std::string path = Write("big.pcd", pcd);
+  const std::string path = dir_.Write("big.pcd", pcd);
   Result<PointPatch> r = ReadScan(path);
   ASSERT_TRUE(r.ok()) << r.status().ToString();
   ASSERT_EQ(r->size(), static_cast<std::size_t>(kN));
@@ -248,7 +234,7 @@ TEST_F(ScanFileTest, MillionLineXyzReadsCompletely) {
                                 1e-5 * (i / 1000), 1e-7 * (i % 91), i % 4096);
     xyz.append(line, static_cast<std::size_t>(n));
   }
-  const std::string path = Write("big.xyz", xyz);
+  const std::string path = dir_.Write("big.xyz", xyz);
   Result<PointPatch> r = ReadScan(path);
   ASSERT_TRUE(r.ok()) << r.status().ToString();
   ASSERT_EQ(r->size(), static_cast<std::size_t>(kN));

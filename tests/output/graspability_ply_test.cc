@@ -3,13 +3,10 @@
 // body checks the layout, the colours and the graspable mask.
 #include "output/graspability_ply.h"
 
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -19,35 +16,15 @@
 #include <gtest/gtest.h>
 
 #include "core/io/scan_reader.h"
+#include "support/temp_dir.h"
 
 namespace clawplan {
 namespace {
 
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
-
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = std::filesystem::path(::testing::TempDir()) /
-           ("clawplan_ply_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
-  }
-  ~TempDir() { std::filesystem::remove_all(dir_); }
-  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
-
- private:
-  std::filesystem::path dir_;
-};
-
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::ReadFile;
+using testing::TempDir;
 
 struct PlyVertex {
   double x = 0, y = 0, z = 0;
@@ -134,7 +111,7 @@ std::vector<int> Colour(const PlyVertex& v) { return {v.r, v.g, v.b}; }
 TEST(GraspabilityPlyTest, ReadScanGetsTheAbsoluteCoordinatesBack) {
   TempDir tmp;
   const PointPatch patch = TestPatch(500);
-  const std::string path = tmp.Path("out.ply");
+  const std::string path = tmp.File("out.ply");
   const Status st = WriteGraspabilityPly(
       path, patch, {{Eigen::Vector3d(0, -1, 0), {1, 2, 400}}, {Eigen::Vector3d(0, 1, 0), {2}}});
   ASSERT_TRUE(st.ok()) << st.ToString();
@@ -158,9 +135,9 @@ TEST(GraspabilityPlyTest, HeaderColoursAndMask) {
       {Eigen::Vector3d(1, 0, 0), {3, 2}},
       {Eigen::Vector3d(0.6, 0.8, 0), {4, 3}},
   };
-  const std::string path = tmp.Path("c.ply");
+  const std::string path = tmp.File("c.ply");
   ASSERT_TRUE(WriteGraspabilityPly(path, patch, dirs).ok());
-  const PlyFile ply = ParsePly(Slurp(path));
+  const PlyFile ply = ParsePly(ReadFile(path));
   ASSERT_EQ(ply.error, "");
   ASSERT_GE(ply.header.size(), 3u);
   EXPECT_EQ(ply.header[0], "ply");
@@ -211,9 +188,9 @@ TEST(GraspabilityPlyTest, EightDirectionsFitNineDoNot) {
   for (std::uint32_t k = 0; k < 8; ++k) {
     dirs.push_back({Eigen::Vector3d(1, 0, 0), {k, 15}});
   }
-  const std::string path = tmp.Path("eight.ply");
+  const std::string path = tmp.File("eight.ply");
   ASSERT_TRUE(WriteGraspabilityPly(path, patch, dirs).ok());
-  const PlyFile ply = ParsePly(Slurp(path));
+  const PlyFile ply = ParsePly(ReadFile(path));
   ASSERT_EQ(ply.error, "");
   for (std::size_t k = 0; k < 8; ++k) {
     EXPECT_EQ(ply.vertices[k].mask, 1 << k);
@@ -231,7 +208,7 @@ TEST(GraspabilityPlyTest, EightDirectionsFitNineDoNot) {
   }
 
   dirs.push_back({Eigen::Vector3d(0, 1, 0), {}});
-  const std::string nine = tmp.Path("nine.ply");
+  const std::string nine = tmp.File("nine.ply");
   const Status st = WriteGraspabilityPly(nine, patch, dirs);
   EXPECT_EQ(st.code(), StatusCode::kInvalidArgument);
   EXPECT_THAT(st.message(), HasSubstr("at most 8"));
@@ -242,9 +219,9 @@ TEST(GraspabilityPlyTest, NoDirectionsAllGreyAndOddSourceStaysOneLine) {
   TempDir tmp;
   PointPatch patch = TestPatch(4);
   patch.source = "line1\nend_header\n\xc3\xa9";
-  const std::string path = tmp.Path("grey.ply");
+  const std::string path = tmp.File("grey.ply");
   ASSERT_TRUE(WriteGraspabilityPly(path, patch, {}).ok());
-  const PlyFile ply = ParsePly(Slurp(path));
+  const PlyFile ply = ParsePly(ReadFile(path));
   ASSERT_EQ(ply.error, "");
   EXPECT_THAT(ply.header, ::testing::Contains("comment source line1 end_header ??"));
   ASSERT_EQ(ply.vertices.size(), 4u);
@@ -260,7 +237,7 @@ TEST(GraspabilityPlyTest, NoDirectionsAllGreyAndOddSourceStaysOneLine) {
 TEST(GraspabilityPlyTest, Errors) {
   TempDir tmp;
   const PointPatch patch = TestPatch(5);
-  const std::string path = tmp.Path("e.ply");
+  const std::string path = tmp.File("e.ply");
 
   Status st = WriteGraspabilityPly(path, PointPatch{}, {});
   EXPECT_EQ(st.code(), StatusCode::kInvalidArgument);
@@ -275,7 +252,7 @@ TEST(GraspabilityPlyTest, Errors) {
   bad.origin.z() = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(WriteGraspabilityPly(path, bad, {}).code(), StatusCode::kInvalidArgument);
 
-  const std::string unreachable = tmp.Path("missing/e.ply");
+  const std::string unreachable = tmp.File("missing/e.ply");
   st = WriteGraspabilityPly(unreachable, patch, {});
   EXPECT_EQ(st.code(), StatusCode::kUnavailable);
   EXPECT_THAT(st.message(), HasSubstr(unreachable));

@@ -4,8 +4,6 @@
 // deterministic subsample of the height dots, and reports errors as values.
 #include "output/graspability_svg.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -19,10 +17,14 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "support/temp_dir.h"
+
 namespace clawplan {
 namespace {
 
 using ::testing::HasSubstr;
+using testing::ReadFile;
+using testing::TempDir;
 
 // ---------------------------------------------------------------------------
 // A minimal strict XML parser: enough to prove the document is well-formed
@@ -239,29 +241,6 @@ bool HasText(const ParsedXml& xml, const std::string& text) {
 
 // ---------------------------------------------------------------------------
 
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = std::filesystem::path(::testing::TempDir()) /
-           ("clawplan_svg_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
-  }
-  ~TempDir() { std::filesystem::remove_all(dir_); }
-  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
-
- private:
-  std::filesystem::path dir_;
-};
-
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // nx x ny grid at `spacing` metres, z = 10 µm * (col + row), origin offset.
 PointPatch Grid(std::size_t nx, std::size_t ny, double spacing = 1e-3) {
   PointPatch p;
@@ -293,10 +272,10 @@ TEST(GraspabilitySvgTest, WellFormedWithLegendMarkersAndHeights) {
   };
   SvgOptions options;
   options.title = "Test wall";
-  const std::string path = tmp.Path("out.svg");
+  const std::string path = tmp.File("out.svg");
   const Status st = WriteGraspabilitySvg(path, patch, dirs, options);
   ASSERT_TRUE(st.ok()) << st.ToString();
-  const std::string doc = Slurp(path);
+  const std::string doc = ReadFile(path);
   ASSERT_EQ(doc.rfind("<svg", 0), 0u) << doc.substr(0, 80);
   const ParsedXml xml = ParseXml(doc);
   ASSERT_EQ(xml.error, "");
@@ -478,7 +457,7 @@ TEST(GraspabilitySvgTest, MinimalParserRejectsBrokenDocuments) {
 TEST(GraspabilitySvgTest, Errors) {
   TempDir tmp;
   const PointPatch patch = Grid(3, 3);
-  const std::string path = tmp.Path("e.svg");
+  const std::string path = tmp.File("e.svg");
 
   Status st = WriteGraspabilitySvg(path, PointPatch{}, {});
   EXPECT_EQ(st.code(), StatusCode::kInvalidArgument);
@@ -518,19 +497,19 @@ TEST(GraspabilitySvgTest, Errors) {
             StatusCode::kInvalidArgument);
   EXPECT_FALSE(std::filesystem::exists(path));
 
-  const std::string unreachable = tmp.Path("no/such/dir/e.svg");
+  const std::string unreachable = tmp.File("no/such/dir/e.svg");
   st = WriteGraspabilitySvg(unreachable, patch, {});
   EXPECT_EQ(st.code(), StatusCode::kUnavailable);
   EXPECT_THAT(st.message(), HasSubstr(unreachable));
 
   // A directory in the way: cannot be created either.
-  st = WriteGraspabilitySvg(tmp.Path(""), patch, {});
+  st = WriteGraspabilitySvg(tmp.File(""), patch, {});
   EXPECT_EQ(st.code(), StatusCode::kUnavailable);
 
   // And the good case replaces an existing file.
   { std::ofstream(path) << "old content that is long enough to notice"; }
   ASSERT_TRUE(WriteGraspabilitySvg(path, patch, {}).ok());
-  EXPECT_EQ(Slurp(path).rfind("<svg", 0), 0u);
+  EXPECT_EQ(ReadFile(path).rfind("<svg", 0), 0u);
 }
 
 }  // namespace

@@ -10,8 +10,15 @@ clawplan_add_test(service_unit_test
 )
 target_link_libraries(service_unit_test PRIVATE clawplan_service)
 
-clawplan_add_test(grasp_service_test grasp_service_test.cc service_test_util.cc)
-target_link_libraries(grasp_service_test PRIVATE clawplan_api clawplan_test_server gRPC::grpc++)
+clawplan_add_test(grasp_service_test
+  grasp_service_test.cc
+  grpc_channels.cc
+  health_reflection_calls.cc
+  local_answer.cc
+  process_cpu_time.cc
+)
+target_link_libraries(grasp_service_test PRIVATE clawplan_api clawplan_test_support
+                      clawplan_test_wall_requests gRPC::grpc++)
 target_compile_definitions(grasp_service_test PRIVATE
   CLAWPLAN_GRASP_SERVER="$<TARGET_FILE:grasp_server>"
   CLAWPLAN_EXPECTED_VERSION="${PROJECT_VERSION}")

@@ -16,8 +16,15 @@
 
 #include "api/request_codec.h"
 #include "core/discriminator/discriminator_3d.h"
-#include "service_test_util.h"
+#include "support/command_run.h"
 #include "support/server_process.h"
+#include "support/temp_dir.h"
+#include "support/test_certificates.h"
+#include "support/wall_requests.h"
+#include "grpc_channels.h"
+#include "health_reflection_calls.h"
+#include "local_answer.h"
+#include "process_cpu_time.h"
 
 namespace clawplan::testing {
 namespace {
@@ -32,6 +39,12 @@ using Clock = std::chrono::steady_clock;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// The grasp_server binary under test (CMake passes its path).
+const std::string& ServerBinary() {
+  static const std::string path = CLAWPLAN_GRASP_SERVER;
+  return path;
+}
 
 #define START_SERVER(var, ...)                    \
   ServerProcess var(ServerBinary(), __VA_ARGS__); \
@@ -96,7 +109,7 @@ TEST(ServiceAnalyze, RemoteEqualsLocalOnARoughWall) {
   detail.set_point_coordinates(true);
 
   AnalyzeResponse remote;
-  const grpc::Status status = CallAnalyze(*stub, RequestFor(wall, options, detail), &remote);
+  const grpc::Status status = CallAnalyze(*stub, AnalyzeRequestFor(wall, options, detail), &remote);
   ASSERT_TRUE(status.ok()) << status.error_message();
   EXPECT_GT(remote.timings().decode_s(), 0);
   EXPECT_GT(remote.timings().encode_s(), 0);
@@ -130,7 +143,7 @@ TEST(ServiceAnalyze, RemoteEqualsLocalWithFrameCropAndResample) {
   detail.set_analysed_cloud(true);
 
   AnalyzeResponse remote;
-  const grpc::Status status = CallAnalyze(*stub, RequestFor(wall, options, detail), &remote);
+  const grpc::Status status = CallAnalyze(*stub, AnalyzeRequestFor(wall, options, detail), &remote);
   ASSERT_TRUE(status.ok()) << status.error_message();
   EXPECT_TRUE(remote.has_wall_frame());
   EXPECT_TRUE(remote.has_resample());
@@ -151,7 +164,7 @@ struct BadCase {
 TEST(ServiceAnalyze, BadInputsGiveTheirCodeAndNameTheField) {
   START_SERVER(server, {"--max-points", "20000"});
   auto stub = Stub(PlainChannel(server.address()));
-  const AnalyzeRequest base = RequestFor(RoughWall(20, 20), AnalysisOptions());  // 400 points
+  const AnalyzeRequest base = AnalyzeRequestFor(RoughWall(20, 20));  // 400 points
   using C = grpc::StatusCode;
   auto cloud = [](AnalyzeRequest& r) { return r.mutable_cloud(); };
   auto disc = [](AnalyzeRequest& r) { return r.mutable_discriminator(); };
@@ -261,7 +274,7 @@ TEST(ServiceAnalyze, BadInputsGiveTheirCodeAndNameTheField) {
        C::RESOURCE_EXHAUSTED,
        {"resample"}},
       {"more points than the limit",
-       [&](AnalyzeRequest& r) { r = RequestFor(RoughWall(150, 150), AnalysisOptions()); },
+       [&](AnalyzeRequest& r) { r = AnalyzeRequestFor(RoughWall(150, 150)); },
        C::RESOURCE_EXHAUSTED,
        {"22500", "20000"}},
       {"unknown resample method",
@@ -299,7 +312,7 @@ TEST(ServiceAnalyze, BadInputsGiveTheirCodeAndNameTheField) {
 TEST(ServiceAnalyze, DeadlineStopsTheWorkPromptly) {
   START_SERVER(server, {});
   auto stub = Stub(PlainChannel(server.address()));
-  const AnalyzeRequest request = RequestFor(RoughWall(1000, 1000), AnalysisOptions());
+  const AnalyzeRequest request = AnalyzeRequestFor(RoughWall(1000, 1000));
   // 50 ms: expires while the request is still in transit or decoding;
   // 1 s: expires in the middle of the analysis (several seconds of work).
   for (const milliseconds deadline : {milliseconds(50), milliseconds(1000)}) {
@@ -332,7 +345,7 @@ TEST(ServiceAnalyze, FloodIsRefusedWhileHealthStaysServing) {
   START_SERVER(server, {"--workers", "1", "--queue", "1", "--threads-per-request", "1"});
   auto channel = PlainChannel(server.address());
   auto stub = Stub(channel);
-  const AnalyzeRequest request = RequestFor(RoughWall(300, 300), AnalysisOptions());
+  const AnalyzeRequest request = AnalyzeRequestFor(RoughWall(300, 300));
   constexpr int kCalls = 8;
   std::vector<grpc::Status> statuses(kCalls);
   std::vector<std::thread> callers;
@@ -363,7 +376,7 @@ TEST(ServiceAnalyze, FloodIsRefusedWhileHealthStaysServing) {
 TEST(ServiceAnalyze, SigtermLetsInFlightCallsFinish) {
   START_SERVER(server, {"--workers", "2", "--threads-per-request", "1", "--log-level", "debug"});
   auto stub = Stub(PlainChannel(server.address()));
-  const AnalyzeRequest request = RequestFor(RoughWall(300, 300), AnalysisOptions());
+  const AnalyzeRequest request = AnalyzeRequestFor(RoughWall(300, 300));
   std::vector<grpc::Status> statuses(2);
   std::vector<AnalyzeResponse> responses(2);
   std::vector<std::thread> callers;
@@ -403,7 +416,7 @@ Interrupted InterruptLongCall(const std::vector<std::string>& args,
   EXPECT_TRUE(server.ok()) << server.error();
   if (!server.ok()) return out;
   auto stub = Stub(PlainChannel(server.address()));
-  const AnalyzeRequest request = RequestFor(RoughWall(1000, 1000), AnalysisOptions());
+  const AnalyzeRequest request = AnalyzeRequestFor(RoughWall(1000, 1000));
   Clock::time_point ended;
   std::thread caller([&] {
     AnalyzeResponse response;
@@ -467,7 +480,7 @@ TEST(ServiceInfo, MessageLimitIsEnforced) {
   auto stub = Stub(PlainChannel(server.address()));
   AnalyzeResponse response;
   const grpc::Status status =
-      CallAnalyze(*stub, RequestFor(RoughWall(100, 100), AnalysisOptions()), &response);
+      CallAnalyze(*stub, AnalyzeRequestFor(RoughWall(100, 100)), &response);
   EXPECT_EQ(status.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED) << status.error_message();
 }
 
@@ -491,7 +504,7 @@ TEST(ServiceAuth, TokenIsRequiredOnEveryGraspPlannerCall) {
   START_SERVER(server, {"--token", "s3cret-token"});
   auto channel = PlainChannel(server.address());
   auto stub = Stub(channel);
-  const AnalyzeRequest request = RequestFor(RoughWall(20, 20), AnalysisOptions());
+  const AnalyzeRequest request = AnalyzeRequestFor(RoughWall(20, 20));
   for (const std::string& bad :
        {std::string(), std::string("Bearer wrong"), std::string("Bearer s3cret-toke"),
         std::string("Basic s3cret-token"), std::string("Bearer s3cret-token2")}) {
@@ -537,13 +550,13 @@ TEST(ServiceAuth, TokenFromAFile) {
 class ServiceTls : public ::testing::Test {
  protected:
   void SetUp() override {
-    pki_ = MakeTestPki(dir_.path());
-    if (pki_.error.find("missing") != std::string::npos) GTEST_SKIP() << pki_.error;
+    pki_ = MakeTestCertificates(dir_.path());
+    if (pki_.openssl_missing) GTEST_SKIP() << pki_.error;
     ASSERT_EQ(pki_.error, "");
     ca_ = ReadFile(pki_.ca_cert);
   }
   TempDir dir_;
-  TestPki pki_;
+  TestCertificates pki_;
   std::string ca_;
 };
 
@@ -555,7 +568,7 @@ TEST_F(ServiceTls, TlsClientWorksPlaintextFails) {
   ASSERT_TRUE(ok.ok()) << ok.error_message();
   EXPECT_TRUE(info.tls());
   AnalyzeResponse response;
-  EXPECT_TRUE(CallAnalyze(*tls, RequestFor(RoughWall(20, 20), AnalysisOptions()), &response).ok());
+  EXPECT_TRUE(CallAnalyze(*tls, AnalyzeRequestFor(RoughWall(20, 20)), &response).ok());
 
   auto plain = Stub(PlainChannel(server.address()));
   EXPECT_FALSE(CallServerInfo(*plain, &info, "", seconds(3)).ok());
@@ -608,7 +621,7 @@ TEST(ServiceStream, FivePatchesAnsweredInOrderOneBad) {
   options.discriminator.drag_directions = ClawDragDirections();
   for (std::size_t i = 0; i < seqs.size(); ++i) {
     const PointPatch wall = RoughWall(40, 40 + 5 * i, 100 + i);
-    requests.push_back(RequestFor(wall, options));
+    requests.push_back(AnalyzeRequestFor(wall, options));
     expected.push_back(LocalAnswer(wall, options));
   }
   requests[2].mutable_discriminator()->set_theta_min_deg(95);  // the bad one
@@ -653,7 +666,7 @@ TEST(ServiceStream, ResultsArriveWhileTheClientKeepsSending) {
   SetTimeout(context, seconds(60));
   auto stream = stub->StreamAnalyze(&context);
   for (std::uint64_t seq = 1; seq <= 3; ++seq) {
-    WritePatch(*stream, seq, RequestFor(RoughWall(30, 30, seq), AnalysisOptions()), 2);
+    WritePatch(*stream, seq, AnalyzeRequestFor(RoughWall(30, 30, seq)), 2);
     PatchResult result;  // before the next patch is sent, and without WritesDone
     ASSERT_TRUE(stream->Read(&result));
     EXPECT_EQ(result.sequence_id(), seq);
@@ -670,7 +683,7 @@ TEST(ServiceStream, ProtocolErrorsFailOnlyTheirPatch) {
   grpc::ClientContext context;
   SetTimeout(context, seconds(60));
   auto stream = stub->StreamAnalyze(&context);
-  const AnalyzeRequest small = RequestFor(RoughWall(20, 20), AnalysisOptions());
+  const AnalyzeRequest small = AnalyzeRequestFor(RoughWall(20, 20));
   AnalyzeRequest metadata = small;
   metadata.mutable_cloud()->clear_xyz_f64();
   auto chunk = [](std::uint64_t seq, std::uint32_t index, bool last) {
@@ -774,19 +787,20 @@ TEST(ServiceBinary, BadFlagsExitTwoWithOneLine) {
   };
   for (const auto& [args, named] : cases) {
     SCOPED_TRACE(args);
-    std::string output;
-    EXPECT_EQ(RunShell("'" + ServerBinary() + "' " + args + " </dev/null", &output), 2);
-    EXPECT_EQ(Count(output, "\n"), 1) << output;
-    EXPECT_NE(output.find(named), std::string::npos) << output;
+    const CommandRun run = RunCommand("'" + ServerBinary() + "' " + args + " 2>&1");
+    EXPECT_EQ(run.exit_code, 2);
+    EXPECT_EQ(Count(run.out, "\n"), 1) << run.out;
+    EXPECT_NE(run.out.find(named), std::string::npos) << run.out;
   }
-  std::string output;
-  EXPECT_EQ(RunShell("CLAWPLAN_WORKERS=abc '" + ServerBinary() + "'", &output), 2);
-  EXPECT_NE(output.find("CLAWPLAN_WORKERS"), std::string::npos) << output;
+  const CommandRun run = RunCommand("CLAWPLAN_WORKERS=abc '" + ServerBinary() + "' 2>&1");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.out.find("CLAWPLAN_WORKERS"), std::string::npos) << run.out;
 }
 
 TEST(ServiceBinary, HelpListsEveryFlagWithItsVariable) {
-  std::string output;
-  EXPECT_EQ(RunShell("'" + ServerBinary() + "' --help", &output), 0);
+  const CommandRun run = RunCommand("'" + ServerBinary() + "' --help 2>&1");
+  EXPECT_EQ(run.exit_code, 0);
+  const std::string& output = run.out;
   for (const char* flag : {"listen", "workers", "queue", "threads-per-request", "max-points",
                            "max-message-bytes", "token", "token-file", "tls-cert", "tls-key",
                            "tls-client-ca", "log-level", "shutdown-grace-s", "stream-pending"}) {
@@ -817,11 +831,10 @@ TEST(ServiceBinary, EnvironmentConfiguresAndFlagsWin) {
 
 TEST(ServiceBinary, PortInUseExitsOne) {
   START_SERVER(server, {});
-  std::string output;
-  EXPECT_EQ(RunShell("timeout 20 '" + ServerBinary() + "' --listen " + server.address(), &output),
-            1)
-      << output;
-  EXPECT_NE(output.find("cannot listen on " + server.address()), std::string::npos) << output;
+  const CommandRun run =
+      RunCommand("timeout 20 '" + ServerBinary() + "' --listen " + server.address() + " 2>&1");
+  EXPECT_EQ(run.exit_code, 1) << run.out;
+  EXPECT_NE(run.out.find("cannot listen on " + server.address()), std::string::npos) << run.out;
 }
 
 }  // namespace

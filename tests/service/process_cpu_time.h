@@ -1,0 +1,12 @@
+// ProcessCpuSeconds: how much CPU time a process has used, to tell whether
+// grasp_server still works on a call the client gave up.
+#pragma once
+
+#include <sys/types.h>
+
+namespace clawplan::testing {
+
+// utime + stime of `pid`, seconds (from /proc/PID/stat); negative on error.
+double ProcessCpuSeconds(pid_t pid);
+
+}  // namespace clawplan::testing
