@@ -1,0 +1,3 @@
+clawplan_add_test(claw_model_test claw_model_test.cc)
+clawplan_add_test(hook_sweep_test hook_sweep_test.cc)
+clawplan_add_test(pose_planner_test pose_planner_test.cc)
