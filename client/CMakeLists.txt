@@ -10,6 +10,7 @@ add_library(clawplan_cli STATIC
   cli/exit_codes.cc
   cli/flag_parser.cc
   cli/flag_values.cc
+  cli/plan_command.cc
   cli/profile_command.cc
   cli/remote_analyze.cc
   cli/remote_bench.cc
@@ -22,7 +23,8 @@ add_library(clawplan_cli STATIC
 )
 target_include_directories(clawplan_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(clawplan_cli PUBLIC clawplan_core clawplan_api clawplan_client
-                      clawplan_output nlohmann_json::nlohmann_json)
+                      clawplan_output clawplan_claw_json
+                      nlohmann_json::nlohmann_json)
 
 add_executable(grasp_client cli/grasp_client_main.cc)
 target_link_libraries(grasp_client PRIVATE clawplan_cli)

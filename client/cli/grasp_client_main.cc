@@ -2,6 +2,7 @@
 //   grasp_client analyze FILE --local [flags]   analyse a scan in-process
 //   grasp_client analyze FILE --server ADDR     ... on a grasp_server
 //   grasp_client stream|info|health|bench --server ADDR
+//   grasp_client plan FILE --local [flags]      recommended claw poses
 //   grasp_client profile FILE --local [flags]   2D discriminator on a profile
 //   grasp_client synth OUT.xyz [flags]          write a synthetic rough wall
 // Run `grasp_client help` or `grasp_client analyze --help` for the flags.
@@ -11,6 +12,7 @@
 
 #include "cli/analyze_command.h"
 #include "cli/exit_codes.h"
+#include "cli/plan_command.h"
 #include "cli/profile_command.h"
 #include "cli/remote_bench.h"
 #include "cli/remote_info.h"
@@ -23,6 +25,7 @@ const char kUsage[] =
     "usage: grasp_client COMMAND [args]\n"
     "commands:\n"
     "  analyze FILE --local [flags]   find graspable points on a scanned wall\n"
+    "  plan FILE --local [flags]      recommended claw poses (centre, yaw) on a wall\n"
     "  profile FILE --local [flags]   the paper's 2D method on a line of the wall\n"
     "  synth OUT.xyz [flags]          write a seeded Gaussian rough wall\n"
     "  analyze FILE --server ADDR     the same analysis on a grasp_server\n"
@@ -47,6 +50,7 @@ int main(int argc, char** argv) {
   if (command == "info") return clawplan::cli::RunInfoCommand(args);
   if (command == "health") return clawplan::cli::RunHealthCommand(args);
   if (command == "bench") return clawplan::cli::RunBenchCommand(args);
+  if (command == "plan") return clawplan::cli::RunPlanCommand(args);
   if (command == "profile") return clawplan::cli::RunProfileCommand(args);
   if (command == "synth") return clawplan::cli::RunSynthCommand(args);
   if (command == "help" || command == "--help" || command == "-h") {

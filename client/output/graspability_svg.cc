@@ -248,6 +248,71 @@ Status WriteAll(const std::string& path, const std::string& bytes) {
   return Status();
 }
 
+// The <g id="poses"> group (see the header), worst rank first so that the
+// best is drawn on top. `sx`, `sy` map point coordinates to px.
+template <typename SX, typename SY>
+std::string DrawPoses(const std::vector<DrawnPose>& poses, const SX& sx, const SY& sy,
+                      double scale, double xr, double yr) {
+  std::vector<const DrawnPose*> order;
+  for (const DrawnPose& p : poses) order.push_back(&p);
+  std::stable_sort(order.begin(), order.end(),
+                   [](const DrawnPose* a, const DrawnPose* b) { return a->rank > b->rank; });
+  auto point = [&](std::string& d, char op, double x, double y) {
+    d.push_back(op);
+    AppendTenths(d, sx(x));
+    d.push_back(' ');
+    AppendTenths(d, sy(y));
+  };
+  std::string out = "<g id=\"poses\" fill=\"none\" stroke-linecap=\"round\">\n";
+  for (const DrawnPose* pose : order) {
+    const double cx = pose->centre.x(), cy = pose->centre.y();
+    // Arm length: the farthest hook rest position, else 5% of the view.
+    double arm = 0;
+    for (const auto& path : pose->hook_paths) {
+      arm = std::max(arm, std::hypot(path.first.x() - cx, path.first.y() - cy));
+    }
+    if (!(arm > 0)) arm = 0.05 * std::max(xr, yr);
+    const double c = std::cos(pose->yaw_rad), s = std::sin(pose->yaw_rad);
+    std::string cross;
+    point(cross, 'M', cx - arm * c, cy - arm * s);
+    point(cross, 'L', cx + arm * c, cy + arm * s);
+    point(cross, 'M', cx + arm * s, cy - arm * c);
+    point(cross, 'L', cx - arm * s, cy + arm * c);
+    std::string hooks;
+    for (const auto& [a, b] : pose->hook_paths) {
+      point(hooks, 'M', a.x(), a.y());
+      point(hooks, 'L', b.x(), b.y());
+    }
+    std::string catches;
+    for (const Eigen::Vector3d& q : pose->catches) {
+      point(catches, 'M', q.x(), q.y());
+      catches += "h0";
+    }
+    const std::string rank = std::to_string(pose->rank);
+    out += "<g id=\"pose-" + rank + "\" class=\"pose\">\n";
+    out += "<path stroke=\"#ffffff\" stroke-width=\"4\" d=\"" + cross + "\"/>\n";
+    out += "<path class=\"claw-cross\" stroke=\"#000000\" stroke-width=\"1.5\" d=\"" + cross +
+           "\"/>\n";
+    if (!hooks.empty()) {
+      out += "<path class=\"hook-paths\" stroke=\"#1f50ff\" stroke-width=\"1.2\" d=\"" + hooks +
+             "\"/>\n";
+    }
+    if (!catches.empty()) {
+      out += "<path stroke=\"#000000\" stroke-width=\"6\" d=\"" + catches + "\"/>\n";
+      out += "<path class=\"catches\" stroke=\"#00ff00\" stroke-width=\"4\" d=\"" + catches +
+             "\"/>\n";
+    }
+    const double label_r = std::max(arm * scale * 0.25, 6.0);  // px
+    out += "<text class=\"pose-label\" x=\"" + Tenths(sx(cx) + label_r) + "\" y=\"" +
+           Tenths(sy(cy) - label_r) +
+           "\" font-size=\"12\" font-weight=\"bold\" fill=\"#000000\" stroke=\"#ffffff\" "
+           "stroke-width=\"0.6\">#" + rank + "</text>\n";
+    out += "</g>\n";
+  }
+  out += "</g>\n";
+  return out;
+}
+
 }  // namespace
 
 Result<std::string> RenderGraspabilitySvg(const PointPatch& analysed,
@@ -260,6 +325,15 @@ Result<std::string> RenderGraspabilitySvg(const PointPatch& analysed,
   }
   if (options.max_markers_per_direction == 0) {
     return InvalidArgument(name + ": max_markers_per_direction must be >= 1");
+  }
+  for (const DrawnPose& pose : options.poses) {
+    bool finite = pose.centre.allFinite() && std::isfinite(pose.yaw_rad);
+    for (const auto& [a, b] : pose.hook_paths) finite = finite && a.allFinite() && b.allFinite();
+    for (const Eigen::Vector3d& c : pose.catches) finite = finite && c.allFinite();
+    if (!finite) {
+      return InvalidArgument(name + ": pose #" + std::to_string(pose.rank) +
+                             " has a non-finite coordinate or yaw");
+    }
   }
   const std::size_t n = analysed.size();
   const double width = std::round(options.width_px);
@@ -364,6 +438,10 @@ Result<std::string> RenderGraspabilitySvg(const PointPatch& analysed,
   }
   body += "</g>\n";
 
+  if (!options.poses.empty()) {
+    body += DrawPoses(options.poses, sx, sy, scale, xr_eff, yr_eff);
+  }
+
   // Below the plot: scale bar, colour bar, notes, legend.
   double y = frame_bottom + 26;
   {
@@ -431,6 +509,15 @@ Result<std::string> RenderGraspabilitySvg(const PointPatch& analysed,
             "\" font-size=\"12\" stroke=\"none\">" + legend_lines[k] + "</text>\n";
   }
   body += "</g>\n";
+  if (!options.poses.empty()) {
+    y += 20;
+    const std::size_t n_poses = options.poses.size();
+    body += "<text id=\"poses-legend\" x=\"" + Tenths(kMargin) + "\" y=\"" + Tenths(y) +
+            "\" font-size=\"12\">" +
+            XmlText("claw poses: " + std::to_string(n_poses) + " drawn (cross: claw axes, " +
+                    "blue: hook paths, green dots: catches)") +
+            "</text>\n";
+  }
   const double height = std::ceil(y + kMargin);
 
   std::string svg;

@@ -20,17 +20,45 @@
 // zero-length "M x yh0" subpath with round caps) inside <g id="heights">;
 // the markers of direction k are one <path id="markers-k">, one "M" subpath
 // per marker. Coordinates are rounded to 0.1 px.
+//
+// Claw poses (optional, SvgOptions::poses, e.g. from the pose planner) are
+// drawn over the markers inside <g id="poses">, one <g id="pose-RANK"
+// class="pose"> each, drawn worst first so that rank 1 lies on top. A pose
+// group holds: <path class="claw-cross"> (the claw's two axes through its
+// centre, rotated by the yaw), <path class="hook-paths"> (one "M..L.."
+// segment per hook, rest to end of stroke), <path class="catches"> (one green
+// dot per catch point, a zero-length subpath with round caps, over a black
+// halo path) and <text
+// class="pose-label"> ("#RANK"). A legend line "claw poses: N drawn" follows
+// the direction legend. Without poses the output is exactly as before.
 #pragma once
 
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "core/point_patch.h"
 #include "core/status.h"
 #include "output/graspable_sets.h"
 
 namespace clawplan {
+
+// One claw pose to draw. Coordinates are those of the patch's points
+// (relative to its origin, metres); z is ignored.
+struct DrawnPose {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // claw centre
+  double yaw_rad = 0;  // counter-clockwise; yaw 0 draws the axes along x and y
+  // Each hook's path: rest position, end of stroke.
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> hook_paths;
+  // Where hooks caught.
+  std::vector<Eigen::Vector3d> catches;
+  // The label ("#rank"); also the group's id ("pose-rank"), so keep ranks
+  // distinct.
+  int rank = 1;
+};
 
 struct SvgOptions {
   // Drawn at the top; empty draws "Graspable points". Escaped for XML.
@@ -45,6 +73,9 @@ struct SvgOptions {
   // At most this many markers per direction: a larger set draws every k-th
   // of its (sorted, de-duplicated) points and the legend says so.
   std::size_t max_markers_per_direction = 100000;
+  // Claw poses drawn over the markers (see above); every coordinate and yaw
+  // must be finite. Empty by default.
+  std::vector<DrawnPose> poses;
 };
 
 // Writes the top view of `analysed` with the graspable points of each entry
@@ -54,7 +85,8 @@ struct SvgOptions {
 //
 // Errors (messages start with `path`): INVALID_ARGUMENT for an empty patch,
 // a non-finite point, origin or direction, an index out of range (naming the
-// direction, the position and the index), or options out of range;
+// direction, the position and the index), options out of range or a pose
+// with a non-finite coordinate or yaw (naming the pose's rank);
 // UNAVAILABLE when the file cannot be created or written completely (a
 // partly written file is removed). Nothing is written on INVALID_ARGUMENT.
 Status WriteGraspabilitySvg(const std::string& path, const PointPatch& analysed,

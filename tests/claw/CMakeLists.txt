@@ -1,3 +1,5 @@
 clawplan_add_test(claw_model_test claw_model_test.cc)
 clawplan_add_test(hook_sweep_test hook_sweep_test.cc)
 clawplan_add_test(pose_planner_test pose_planner_test.cc)
+clawplan_add_test(claw_model_json_test claw_model_json_test.cc)
+target_link_libraries(claw_model_json_test PRIVATE clawplan_claw_json)

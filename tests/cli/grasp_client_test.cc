@@ -226,3 +226,182 @@ TEST_F(GraspClientTest, UsageErrors) {
 
 }  // namespace
 }  // namespace clawplan
+
+// --- grasp_client plan: recommended claw poses (issue 4) ---
+
+namespace clawplan {
+namespace {
+
+// The claw of tests/claw/claw_test_walls.h (SmallClaw) as a claw file: arms
+// at 80 µm, 3 hooks 24 µm apart, stroke 40 µm, tip radius 10 µm.
+constexpr char kSmallClawJson[] = R"({
+  "hook_tip_radius_m": 1e-5,
+  "stroke_m": 4e-5,
+  "arms": {
+    "upper": {"offset_m": [0, 8e-5], "hook_count": 3, "hook_spacing_m": 2.4e-5},
+    "lower": {"offset_m": [0, -8e-5], "hook_count": 3, "hook_spacing_m": 2.4e-5},
+    "left": {"offset_m": [-8e-5, 0], "hook_count": 3, "hook_spacing_m": 2.4e-5},
+    "right": {"offset_m": [8e-5, 0], "hook_count": 3, "hook_spacing_m": 2.4e-5}
+  }
+})";
+
+// TwoBandWall of tests/claw/claw_test_walls.h (copied: an n x n grid at
+// 4 µm centred on 0 with two raised ridges of height h; the upper ridge's
+// upward-facing face at y = up, the lower ridge's downward-facing face at
+// y = down), written as XYZ in micrometres.
+std::string TwoBandWallXyz(int n, double up, double down, double width = 24e-6,
+                           double h = 28e-6) {
+  constexpr double s = 4e-6;
+  auto near = [](double a, double b) { return (a > b ? a - b : b - a) < 1e-3 * s; };
+  std::ostringstream out;
+  out.precision(17);
+  auto put = [&](double x, double y, double z) {
+    out << x * 1e6 << " " << y * 1e6 << " " << z * 1e6 << "\n";
+  };
+  for (int j = 0; j < n; ++j) {
+    const double y = (j - (n - 1) / 2.0) * s;
+    const bool face = near(y, up) || near(y, up - width) || near(y, down) || near(y, down + width);
+    const bool raised = (y < up && y > up - width) || (y > down && y < down + width);
+    for (int i = 0; i < n; ++i) {
+      const double x = (i - (n - 1) / 2.0) * s;
+      if (face) {
+        for (double z = 0; z <= h + 1e-3 * s; z += s) put(x, y, z);
+      } else {
+        put(x, y, raised ? h : 0.0);
+      }
+    }
+  }
+  return out.str();
+}
+
+constexpr char kPlanFlags[] =
+    " --local --units um --threads 2 --step 4um --min-separation 20um --top 3";
+
+TEST_F(GraspClientTest, PlanOnTwoBandWallFindsPosesCatchingOnBothBands) {
+  const std::string wall = dir_.Write("bands.xyz", TwoBandWallXyz(72, 58e-6, -58e-6));
+  const std::string claw = dir_.Write("claw.json", kSmallClawJson);
+  const std::string json = dir_.File("plan.json"), svg = dir_.File("plan.svg");
+  const CommandRun r = Exec("plan " + wall + kPlanFlags + " --claw " + claw + " --json " + json +
+                            " --svg " + svg);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("#1 centre ("));
+  EXPECT_THAT(r.out, HasSubstr("upper  3/3 hooks caught"));
+  EXPECT_THAT(r.out, HasSubstr("lower  3/3 hooks caught"));
+  EXPECT_THAT(r.out, HasSubstr("13.9 m/s^2"));
+  EXPECT_THAT(r.out, ::testing::Not(HasSubstr("no feasible pose")));
+
+  const nlohmann::json doc = nlohmann::json::parse(ReadFile(json));
+  EXPECT_EQ(doc["reason"], "");
+  EXPECT_EQ(doc["claw"]["stroke_m"], 4e-5);
+  ASSERT_GE(doc["poses"].size(), 1u);
+  for (const auto& pose : doc["poses"]) {
+    EXPECT_TRUE(pose["feasible"].get<bool>());
+    ASSERT_EQ(pose["claws"].size(), 4u);
+    EXPECT_EQ(pose["claws"][0]["name"], "upper");
+    EXPECT_EQ(pose["claws"][1]["name"], "lower");
+    for (int k = 0; k < 2; ++k) {
+      EXPECT_EQ(pose["claws"][k]["caught_hooks"], 3);
+      ASSERT_EQ(pose["claws"][k]["hooks"].size(), 3u);
+      for (const auto& hook : pose["claws"][k]["hooks"]) {
+        EXPECT_TRUE(hook["caught"].get<bool>());
+        EXPECT_LE(hook["travel_m"].get<double>(), 4e-5);
+        EXPECT_EQ(hook["contact_centre_m"].size(), 3u);
+      }
+    }
+    EXPECT_DOUBLE_EQ(pose["holding_force_n"].get<double>(), 12.7);
+    EXPECT_GT(pose["max_wall_acceleration_mps2"].get<double>(), 0);
+  }
+  EXPECT_GT(doc["summary"]["feasible_poses"].get<int>(), 0);
+
+  // The map with the poses drawn: one group per reported pose, best on top.
+  const std::string picture = ReadFile(svg);
+  ASSERT_EQ(picture.rfind("<svg", 0), 0u);
+  EXPECT_THAT(picture, HasSubstr("<g id=\"poses\""));
+  EXPECT_THAT(picture, HasSubstr("<g id=\"pose-1\" class=\"pose\">"));
+  EXPECT_THAT(picture, HasSubstr("class=\"claw-cross\""));
+  EXPECT_THAT(picture, HasSubstr("class=\"hook-paths\""));
+  EXPECT_THAT(picture, HasSubstr("class=\"catches\""));
+  EXPECT_THAT(picture, HasSubstr("claw poses: " + std::to_string(doc["poses"].size()) + " drawn"));
+  EXPECT_LT(picture.find("id=\"pose-" + std::to_string(doc["poses"].size()) + "\""),
+            picture.find("id=\"pose-1\""));
+}
+
+TEST_F(GraspClientTest, PlanOnFlatWallSaysWhyThereIsNoPose) {
+  PlaneWallOptions o;
+  o.nx = o.ny = 72;  // 284 µm: room for the 200 µm claw with its stroke
+  const PointPatch flat = MakePlaneWall(o);
+  std::ostringstream s;
+  s.precision(17);
+  for (const auto& p : flat.points) s << p.x() * 1e6 << " " << p.y() * 1e6 << " " << p.z() * 1e6 << "\n";
+  const std::string wall = dir_.Write("flat.xyz", s.str());
+  const std::string claw = dir_.Write("claw.json", kSmallClawJson);
+  const std::string json = dir_.File("flat.json"), svg = dir_.File("flat.svg");
+  const CommandRun r = Exec("plan " + wall + kPlanFlags + " --claw " + claw + " --json " + json +
+                            " --svg " + svg);
+  ASSERT_EQ(r.exit_code, 0) << r.err;  // an answer, not an error
+  EXPECT_THAT(r.out, HasSubstr("no feasible pose: no graspable ground"));
+  const nlohmann::json doc = nlohmann::json::parse(ReadFile(json));
+  EXPECT_TRUE(doc["poses"].empty());
+  EXPECT_THAT(doc["reason"].get<std::string>(), HasSubstr("no graspable ground"));
+  const std::string picture = ReadFile(svg);
+  EXPECT_EQ(picture.rfind("<svg", 0), 0u);
+  EXPECT_THAT(picture, ::testing::Not(HasSubstr("id=\"poses\"")));
+}
+
+TEST_F(GraspClientTest, PlanRejectsABadClawFileNamingFileAndKey) {
+  const std::string wall = dir_.Write("bands.xyz", TwoBandWallXyz(20, 14e-6, -14e-6));
+  const std::string typo = dir_.Write("typo.json", R"({"strok_m": 4e-5})");
+  const CommandRun r = Exec("plan " + wall + kPlanFlags + " --claw " + typo);
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("typo.json"));
+  EXPECT_THAT(r.err, HasSubstr("strok_m"));
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+
+  const std::string bad = dir_.Write("bad.json", R"({"arms": {"lower": {"hook_count": 0}}})");
+  const CommandRun b = Exec("plan " + wall + kPlanFlags + " --claw " + bad);
+  EXPECT_EQ(b.exit_code, 3) << b.err;
+  EXPECT_THAT(b.err, HasSubstr("arms.lower.hook_count"));
+
+  const CommandRun missing = Exec("plan " + wall + kPlanFlags + " --claw " + dir_.File("no.json"));
+  EXPECT_NE(missing.exit_code, 0);
+  EXPECT_THAT(missing.err, HasSubstr("no.json"));
+}
+
+TEST_F(GraspClientTest, PlanPrintClawParsesBack) {
+  const CommandRun r = Exec("plan --print-claw");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json doc = nlohmann::json::parse(r.out);
+  EXPECT_EQ(doc["stroke_m"], 17.5e-3);
+  EXPECT_EQ(doc["driving_force_n"], 12.7);
+  EXPECT_EQ(doc["arms"]["upper"]["hook_count"], 8);
+  // What it prints is a valid claw file, and --claw FILE --print-claw
+  // prints the same again.
+  const std::string file = dir_.Write("default.json", r.out);
+  const CommandRun again = Exec("plan --claw " + file + " --print-claw");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(again.out, r.out);
+
+  const CommandRun small = Exec("plan --claw " + dir_.Write("small.json", kSmallClawJson) +
+                                " --print-claw");
+  ASSERT_EQ(small.exit_code, 0) << small.err;
+  EXPECT_EQ(nlohmann::json::parse(small.out)["arms"]["left"]["hook_count"], 3);
+}
+
+TEST_F(GraspClientTest, PlanUsage) {
+  const CommandRun help = Exec("plan --help");
+  EXPECT_EQ(help.exit_code, 0);
+  for (const char* flag : {"--claw", "--yaw-range", "--yaw-step", "--step", "--top",
+                           "--min-separation", "--json", "--svg", "--print-claw", "--wall-frame"}) {
+    EXPECT_THAT(help.out, HasSubstr(flag));
+  }
+  const std::string wall = dir_.Write("bands.xyz", TwoBandWallXyz(20, 14e-6, -14e-6));
+  EXPECT_EQ(Exec("plan " + wall).exit_code, 2);
+  const CommandRun dir = Exec("plan " + wall + " --local --claw-directions");
+  EXPECT_EQ(dir.exit_code, 2);
+  EXPECT_THAT(dir.err, HasSubstr("--claw-directions"));
+  EXPECT_EQ(Exec("plan " + wall + " --local --top 0").exit_code, 2);
+  EXPECT_EQ(Exec("plan " + wall + " --local --yaw-range 200").exit_code, 2);
+}
+
+}  // namespace
+}  // namespace clawplan
