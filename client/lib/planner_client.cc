@@ -194,6 +194,25 @@ Result<grasp::v1::AnalyzeResponse> PlannerClient::Analyze(const grasp::v1::Analy
   return response;
 }
 
+Result<grasp::v1::PlanGraspResponse> PlannerClient::PlanGrasp(
+    const grasp::v1::PlanGraspRequest& request) {
+  const std::size_t bytes = request.ByteSizeLong();
+  if (bytes > options_.max_message_bytes) {
+    return ResourceExhausted("request of " + std::to_string(bytes) +
+                             " bytes is larger than max_message_bytes " +
+                             std::to_string(options_.max_message_bytes) +
+                             " (raise it, or send the patch in chunks with AnalyzeStream and "
+                             "AnalyzeRequest.plan)");
+  }
+  grasp::v1::PlanGraspResponse response;
+  Status status = CallWithRetries([&](grpc::ClientContext& context) {
+    response.Clear();
+    return stub_->PlanGrasp(&context, request, &response);
+  });
+  if (!status.ok()) return status;
+  return response;
+}
+
 Result<grasp::v1::ServerInfo> PlannerClient::GetServerInfo() {
   grasp::v1::ServerInfo info;
   Status status = CallWithRetries([&](grpc::ClientContext& context) {

@@ -10,6 +10,12 @@
 //   clawplan::Result<grasp::v1::AnalyzeResponse> r = (*client)->Analyze(request);
 //   if (!r.ok()) std::cerr << r.status().ToString();  // the server's message
 //
+//   grasp::v1::PlanGraspRequest plan;            // claw poses too
+//   *plan.mutable_analysis() = request;
+//   *plan.mutable_claw() = clawplan::api::EncodeClawModel(claw);
+//   *plan.mutable_search() = clawplan::api::EncodePoseSearch(planner_options);
+//   auto p = (*client)->PlanGrasp(plan);         // p->poses(), p->no_pose_reason()
+//
 // Errors are the core's Status (api::FromGrpcStatus): the code maps one to
 // one from gRPC's and the message is the server's (or gRPC's, for transport
 // failures) unchanged. Retries and the deadline: see client_options.h.
@@ -64,6 +70,13 @@ class PlannerClient {
   // A request larger than max_message_bytes is RESOURCE_EXHAUSTED at once,
   // without a call: send it with an AnalyzeStream in chunks instead.
   Result<grasp::v1::AnalyzeResponse> Analyze(const grasp::v1::AnalyzeRequest& request);
+
+  // Analyse one patch and plan claw poses on it (PlanGrasp). Build the
+  // request with api::EncodeAnalyzeRequest for `analysis` and
+  // api::EncodeClawModel / EncodePoseSearch (plan_codec.h) for `claw` and
+  // `search`. Same size check, retries and deadline as Analyze. No feasible
+  // pose is OK: empty poses and no_pose_reason.
+  Result<grasp::v1::PlanGraspResponse> PlanGrasp(const grasp::v1::PlanGraspRequest& request);
 
   // The server's version, limits and defaults.
   Result<grasp::v1::ServerInfo> GetServerInfo();

@@ -58,6 +58,25 @@ grpc::Status GraspService::Analyze(grpc::ServerContext* context,
   return status;
 }
 
+grpc::Status GraspService::PlanGrasp(grpc::ServerContext* context,
+                                     const grasp::v1::PlanGraspRequest* request,
+                                     grasp::v1::PlanGraspResponse* response) {
+  const auto start = Clock::now();
+  CallRecord record;
+  record.method = "PlanGrasp";
+  record.peer = context->peer();
+  grpc::Status status = auth_->Check(*context);
+  if (status.ok()) {
+    CallCancellation cancel(context, stopping_);
+    status = api::ToGrpcStatus(analyzer_.PlanGrasp(*request, cancel, response, &record));
+  }
+  if (!status.ok()) response->Clear();
+  record.status = status;
+  record.total_s = SecondsSince(start);
+  LogCallRecord(record);
+  return status;
+}
+
 grpc::Status GraspService::StreamAnalyze(
     grpc::ServerContext* context,
     grpc::ServerReaderWriter<grasp::v1::PatchResult, grasp::v1::PatchChunk>* stream) {

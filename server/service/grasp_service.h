@@ -9,7 +9,15 @@
 //                 workers and queue are full), decode, analysis, encode. A
 //                 call whose client cancels or whose deadline passes stops
 //                 within a few milliseconds of work: CANCELLED or
-//                 DEADLINE_EXCEEDED.
+//                 DEADLINE_EXCEEDED. With AnalyzeRequest.plan it also plans
+//                 claw poses on the analysed patch (patch_analyzer.h).
+//  PlanGrasp      Analyze's steps for request.analysis, then the pose
+//                 planner with request.claw and request.search on the
+//                 analysed patch, contacts computed once: the same admission,
+//                 cancellation and logging (one line, rpc=PlanGrasp, with
+//                 poses=N feasible=M). No feasible pose is OK with
+//                 no_pose_reason; a bad claw or search is INVALID_ARGUMENT
+//                 naming the field ("claw.stroke_m", "search.top_k").
 //  StreamAnalyze  a reader thread assembles chunks into patches
 //                 (PatchAssembler) and queues them, at most
 //                 config.stream_pending waiting (then it stops reading:
@@ -20,7 +28,8 @@
 //                 PatchResult and the stream goes on. The call ends OK when
 //                 the client has half-closed and every patch is answered;
 //                 CANCELLED / DEADLINE_EXCEEDED when the client cancels or
-//                 the deadline passes.
+//                 the deadline passes. A patch whose request sets plan gets
+//                 its poses in its PatchResult.response.
 //  GetServerInfo  version, limits, workers, queue, defaults, auth, TLS.
 #pragma once
 
@@ -49,6 +58,8 @@ class GraspService final : public grasp::v1::GraspPlanner::Service {
 
   grpc::Status Analyze(grpc::ServerContext* context, const grasp::v1::AnalyzeRequest* request,
                        grasp::v1::AnalyzeResponse* response) override;
+  grpc::Status PlanGrasp(grpc::ServerContext* context, const grasp::v1::PlanGraspRequest* request,
+                         grasp::v1::PlanGraspResponse* response) override;
   grpc::Status StreamAnalyze(
       grpc::ServerContext* context,
       grpc::ServerReaderWriter<grasp::v1::PatchResult, grasp::v1::PatchChunk>* stream) override;

@@ -4,12 +4,22 @@
 //      at once, or a wait in the queue;
 //   2. api::DecodeAnalyzeRequest with the server's point limit;
 //   3. RunAnalysis, polling the call's CallCancellation between chunks;
-//   4. api::EncodeAnalyzeResponse, with timings.queue_s / decode_s /
-//      encode_s filled in (seconds).
+//   4. with a claw-pose plan asked for (AnalyzeRequest.plan, or PlanGrasp):
+//      the pose planner on the analysed patch (after wall frame, crop,
+//      resample), polling the same CallCancellation. The analysis's contacts
+//      are reused (PlanClawPosesWithContacts) when they are the planner's:
+//      discriminator.hook_radius_m == claw.hook_tip_radius_m, boundary
+//      contacts excluded, no footprint; otherwise the planner finds its own;
+//   5. api::EncodeAnalyzeResponse (and api::EncodePosePlan), with
+//      timings.queue_s / decode_s / encode_s filled in (seconds).
 #pragma once
 
 #include <cstddef>
+#include <functional>
+#include <optional>
+#include <string>
 
+#include "api/plan_codec.h"
 #include "core/status.h"
 #include "grasp/v1/grasp.pb.h"
 #include "service/admission_control.h"
@@ -42,10 +52,37 @@ class PatchAnalyzer {
   // the request description, counts and timings for the log; its status is
   // left to the caller. Logs "admitted rpc=... peer=..." at debug level
   // when a worker slot is obtained.
+  // With request.plan set, also plans claw poses into response.poses,
+  // no_pose_reason and plan_summary (no feasible pose is OK, with the
+  // reason); INVALID_ARGUMENT names "plan.*" / "claw.*" fields.
   Status Analyze(const grasp::v1::AnalyzeRequest& request, CallCancellation& cancel,
                  grasp::v1::AnalyzeResponse* response, CallRecord* record);
 
+  // PlanGrasp: the steps above for request.analysis, with request.claw and
+  // request.search. Errors as Analyze; those of the analysis name its fields
+  // with "analysis." in front ("analysis.cloud: ..."), and request.analysis
+  // must not carry its own plan / claw (INVALID_ARGUMENT "analysis.plan").
+  // `record` also gets "poses=N feasible=M contacts_reused=yes|no plan_s=S"
+  // in record->extra (so does Analyze's with a plan).
+  Status PlanGrasp(const grasp::v1::PlanGraspRequest& request, CallCancellation& cancel,
+                   grasp::v1::PlanGraspResponse* response, CallRecord* record);
+
  private:
+  // Where a plan's answer goes (all null: no plan).
+  struct PlanOutput {
+    google::protobuf::RepeatedPtrField<grasp::v1::ClawPose>* poses = nullptr;
+    std::string* reason = nullptr;
+    grasp::v1::PlanSummary* summary = nullptr;
+  };
+  using PlanDecoder = std::function<Result<std::optional<api::PlanJob>>()>;
+
+  // The shared steps: `analysis_prefix` is put before the analysis's
+  // decoding errors; `decode_plan` gives the plan to run (nullopt: none).
+  Status Run(const grasp::v1::AnalyzeRequest& request, const std::string& analysis_prefix,
+             const PlanDecoder& decode_plan, CallCancellation& cancel,
+             grasp::v1::AnalyzeResponse* response, const PlanOutput& plan_out,
+             CallRecord* record);
+
   const AnalyzerSettings settings_;
   AdmissionControl* const admission_;
 };

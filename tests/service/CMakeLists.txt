@@ -49,3 +49,11 @@ else()
            COMMAND sh -c "echo 'python_client: no python3 with grpc and google.protobuf (install python3-grpcio python3-protobuf)' >&2; exit 1")
 endif()
 set_tests_properties(python_client PROPERTIES TIMEOUT 120)
+
+# PlanGrasp and the plan option of Analyze / StreamAnalyze against the real
+# binary, compared with the pose planner in-process on tests/claw's walls.
+clawplan_add_test(plan_grasp_test plan_grasp_test.cc grpc_channels.cc)
+target_link_libraries(plan_grasp_test PRIVATE clawplan_api clawplan_test_support gRPC::grpc++)
+target_compile_definitions(plan_grasp_test PRIVATE
+  CLAWPLAN_GRASP_SERVER="$<TARGET_FILE:grasp_server>")
+add_dependencies(plan_grasp_test grasp_server)
