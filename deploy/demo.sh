@@ -54,7 +54,18 @@ for r in 10um 20um; do
 done
 
 echo
+echo "== 3. Recommended claw poses (grasp_client plan)"
+echo "   rock sample, the paper's claw scaled by 1/5 (deploy/sample/rock_demo_claw.json):"
+"$client" plan "$root/deploy/sample/rock_fracture_izok.xyz" --local --units mm --wall-frame \
+  --resample 0.1mm --claw "$root/deploy/sample/rock_demo_claw.json" --top 3 \
+  --json "$out/rock_plan.json" --svg "$out/rock_plan.svg"
+echo "   generated wall at the paper's hook scale, yaw -30..30 deg (deploy/sample/paper_scale_claw.json):"
+"$client" plan "$out/paper_wall.xyz" --local --claw "$root/deploy/sample/paper_scale_claw.json" \
+  --yaw-range 30 --yaw-step 5 --top 3 --json "$out/paper_wall_plan.json" --svg "$out/paper_wall_plan.svg"
+
+echo
 echo "Results in $out/: rock.svg (open it in a browser: top view coloured by height, graspable"
 echo "  points marked per drag direction), rock.ply (CloudCompare/MeshLab), rock.json,"
-echo "  paper_wall_r10um.{json,svg}, paper_wall_r20um.{json,svg}; rock_analysed.xyz is the cloud"
+echo "  paper_wall_r10um.{json,svg}, paper_wall_r20um.{json,svg}, rock_plan.{json,svg},"
+echo "  paper_wall_plan.{json,svg} (best claw poses drawn); rock_analysed.xyz is the cloud"
 echo "  the indices in rock.json refer to"
