@@ -29,3 +29,4 @@ target_link_libraries(clawplan_cli PUBLIC clawplan_core clawplan_api clawplan_cl
 add_executable(grasp_client cli/grasp_client_main.cc)
 target_link_libraries(grasp_client PRIVATE clawplan_cli)
 add_subdirectory(claw_control)
+add_subdirectory(claw)
