@@ -19,6 +19,7 @@ BUILD_PACKAGES=(
   libgtest-dev libgmock-dev googletest
   libbenchmark-dev
   python3-grpcio python3-grpc-tools  # tests: a Python client from proto/ unchanged
+  python3-yaml             # tests: deploy manifests parse and agree
   openssl                  # tests: throwaway TLS certificates
   libpcl-dev               # tests only: PCL writes the reference PCD files
 )

@@ -1,0 +1,34 @@
+# grasp_server parameters, passed to the container with envFrom. Every key is
+# a CLAWPLAN_* variable that `grasp_server --help` lists (the test
+# tests/deploy/deploy_manifests_test.py checks this). Never put an empty
+# value here: grasp_server rejects empty settings (exit 2).
+apiVersion: v1
+kind: ConfigMap
+metadata:
+  name: grasp-planner-config
+  labels:
+    app.kubernetes.io/name: grasp-planner
+    app.kubernetes.io/part-of: clawplan
+data:
+  # Concurrency of ONE replica: analyses that run at once and requests that
+  # may wait. Keep workers x threads-per-request close to the container's
+  # CPU (deployment.yaml: 2 CPUs); the server's own default is the node's
+  # cores, which ignores the CPU limit. HPA adds replicas; this bounds each.
+  CLAWPLAN_WORKERS: "2"
+  CLAWPLAN_QUEUE: "4"
+  CLAWPLAN_THREADS_PER_REQUEST: "1"
+  # Points per request (as received and after resampling); raise together
+  # with the memory limit (a request is ~24 bytes per point on the wire,
+  # several times that during the analysis).
+  CLAWPLAN_MAX_POINTS: "2000000"
+  CLAWPLAN_LOG_LEVEL: "info"
+  # Below terminationGracePeriodSeconds (40) in deployment.yaml.
+  CLAWPLAN_SHUTDOWN_GRACE_S: "30"
+  CLAWPLAN_STREAM_PENDING: "2"
+  # TLS: create the Secret grasp-planner-tls (secret.example.yaml), then
+  # uncomment these; the Deployment mounts it at /etc/clawplan/tls. Also
+  # switch the probes to the exec form (see deployment.yaml): the kubelet's
+  # gRPC probe speaks plaintext only.
+  # CLAWPLAN_TLS_CERT: "/etc/clawplan/tls/tls.crt"
+  # CLAWPLAN_TLS_KEY: "/etc/clawplan/tls/tls.key"
+  # CLAWPLAN_TLS_CLIENT_CA: "/etc/clawplan/tls/ca.crt"   # mutual TLS

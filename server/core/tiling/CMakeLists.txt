@@ -1,0 +1,4 @@
+target_sources(clawplan_core PRIVATE
+  tile_layout.cc
+  tiled_discriminator.cc
+)

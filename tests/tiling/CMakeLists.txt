@@ -1,0 +1,2 @@
+clawplan_add_test(tiled_discriminator_test tiled_discriminator_test.cc)
+target_link_libraries(tiled_discriminator_test PRIVATE clawplan_oracle_cases)
