@@ -1,6 +1,16 @@
 #include "claw/cylinder.h"
 
+#include <string>
+
 namespace clawplan::claw {
+
+Status CheckCylinder(Cylinder c) {
+  if (!IsValidCylinder(c)) {
+    return InvalidArgument("cylinder index " + std::to_string(CylinderIndex(c)) +
+                           " is not 0..3");
+  }
+  return Status::Ok();
+}
 
 const char* CylinderName(Cylinder c) {
   switch (c) {

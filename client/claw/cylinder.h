@@ -8,6 +8,8 @@
 
 #include <array>
 
+#include "core/status.h"
+
 namespace clawplan::claw {
 
 enum class Cylinder { kUpper = 0, kLower = 1, kLeft = 2, kRight = 3 };
@@ -24,6 +26,9 @@ constexpr int CylinderIndex(Cylinder c) { return static_cast<int>(c); }
 constexpr bool IsValidCylinder(Cylinder c) {
   return CylinderIndex(c) >= 0 && CylinderIndex(c) < kCylinderCount;
 }
+
+// OK, or INVALID_ARGUMENT naming the index when !IsValidCylinder(c).
+Status CheckCylinder(Cylinder c);
 
 // "upper", "lower", "left", "right".
 const char* CylinderName(Cylinder c);

@@ -10,14 +10,6 @@
 namespace clawplan::claw {
 namespace {
 
-Status CheckCylinder(Cylinder c) {
-  if (!IsValidCylinder(c)) {
-    return InvalidArgument("cylinder index " + std::to_string(CylinderIndex(c)) +
-                           " is not 0..3");
-  }
-  return Status::Ok();
-}
-
 void SetTimeout(modbus_t* ctx, std::chrono::milliseconds t) {
   const auto us = std::chrono::duration_cast<std::chrono::microseconds>(t).count();
   modbus_set_response_timeout(ctx, static_cast<uint32_t>(us / 1000000),

@@ -7,14 +7,6 @@
 namespace clawplan::claw {
 namespace {
 
-Status CheckCylinder(Cylinder c) {
-  if (!IsValidCylinder(c)) {
-    return InvalidArgument("cylinder index " + std::to_string(CylinderIndex(c)) +
-                           " is not 0..3");
-  }
-  return Status::Ok();
-}
-
 }  // namespace
 
 Status SimulatedClawDriver::CommandValves(Cylinder cylinder, ValveCommand command) {

@@ -69,6 +69,12 @@ DirectionResult EvaluateGrasp(const ContactSet& contacts, std::size_t point_coun
                               const Eigen::Vector3d& d, double theta_min_rad,
                               int num_threads = 1);
 
+// EvaluateGrasp for every drag direction of `options` over `contacts`
+// (found on a cloud of `point_count` points), with the summary filled in
+// except total_s. CANCELLED if options.should_stop fires between directions.
+Result<DiscriminatorResult> EvaluateAllDirections(ContactSet contacts, std::size_t point_count,
+                                                  const DiscriminatorOptions& options);
+
 // FindContacts followed by EvaluateGrasp for every drag direction.
 Result<DiscriminatorResult> Discriminate(PointsView points,
                                          const DiscriminatorOptions& options);

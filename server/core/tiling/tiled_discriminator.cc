@@ -123,19 +123,10 @@ Result<DiscriminatorResult> DiscriminateTiled(PointsView points,
   const auto start = std::chrono::steady_clock::now();
   Result<ContactSet> contacts = FindContactsTiled(points, options, tiling, stats);
   if (!contacts.ok()) return contacts.status();
-  DiscriminatorResult result;
-  result.contacts = std::move(contacts).value();
-  for (const Eigen::Vector3d& d : options.drag_directions) {
-    if (options.should_stop && options.should_stop()) {
-      return Cancelled("discrimination cancelled during the grasp test");
-    }
-    result.directions.push_back(EvaluateGrasp(result.contacts, points.size(), d,
-                                              options.theta_min_rad, options.num_threads));
-  }
-  result.summary.contact = result.contacts.stats;
-  result.summary.contacts = result.contacts.contacts.size();
-  result.summary.contactable_triangles = result.contacts.contactable_triangle_count;
-  result.summary.total_s =
+  Result<DiscriminatorResult> result =
+      EvaluateAllDirections(std::move(contacts).value(), points.size(), options);
+  if (!result.ok()) return result;
+  result->summary.total_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
