@@ -2,6 +2,7 @@
 # AnalyzeStream). Headers are included as "lib/...".
 add_library(clawplan_client STATIC
   analyze_stream.cc
+  fan_out_analysis.cc
   planner_client.cc
   retry_policy.cc
 )

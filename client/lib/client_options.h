@@ -27,8 +27,15 @@
 namespace clawplan::client {
 
 struct ClientOptions {
-  // "host:port" (IPv6: "[::1]:port"), any gRPC target string.
+  // "host:port" (IPv6: "[::1]:port"), any gRPC target string: several
+  // servers as "ipv4:10.0.0.5:50051,10.0.0.6:50051", or every address of a
+  // DNS name as "dns:///planner.lab:50051" (a Kubernetes headless Service).
   std::string address;
+
+  // gRPC's load-balancing policy over the addresses `address` resolves to:
+  // "round_robin" spreads calls over every server that is up (what
+  // FanOutAnalysis wants); "" or "pick_first" uses one server at a time.
+  std::string load_balancing;
 
   // Total time of one unary call, retries included; 0 = no deadline.
   std::chrono::milliseconds deadline{30'000};

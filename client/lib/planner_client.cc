@@ -120,6 +120,7 @@ Result<std::unique_ptr<PlannerClient>> PlannerClient::Connect(const ClientOption
               ClampToInt(std::max<std::int64_t>(options.max_backoff.count(), 10)));
   if (!options.tls_server_name.empty()) args.SetSslTargetNameOverride(options.tls_server_name);
   args.SetString(GRPC_ARG_PRIMARY_USER_AGENT_STRING, "clawplan-client");
+  if (!options.load_balancing.empty()) args.SetLoadBalancingPolicyName(options.load_balancing);
 
   std::shared_ptr<grpc::Channel> channel =
       grpc::CreateCustomChannel(options.address, creds.value(), args);
@@ -176,7 +177,8 @@ Status PlannerClient::CallWithRetries(
   }
 }
 
-Result<grasp::v1::AnalyzeResponse> PlannerClient::Analyze(const grasp::v1::AnalyzeRequest& request) {
+Result<grasp::v1::AnalyzeResponse> PlannerClient::Analyze(const grasp::v1::AnalyzeRequest& request,
+                                                          CallInfo* info) {
   // gRPC would refuse it with RESOURCE_EXHAUSTED, which we would retry in vain.
   const std::size_t bytes = request.ByteSizeLong();
   if (bytes > options_.max_message_bytes) {
@@ -186,9 +188,15 @@ Result<grasp::v1::AnalyzeResponse> PlannerClient::Analyze(const grasp::v1::Analy
                              " (raise it, or send the patch in chunks with AnalyzeStream)");
   }
   grasp::v1::AnalyzeResponse response;
+  CallInfo scratch;
+  CallInfo& call = info != nullptr ? *info : scratch;
+  call = CallInfo{};
   Status status = CallWithRetries([&](grpc::ClientContext& context) {
     response.Clear();
-    return stub_->Analyze(&context, request, &response);
+    grpc::Status s = stub_->Analyze(&context, request, &response);
+    ++call.attempts;
+    call.peer = context.peer();
+    return s;
   });
   if (!status.ok()) return status;
   return response;

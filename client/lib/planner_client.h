@@ -28,6 +28,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <string>
 
 #include "lib/client_options.h"
 #include "core/status.h"
@@ -53,6 +54,13 @@ struct ClientStats {
   std::uint64_t retries_resource_exhausted = 0;
 };
 
+// What one unary call did, for callers that spread work over servers.
+struct CallInfo {
+  int attempts = 0;  // 1 + retries
+  std::string peer;  // the server of the last attempt, as gRPC names it
+                     // ("ipv4:127.0.0.1:50051"); empty if never connected
+};
+
 class PlannerClient {
  public:
   // Validates `options` and creates the channel. Does not wait for the
@@ -69,7 +77,9 @@ class PlannerClient {
   // Analyse one patch (build the request with api::EncodeAnalyzeRequest).
   // A request larger than max_message_bytes is RESOURCE_EXHAUSTED at once,
   // without a call: send it with an AnalyzeStream in chunks instead.
-  Result<grasp::v1::AnalyzeResponse> Analyze(const grasp::v1::AnalyzeRequest& request);
+  // `info` (optional) gets the attempts made and the server that answered.
+  Result<grasp::v1::AnalyzeResponse> Analyze(const grasp::v1::AnalyzeRequest& request,
+                                             CallInfo* info = nullptr);
 
   // Analyse one patch and plan claw poses on it (PlanGrasp). Build the
   // request with api::EncodeAnalyzeRequest for `analysis` and

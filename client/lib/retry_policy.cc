@@ -44,6 +44,11 @@ Status ValidateClientOptions(const ClientOptions& o) {
     return InvalidArgument(
         "tls_client_cert_file and tls_client_key_file: give both or neither");
   }
+  if (!o.load_balancing.empty() && o.load_balancing != "pick_first" &&
+      o.load_balancing != "round_robin") {
+    return InvalidArgument("load_balancing: unknown policy '" + o.load_balancing +
+                           "' (pick_first or round_robin)");
+  }
   if (o.max_message_bytes < 1024 || o.max_message_bytes > std::size_t{2047} << 20) {
     return InvalidArgument("max_message_bytes must be in [1 KiB, 2047 MiB], got " +
                            std::to_string(o.max_message_bytes));

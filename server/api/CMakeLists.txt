@@ -4,6 +4,7 @@ add_library(clawplan_api STATIC
   plan_codec.cc
   request_codec.cc
   response_codec.cc
+  tile_codec.cc
   status_codec.cc
 )
 target_include_directories(clawplan_api PUBLIC ${PROJECT_SOURCE_DIR}/server)

@@ -1,8 +1,11 @@
 #include "api/request_codec.h"
 
 #include <cmath>
+#include <memory>
 #include <string>
+#include <vector>
 
+#include "api/tile_codec.h"
 #include "core/number_text.h"
 #include "core/units.h"
 
@@ -132,6 +135,34 @@ Status DecodeDiscriminator(const grasp::v1::DiscriminatorParams& p, Discriminato
   return Status::Ok();
 }
 
+// A tile runs steps 1-6 on the cloud exactly as sent; everything that would
+// change the cloud or need the whole scan is refused.
+Status DecodeTile(const AnalyzeRequest& request, AnalysisJob& job) {
+  const char* clash = request.has_wall_frame() && request.wall_frame().estimate() ? "wall_frame"
+                      : request.has_crop()                                         ? "crop"
+                      : request.has_resample()                                     ? "resample"
+                      : request.has_plan()                                         ? "plan"
+                      : request.has_claw()                                         ? "claw"
+                                                                                   : nullptr;
+  if (clash != nullptr) {
+    return InvalidArgument(std::string("tile: cannot be combined with ") + clash +
+                           " (prepare the whole cloud before splitting it into tiles)");
+  }
+  if (!request.discriminator().has_footprint()) {
+    return InvalidArgument(
+        "tile: needs discriminator.footprint, the footprint of the whole scan");
+  }
+  Result<std::vector<bool>> owned = DecodeTileSpec(request.tile(), job.patch.size());
+  if (!owned.ok()) return owned.status();
+  job.tile = true;
+  job.options.compute_roughness = false;
+  auto flags = std::make_shared<const std::vector<bool>>(std::move(owned).value());
+  job.options.find_contacts = [flags](PointsView points, const DiscriminatorOptions& o) {
+    return FindOwnedContacts(points, *flags, o);
+  };
+  return Status::Ok();
+}
+
 }  // namespace
 
 grasp::v1::DiscriminatorParams DefaultDiscriminatorParams() {
@@ -197,6 +228,7 @@ Result<AnalysisJob> DecodeAnalyzeRequest(const AnalyzeRequest& request,
     o.roughness.gaussian_cutoff_m = rough.gaussian_cutoff_m();
   }
   job.detail = request.detail();
+  if (request.has_tile()) CLAWPLAN_RETURN_IF_ERROR(DecodeTile(request, job));
   return job;
 }
 

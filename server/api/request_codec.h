@@ -25,6 +25,10 @@ struct AnalysisJob {
   PointPatch patch;
   AnalysisOptions options;
   grasp::v1::ResultDetail detail;
+  // A tile of a fanned-out scan (request.tile set): options.find_contacts
+  // is then FindOwnedContacts with the tile's ownership flags, roughness is
+  // off, and the answer must carry AnalyzeResponse.tile_contacts.
+  bool tile = false;
 };
 
 // Validates and converts `request`. Unset parameters take the defaults of
@@ -36,6 +40,9 @@ struct AnalysisJob {
 //                     matching, hook radius <= 0 or NaN, theta_min outside
 //                     [0, 90), zero or non-finite direction, resample
 //                     spacing <= 0, inverted rectangles, unknown enum values
+//                     tile: combined with wall_frame / crop / resample /
+//                     plan / claw, without discriminator.footprint, or a
+//                     bad tile.core_mask (see tile_codec.h)
 //   RESOURCE_EXHAUSTED more points than limits.max_points, or a resample
 //                     grid that would be larger (checked before allocating)
 Result<AnalysisJob> DecodeAnalyzeRequest(const grasp::v1::AnalyzeRequest& request,

@@ -98,9 +98,9 @@ int RunGraspServer(const ServerConfig& config) {
   std::fflush(stdout);
   spdlog::info(
       "serving {} version={} workers={} queue={} threads_per_request={} max_points={} "
-      "max_message_bytes={} auth={} tls={} mutual_tls={}",
+      "tile_points={} max_message_bytes={} auth={} tls={} mutual_tls={}",
       address, ServerVersion(), config.workers, config.queue, config.threads_per_request,
-      config.max_points, config.max_message_bytes, auth.required() ? "token" : "none",
+      config.max_points, config.tile_points, config.max_message_bytes, auth.required() ? "token" : "none",
       config.tls() ? "yes" : "no", config.tls_client_ca.empty() ? "no" : "yes");
 
   // The signal watcher: first signal -> graceful Shutdown (on its own

@@ -4,12 +4,15 @@
 
 #include <chrono>
 #include <cstdio>
+#include <thread>
 #include <utility>
 
 #include "api/request_codec.h"
 #include "api/response_codec.h"
+#include "api/tile_codec.h"
 #include "core/claw/pose_planner.h"
 #include "core/pipeline/analysis.h"
+#include "core/tiling/tiled_discriminator.h"
 
 namespace clawplan::service {
 namespace {
@@ -41,6 +44,10 @@ Status PatchAnalyzer::PlanGrasp(const grasp::v1::PlanGraspRequest& request,
                                 CallCancellation& cancel, grasp::v1::PlanGraspResponse* response,
                                 CallRecord* record) {
   auto decode = [&request]() -> Result<std::optional<api::PlanJob>> {
+    if (request.analysis().has_tile()) {
+      return InvalidArgument(
+          "analysis.tile: PlanGrasp needs the whole scan (tiles are for Analyze only)");
+    }
     if (request.analysis().has_plan() || request.analysis().has_claw()) {
       return InvalidArgument(
           "analysis.plan / analysis.claw: give the claw and the search in "
@@ -92,6 +99,21 @@ Status PatchAnalyzer::Run(const grasp::v1::AnalyzeRequest& request,
   AnalysisOptions& options = job->options;
   options.discriminator.num_threads = settings_.threads_per_request;
   options.discriminator.should_stop = [&cancel] { return cancel.ShouldStop(); };
+  TiledStats tiled;
+  if (!job->tile && settings_.tile_points > 0) {
+    TilingOptions tiling;
+    tiling.target_tile_points = settings_.tile_points;
+    tiling.concurrent_tiles =
+        settings_.threads_per_request > 0
+            ? settings_.threads_per_request
+            : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const std::size_t limit = settings_.tile_points;
+    options.find_contacts = [tiling, limit, &tiled](PointsView points,
+                                                    const DiscriminatorOptions& o) {
+      return points.size() > limit ? FindContactsTiled(points, o, tiling, &tiled)
+                                   : FindContacts(points, o);
+    };
+  }
   start = std::chrono::steady_clock::now();
   Result<AnalysisReport> report = RunAnalysis(std::move(job->patch), options);
   if (!report.ok()) {
@@ -129,6 +151,9 @@ Status PatchAnalyzer::Run(const grasp::v1::AnalyzeRequest& request,
 
   start = std::chrono::steady_clock::now();
   api::EncodeAnalyzeResponse(*report, options, job->detail, response);
+  if (job->tile) {
+    api::EncodeTileContacts(report->discrimination.contacts, response->mutable_tile_contacts());
+  }
   if (plan) {
     api::EncodePosePlan(*plan, report->analysed.origin, contacts_reused, plan_out.poses,
                         plan_out.reason, plan_out.summary);
@@ -149,6 +174,17 @@ Status PatchAnalyzer::Run(const grasp::v1::AnalyzeRequest& request,
                   plan->poses.size(), plan->summary.feasible_poses,
                   contacts_reused ? "yes" : "no", plan_s);
     r.extra = text;
+  }
+  if (tiled.tiles_run > 0 || job->tile) {
+    char text[96];
+    if (job->tile) {
+      std::snprintf(text, sizeof text, "tile=yes contacts=%zu",
+                    report->discrimination.contacts.contacts.size());
+    } else {
+      std::snprintf(text, sizeof text, "tiles=%d tile_points=%zu", tiled.tiles_run,
+                    tiled.tile_points);
+    }
+    r.extra += (r.extra.empty() ? "" : " ") + std::string(text);
   }
   return Status::Ok();
 }

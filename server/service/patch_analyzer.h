@@ -10,6 +10,10 @@
 //      are reused (PlanClawPosesWithContacts) when they are the planner's:
 //      discriminator.hook_radius_m == claw.hook_tip_radius_m, boundary
 //      contacts excluded, no footprint; otherwise the planner finds its own;
+//   3a. a large cloud (more than AnalyzerSettings::tile_points) has its
+//      contacts found in exact tiles spread over the request's threads; a
+//      request that is itself a tile (AnalyzeRequest.tile) gets its owned
+//      contacts in AnalyzeResponse.tile_contacts;
 //   5. api::EncodeAnalyzeResponse (and api::EncodePosePlan), with
 //      timings.queue_s / decode_s / encode_s filled in (seconds).
 #pragma once
@@ -31,6 +35,11 @@ namespace clawplan::service {
 struct AnalyzerSettings {
   std::size_t max_points = 5'000'000;  // as received and after resampling
   int threads_per_request = 0;         // discriminator threads, 0 = all cores
+  // A cloud of more points than this is discriminated in exact tiles of
+  // about this many points, threads_per_request tiles at once, each on one
+  // thread (FindContactsTiled): same answer, peak memory of a few tiles
+  // instead of the whole cloud. 0: never tile.
+  std::size_t tile_points = 250'000;
 };
 
 class PatchAnalyzer {

@@ -29,6 +29,9 @@ constexpr FlagSpec kFlags[] = {
     {"queue", "N", "requests that may wait for a worker; beyond: RESOURCE_EXHAUSTED"},
     {"threads-per-request", "N", "discriminator threads per analysis, 0 = all cores"},
     {"max-points", "N", "points per request, as received and after resampling"},
+    {"tile-points", "N",
+     "clouds of more points are discriminated in exact tiles of about N points, spread "
+     "over the request's threads; 0 = never"},
     {"max-message-bytes", "N", "receive limit of one message, bytes"},
     {"token", "T", "bearer token every GraspPlanner call must carry"},
     {"token-file", "FILE", "read the token from FILE (trailing whitespace dropped)"},
@@ -192,6 +195,14 @@ Result<ServerConfig> ParseServerConfig(const std::vector<std::string>& args, con
     CLAWPLAN_RETURN_IF_ERROR(ParseInt(*r, 3, static_cast<long long>(kMaxPointsCeiling), n));
     config.max_points = static_cast<std::size_t>(n);
   }
+  if (const Raw* r = get("tile-points")) {
+    CLAWPLAN_RETURN_IF_ERROR(ParseInt(*r, 0, static_cast<long long>(kMaxPointsCeiling), n));
+    if (n > 0 && n < 16) {
+      return InvalidArgument(r->origin + ": " + r->value +
+                             " is too small a tile (0 = never tile, else at least 16)");
+    }
+    config.tile_points = static_cast<std::size_t>(n);
+  }
   config.max_message_bytes = DefaultMaxMessageBytes(config.max_points);
   if (const Raw* r = get("max-message-bytes")) {
     CLAWPLAN_RETURN_IF_ERROR(ParseInt(*r, 1024, INT_MAX, n));
@@ -248,6 +259,7 @@ std::string Usage(int cores) {
       {"queue", std::to_string(2 * cores) + " (2 * workers)"},
       {"threads-per-request", "0"},
       {"max-points", std::to_string(d.max_points)},
+      {"tile-points", std::to_string(d.tile_points)},
       {"max-message-bytes", std::to_string(DefaultMaxMessageBytes(d.max_points)) +
                                 " (max(128 MiB, 24 * max-points + 1 MiB))"},
       {"token", "none: no authentication"},

@@ -34,6 +34,9 @@ struct ServerConfig {
   int threads_per_request = 0;
   // Points per request, as received and after resampling.
   std::size_t max_points = 5'000'000;
+  // Clouds of more points are discriminated in exact tiles of about this
+  // many points, threads_per_request tiles at once; 0 = never tile.
+  std::size_t tile_points = 250'000;
   // Receive limit of one message, bytes. Default: enough for max_points
   // double coordinates (24 bytes a point) plus 1 MiB, at least 128 MiB.
   int max_message_bytes = 128 << 20;
@@ -71,7 +74,8 @@ EnvLookup ProcessEnvironment();
 // with a one-line message naming the flag (or variable) for: an unknown
 // flag, a missing value, a positional argument, a value that does not
 // parse or is out of range (workers 1..1024, queue 0..1000000,
-// threads-per-request 0..1024, max-points 3..715827882, max-message-bytes
+// threads-per-request 0..1024, max-points 3..715827882, tile-points 0 or
+// 16..715827882, max-message-bytes
 // 1024..2147483647, shutdown-grace-s 0..3600, stream-pending 1..64), a
 // bad --listen (not HOST:PORT, port 0..65535), an unknown log level,
 // --token together with --token-file, an empty token, --tls-cert without

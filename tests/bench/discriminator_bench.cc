@@ -14,6 +14,7 @@
 
 #include "core/discriminator/discriminator_3d.h"
 #include "core/synth/synthetic_wall.h"
+#include "core/tiling/tiled_discriminator.h"
 #include "oracle/brute_force_discriminator.h"
 
 namespace clawplan {
@@ -71,6 +72,31 @@ void BM_Fast(benchmark::State& state) {
   state.counters["triangles_s"] = last.summary.contact.triangles_s;
 }
 
+// The server's tiled mode (--tile-points); args: side, tile points, tiles at
+// once (each single-threaded). peak_rss_MiB is the process's: run one size
+// per process (--benchmark_filter) to compare memory with BM_Fast.
+void BM_Tiled(benchmark::State& state) {
+  const PointPatch& wall = ReferenceWall(static_cast<std::size_t>(state.range(0)));
+  DiscriminatorOptions options;
+  TilingOptions tiling;
+  tiling.target_tile_points = static_cast<std::size_t>(state.range(1));
+  tiling.concurrent_tiles = static_cast<int>(state.range(2));
+  DiscriminatorResult last;
+  TiledStats ts;
+  for (auto _ : state) {
+    Result<DiscriminatorResult> r = DiscriminateTiled(wall.points, options, tiling, &ts);
+    if (!r.ok()) {
+      state.SkipWithError(r.status().ToString().c_str());
+      return;
+    }
+    last = std::move(r).value();
+  }
+  Report(state, wall.size(), last);
+  state.counters["tiles"] = ts.tiles_run;
+  state.counters["halo_overhead"] =
+      static_cast<double>(ts.tile_points) / static_cast<double>(wall.size()) - 1;
+}
+
 // The literal oracle, at sizes where it finishes.
 void BM_BruteForce(benchmark::State& state) {
   const PointPatch& wall = ReferenceWall(static_cast<std::size_t>(state.range(0)));
@@ -95,6 +121,12 @@ BENCHMARK(BM_Fast)
     ->Args({100, 1})->Args({100, 2})
     ->Args({316, 1})->Args({316, 2})
     ->Args({1000, 1})->Args({1000, 2})
+    ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+// 1e6 points in tiles of 250,000 (the server's default) and 62,500, two at
+// a time; 1e5 in tiles of 25,000.
+BENCHMARK(BM_Tiled)
+    ->Args({316, 25000, 2})
+    ->Args({1000, 250000, 2})->Args({1000, 62500, 2})
     ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
 }  // namespace

@@ -23,3 +23,9 @@ target_compile_definitions(remote_cli_test PRIVATE
   GRASP_SERVER="$<TARGET_FILE:grasp_server>"
   GRASP_CLIENT="$<TARGET_FILE:grasp_client>")
 add_dependencies(remote_cli_test grasp_server grasp_client)
+
+clawplan_add_test(fan_out_test fan_out_test.cc)
+target_link_libraries(fan_out_test PRIVATE clawplan_client clawplan_test_support
+                      clawplan_test_wall_requests)
+target_compile_definitions(fan_out_test PRIVATE GRASP_SERVER="$<TARGET_FILE:grasp_server>")
+add_dependencies(fan_out_test grasp_server)

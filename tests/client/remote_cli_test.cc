@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <gmock/gmock.h>
@@ -103,6 +104,57 @@ INSTANTIATE_TEST_SUITE_P(
                       "--theta-min 35 --hook-radius 12um --direction 0.2,-1,0 --include-boundary",
                       "--wall-frame --up 0,1,0 --resample 5um --crop -60um,60um,-60um,60um",
                       "--no-roughness --theta-min 10.6"  /* RadToDeg(DegToRad(10.6)) round trip is off by an ulp */));
+
+// --fan-out over two servers (this suite's and one more): the same JSON as
+// --local apart from timings and the work counters (sums over tiles).
+class FanOutJsonTest : public RemoteCliTest, public ::testing::WithParamInterface<const char*> {};
+
+TEST_P(FanOutJsonTest, FanOutJsonEqualsLocalJson) {
+  testing::ServerProcess second(GRASP_SERVER, {"--workers", "1"});
+  ASSERT_TRUE(second.ok()) << second.error();
+  const fs::path wall = WallFile(dir_.File("wall.xyz"), 64, 9);
+  const std::string flags = std::string("--units um ") + GetParam();
+  const CommandRun local = Exec("analyze " + wall.string() + " --local " + flags + " --json " +
+                                dir_.File("local.json") + " --quiet");
+  ASSERT_EQ(local.exit_code, 0) << local.err;
+  const CommandRun fan = Exec("analyze " + wall.string() + " --server ipv4:" + address() + "," +
+                              second.address() + " --fan-out --tile-points 1000 " + flags +
+                              " --json " + dir_.File("fan.json"));
+  ASSERT_EQ(fan.exit_code, 0) << fan.err;
+  EXPECT_THAT(fan.err, MatchesRegex("(.|\n)*fan-out: [0-9]+ tiles .* retries; ipv4:(.|\n)*"));
+  json l = json::parse(ReadFile(dir_.File("local.json")));
+  json r = json::parse(ReadFile(dir_.File("fan.json")));
+  Normalise(l, r);
+  l.erase("stats");
+  r.erase("stats");
+  EXPECT_EQ(l.dump(1), r.dump(1));
+  // Tile calls reached the servers (which one: round_robin's choice, among
+  // those connected). A call is logged just after its answer: wait a moment.
+  auto tiles_logged = [&] { return (second.Logs() + server_->Logs()).find("tile=yes"); };
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (tiles_logged() == std::string::npos && std::chrono::steady_clock::now() < until) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  EXPECT_NE(tiles_logged(), std::string::npos) << fan.err;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Flags, FanOutJsonTest,
+    ::testing::Values("--claw-directions --triangle-details",
+                      "--wall-frame --up 0,1,0 --resample 5um --crop -100um,100um,-100um,100um"));
+
+TEST_F(RemoteCliTest, FanOutFlagsAreChecked) {
+  const fs::path wall = WallFile(dir_.File("wall.xyz"), 10, 1);
+  CommandRun r = Exec("analyze " + wall.string() + " --server " + address() + " --tile-points 5000");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--tile-points and --in-flight go with --fan-out"));
+  r = Exec("analyze " + wall.string() + " --server " + address() + " --fan-out --tile-points 10");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--tile-points"));
+  r = Exec("analyze " + wall.string() + " --server " + address() + " --fan-out --float");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--float does not go with --fan-out"));
+}
 
 TEST_F(RemoteCliTest, AnalyzeServerPrintsTheSummary) {
   const fs::path wall = WallFile(dir_.File("wall.xyz"), 20, 2);

@@ -57,3 +57,14 @@ target_link_libraries(plan_grasp_test PRIVATE clawplan_api clawplan_test_support
 target_compile_definitions(plan_grasp_test PRIVATE
   CLAWPLAN_GRASP_SERVER="$<TARGET_FILE:grasp_server>")
 add_dependencies(plan_grasp_test grasp_server)
+
+clawplan_add_test(tile_request_test
+  tile_request_test.cc
+  grpc_channels.cc
+  local_answer.cc
+)
+target_link_libraries(tile_request_test PRIVATE clawplan_api clawplan_test_support
+                      clawplan_test_wall_requests clawplan_oracle_cases gRPC::grpc++)
+target_compile_definitions(tile_request_test PRIVATE
+  CLAWPLAN_GRASP_SERVER="$<TARGET_FILE:grasp_server>")
+add_dependencies(tile_request_test grasp_server)

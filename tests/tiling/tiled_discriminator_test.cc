@@ -81,6 +81,19 @@ TilingOptions Size(double s) {
   return t;
 }
 
+// Tiles of about `points` points, `concurrent` at once (the server's mode).
+TilingOptions Target(std::size_t points, int concurrent) {
+  TilingOptions t;
+  t.target_tile_points = points;
+  t.concurrent_tiles = concurrent;
+  return t;
+}
+
+TilingOptions Concurrent(TilingOptions t, int concurrent) {
+  t.concurrent_tiles = concurrent;
+  return t;
+}
+
 const CaseKind kKinds[] = {CaseKind::kGriddedRough, CaseKind::kJitteredRough,
                            CaseKind::kFlatPlane,    CaseKind::kTiltedPlane,
                            CaseKind::kDuplicates,   CaseKind::kCluster,
@@ -104,8 +117,12 @@ TEST(TiledDiscriminator, EqualsUntiledOnSeededOracleCases) {
         ASSERT_TRUE(want.ok());
         nonvacuous += !want->contacts.contacts.empty();
         // Tile sides 3r (at most 15 µm) and 1.5r: both below 4r.
-        const TilingOptions tilings[] = {Counts(2), Counts(3),
-                                         Size(std::min(3 * p.r, 15e-6)), Size(1.5 * p.r)};
+        const TilingOptions tilings[] = {Counts(2),
+                                         Counts(3),
+                                         Size(std::min(3 * p.r, 15e-6)),
+                                         Size(1.5 * p.r),
+                                         Concurrent(Counts(3), 2),
+                                         Target(c.points.size() / 5 + 1, 3)};
         for (const TilingOptions& t : tilings) {
           TiledStats ts;
           auto got = DiscriminateTiled(c.points, o, t, &ts);
@@ -119,7 +136,7 @@ TEST(TiledDiscriminator, EqualsUntiledOnSeededOracleCases) {
       }
     }
   }
-  EXPECT_GE(compared, 9u * 5 * 4 * 4);
+  EXPECT_GE(compared, 9u * 5 * 4 * 6);
   EXPECT_GE(nonvacuous, 9u * 5 * 4 * 9 / 10);
 }
 
@@ -143,8 +160,9 @@ TEST(TiledDiscriminator, EqualsUntiledOn200x200RoughWall) {
     ASSERT_TRUE(want.ok());
     ASSERT_GT(want->directions[0].graspable_points.size(), 100u);
     ASSERT_GT(want->contacts.stats.boundary_contacts, 0u);
-    // 2x2, 3x3 and tiles of 3.5r < 4r (about 23 x 23 tiles).
-    for (const TilingOptions& t : {Counts(2), Counts(3), Size(35e-6)}) {
+    // 2x2, 3x3, tiles of 3.5r < 4r (about 23 x 23 tiles), and the server's
+    // mode: tiles of about 5,000 points, two at a time.
+    for (const TilingOptions& t : {Counts(2), Counts(3), Size(35e-6), Target(5000, 2)}) {
       TiledStats ts;
       auto got = DiscriminateTiled(wall.points, o, t, &ts);
       ASSERT_TRUE(got.ok());
@@ -231,6 +249,52 @@ TEST(TiledDiscriminator, LayoutOwnsEveryPointOnce) {
   for (int n : owners) ASSERT_EQ(n, 1);
 }
 
+TEST(TiledDiscriminator, TargetPointsShapesTheGrid) {
+  const PointPatch wall = Wall200();  // square
+  const TileLayout square = TileLayout::FromTargetPoints(wall.points, 10000, 0);
+  EXPECT_EQ(square.nx, 2);
+  EXPECT_EQ(square.ny, 2);
+  std::vector<Eigen::Vector3d> strip;
+  for (int i = 0; i < 1000; ++i) strip.emplace_back(i * 1e-6, (i % 10) * 1e-6, 0);
+  const TileLayout wide = TileLayout::FromTargetPoints(strip, 100, 0);
+  EXPECT_EQ(wide.tile_count() >= 10, true);
+  EXPECT_GT(wide.nx, wide.ny);
+  const TileLayout one = TileLayout::FromTargetPoints(strip, 5000, 0);
+  EXPECT_EQ(one.tile_count(), 1);
+}
+
+// The work of one tile as a server does it (grasp.v1 TileSpec): only
+// triangles whose first vertex is owned, and the errors name the problem.
+TEST(TiledDiscriminator, FindOwnedContactsKeepsOwnedTrianglesOnly) {
+  const PointPatch c = Wall200();
+  DiscriminatorOptions o = Options(10e-6, 40, false);
+  auto all = FindContacts(c.points, o);
+  ASSERT_TRUE(all.ok());
+  ASSERT_GT(all->contacts.size(), 1000u);
+  std::vector<bool> owned(c.points.size(), false);
+  for (std::size_t i = 0; i < owned.size(); i += 2) owned[i] = true;
+
+  auto no_footprint = FindOwnedContacts(c.points, owned, o);
+  ASSERT_FALSE(no_footprint.ok());
+  EXPECT_NE(no_footprint.status().message().find("footprint"), std::string::npos);
+
+  auto plan = PlanTiles(c.points, o, Counts(1));
+  ASSERT_TRUE(plan.ok());
+  o.footprint = plan->tile_options.footprint;
+  auto short_mask = FindOwnedContacts(c.points, std::vector<bool>(3, true), o);
+  ASSERT_FALSE(short_mask.ok());
+  EXPECT_NE(short_mask.status().message().find("3 ownership flags"), std::string::npos);
+
+  auto kept = FindOwnedContacts(c.points, owned, o);
+  ASSERT_TRUE(kept.ok());
+  std::size_t want = 0;
+  for (const Contact& k : all->contacts) want += owned[k.triangle[0]];
+  EXPECT_EQ(kept->contacts.size(), want);
+  for (const Contact& k : kept->contacts) EXPECT_TRUE(owned[k.triangle[0]]);
+  EXPECT_GT(want, 0u);
+  EXPECT_LT(want, all->contacts.size());
+}
+
 TEST(TiledDiscriminator, RejectsBadInput) {
   std::vector<Eigen::Vector3d> pts(5, Eigen::Vector3d::Zero());
   pts[3].x() = NAN;
@@ -240,6 +304,9 @@ TEST(TiledDiscriminator, RejectsBadInput) {
   pts[3].x() = 0;
   TilingOptions bad = Counts(0);
   EXPECT_FALSE(DiscriminateTiled(pts, Options(10e-6, 40, false), bad).ok());
+  auto zero_threads = DiscriminateTiled(pts, Options(10e-6, 40, false), Target(2, 0));
+  ASSERT_FALSE(zero_threads.ok());
+  EXPECT_NE(zero_threads.status().message().find("concurrent_tiles"), std::string::npos);
 }
 
 }  // namespace

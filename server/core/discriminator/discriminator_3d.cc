@@ -23,8 +23,14 @@ Result<DiscriminatorResult> EvaluateAllDirections(ContactSet contacts, std::size
 
 Result<DiscriminatorResult> Discriminate(PointsView points,
                                          const DiscriminatorOptions& options) {
+  return DiscriminateWith(FindContacts, points, options);
+}
+
+Result<DiscriminatorResult> DiscriminateWith(const FindContactsFn& find_contacts,
+                                             PointsView points,
+                                             const DiscriminatorOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  Result<ContactSet> contacts = FindContacts(points, options);
+  Result<ContactSet> contacts = find_contacts(points, options);
   if (!contacts.ok()) return contacts.status();
   Result<DiscriminatorResult> result =
       EvaluateAllDirections(std::move(contacts).value(), points.size(), options);

@@ -15,6 +15,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -78,6 +79,18 @@ Result<DiscriminatorResult> EvaluateAllDirections(ContactSet contacts, std::size
 // FindContacts followed by EvaluateGrasp for every drag direction.
 Result<DiscriminatorResult> Discriminate(PointsView points,
                                          const DiscriminatorOptions& options);
+
+// Anything that computes steps 1-6 with FindContacts' exact result: the
+// tiled finder (FindContactsTiled), a fan-out over servers (client library).
+using FindContactsFn =
+    std::function<Result<ContactSet>(PointsView, const DiscriminatorOptions&)>;
+
+// Discriminate with `find_contacts` for steps 1-6 (summary.total_s covers
+// both stages). Errors: those of find_contacts, unchanged, and of
+// EvaluateAllDirections.
+Result<DiscriminatorResult> DiscriminateWith(const FindContactsFn& find_contacts,
+                                             PointsView points,
+                                             const DiscriminatorOptions& options);
 
 // The drag directions of the paper's cross-shaped claw in the wall frame,
 // each secondary claw dragging towards the claw centre: upper (0,-1,0),

@@ -70,7 +70,10 @@ Result<AnalysisReport> RunAnalysis(PointPatch patch, const AnalysisOptions& opti
                              std::to_string(options.max_points));
   }
 
-  Result<DiscriminatorResult> result = Discriminate(patch.points, options.discriminator);
+  Result<DiscriminatorResult> result =
+      options.find_contacts
+          ? DiscriminateWith(options.find_contacts, patch.points, options.discriminator)
+          : Discriminate(patch.points, options.discriminator);
   if (!result.ok()) return result.status();
   report.discrimination = std::move(result).value();
   report.timings.discriminate_s = watch.Lap();

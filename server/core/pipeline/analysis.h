@@ -39,6 +39,12 @@ struct AnalysisOptions {
   std::optional<ResampleOptions> resample;
 
   DiscriminatorOptions discriminator;
+  // How step 4 finds contacts (spec steps 1-6); unset: FindContacts on this
+  // machine. The server plugs in tiled processing, the client library's
+  // FanOutAnalysis a fan-out over servers; whatever is plugged in must
+  // return FindContacts' exact result (the grasp test per direction always
+  // runs here, on what it returns).
+  FindContactsFn find_contacts;
 
   bool compute_roughness = true;
   RoughnessOptions roughness;

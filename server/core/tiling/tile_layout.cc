@@ -57,6 +57,27 @@ TileLayout TileLayout::FromSize(PointsView points, double tile_w, double tile_h,
                     count(b.y_max - b.y_min, tile_h), halo);
 }
 
+TileLayout TileLayout::FromTargetPoints(PointsView points, std::size_t target_points,
+                                        double halo) {
+  const FootprintRect b = BoundingBox(points);
+  const double tiles =
+      std::ceil(static_cast<double>(points.size()) / static_cast<double>(std::max<std::size_t>(1, target_points)));
+  const double w = b.x_max - b.x_min, h = b.y_max - b.y_min;
+  double nx = 1, ny = 1;
+  if (tiles > 1) {
+    if (!(h > 0)) {
+      nx = tiles;
+    } else if (!(w > 0)) {
+      ny = tiles;
+    } else {
+      nx = std::max(1.0, std::round(std::sqrt(tiles * w / h)));
+      ny = std::max(1.0, std::ceil(tiles / nx));
+    }
+  }
+  return FromCounts(points, static_cast<int>(std::min(nx, 4096.0)),
+                    static_cast<int>(std::min(ny, 4096.0)), halo);
+}
+
 double ExactHalo(double r, double tau, double margin_m) {
   return 2 * r * (1 + tau) * (1 + 1e-6) + margin_m;
 }

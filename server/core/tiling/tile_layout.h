@@ -34,6 +34,11 @@ struct TileLayout {
   // Tiles of (at most) tile_w x tile_h metres (> 0) over the bounding box.
   static TileLayout FromSize(PointsView points, double tile_w, double tile_h,
                              double halo);
+  // About `target_points` (>= 1) points per tile: ceil(n / target) tiles
+  // (at most 4096 x 4096) in a grid shaped like the bounding box, so that
+  // tiles are roughly square and an even cloud fills them evenly.
+  static TileLayout FromTargetPoints(PointsView points, std::size_t target_points,
+                                     double halo);
 };
 
 // The halo that makes tiling exact for hook radius r and tolerance tau:
