@@ -29,6 +29,9 @@ void DeclareFlags(FlagParser& f) {
   AddConnectionFlags(f, kDefaultDeadlineS, kDefaultAttempts);
   f.AddValue("clients", "N", "concurrent client threads, each with its own connection (default 4)");
   f.AddValue("requests", "M", "requests per client (default 10)");
+  f.AddValue("duration-s", "S",
+             "instead of --requests: every client sends requests until S seconds have passed "
+             "(a soak run)");
   f.AddValue("points", "P", "about P points per request: a square rough wall (default 10000)");
   f.AddValue("seed", "S", "seed of the generated wall (default 1)");
   f.AddSwitch("float", "send coordinates as float32");
@@ -39,7 +42,8 @@ void DeclareFlags(FlagParser& f) {
 std::string Help() {
   FlagParser f;
   DeclareFlags(f);
-  return "usage: grasp_client bench --server HOST:PORT [--clients N] [--requests M] [--points P]\n"
+  return "usage: grasp_client bench --server HOST:PORT [--clients N] [--requests M | --duration-s S]\n"
+         "                          [--points P]\n"
          "Load test: N client threads x M Analyze requests of a generated rough wall of about\n"
          "P points (4 µm grid). Prints throughput, latency percentiles and answers per status.\n"
          "The analysis flags choose the request's parameters (--threads has no effect).\n"
@@ -94,6 +98,15 @@ int RunBenchCommand(const std::vector<std::string>& args) {
       *c.value = *n;
     }
   }
+  double duration_s = 0;
+  if (auto v = flags.Get("duration-s")) {
+    if (flags.Has("requests")) {
+      return PrintError("bench", "give --requests or --duration-s, not both", kExitUsage);
+    }
+    Result<std::size_t> n = ParseCountFlag("duration-s", *v, 1, 7 * 24 * 3600);
+    if (!n.ok()) return PrintError("bench", n.status().message(), kExitUsage);
+    duration_s = static_cast<double>(*n);
+  }
   Result<AnalysisConfig> config = ParseAnalysisFlags(flags);
   if (!config.ok()) return PrintError("bench", config.status().message(), kExitUsage);
 
@@ -113,9 +126,12 @@ int RunBenchCommand(const std::vector<std::string>& args) {
   if (!info.ok()) {
     return PrintError("bench", ServerError(*connection, info.status()), ExitCodeFor(info.status()));
   }
-  std::printf("bench: %zu clients x %zu requests, %zu points each (%zu x %zu rough wall), "
+  const std::string how_many = duration_s > 0
+                                   ? "requests for " + std::to_string(std::llround(duration_s)) + " s"
+                                   : std::to_string(requests) + " requests";
+  std::printf("bench: %zu clients x %s, %zu points each (%zu x %zu rough wall), "
               "server %s (%u workers, queue %u)\n",
-              clients, requests, wall.size(), wall_options.nx, wall_options.ny,
+              clients, how_many.c_str(), wall.size(), wall_options.nx, wall_options.ny,
               connection->address.c_str(), info->worker_threads(), info->queue_capacity());
   std::fflush(stdout);
 
@@ -124,6 +140,8 @@ int RunBenchCommand(const std::vector<std::string>& args) {
   std::vector<Status> first_errors(clients);
   std::vector<std::thread> threads;
   const Clock::time_point start = Clock::now();
+  const Clock::time_point until =
+      start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(duration_s));
   for (std::size_t c = 0; c < clients; ++c) {
     threads.emplace_back([&, c] {
       Result<std::unique_ptr<client::PlannerClient>> client =
@@ -133,8 +151,8 @@ int RunBenchCommand(const std::vector<std::string>& args) {
         return;
       }
       const grasp::v1::AnalyzeRequest own = request;  // no sharing between threads
-      outcomes[c].reserve(requests);
-      for (std::size_t r = 0; r < requests; ++r) {
+      if (duration_s == 0) outcomes[c].reserve(requests);
+      for (std::size_t r = 0; duration_s > 0 ? Clock::now() < until : r < requests; ++r) {
         const Clock::time_point t0 = Clock::now();
         Result<grasp::v1::AnalyzeResponse> response = (*client)->Analyze(own);
         Outcome o;
