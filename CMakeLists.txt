@@ -12,8 +12,21 @@ endif()
 option(CLAWPLAN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(CLAWPLAN_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(CLAWPLAN_TESTS_USE_PCL "Cross-check the PCD reader against files PCL writes" ON)
+option(CLAWPLAN_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (clang-14 only; see deploy/fuzz.sh)" OFF)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+# Fuzz builds (deploy/fuzz.sh): every line of project code gets ASan + UBSan
+# and libFuzzer's coverage instrumentation; the targets in tests/fuzz link
+# the libFuzzer driver (-fsanitize=fuzzer).
+if(CLAWPLAN_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "CLAWPLAN_BUILD_FUZZERS needs clang (CC=clang-14 CXX=clang++-14)")
+  endif()
+  add_compile_options(-fsanitize=address,undefined,fuzzer-no-link
+                      -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
@@ -30,4 +43,11 @@ if(CLAWPLAN_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+
+# libFuzzer targets (tests/fuzz/README.md). Configure a separate build with
+# CC=clang-14 CXX=clang++-14 -DCLAWPLAN_BUILD_FUZZERS=ON, or use deploy/fuzz.sh.
+if(CLAWPLAN_BUILD_FUZZERS)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()

@@ -22,6 +22,7 @@ BUILD_PACKAGES=(
   python3-yaml             # tests: deploy manifests parse and agree
   openssl                  # tests: throwaway TLS certificates
   libpcl-dev               # tests only: PCL writes the reference PCD files
+  clang-14 libclang-rt-14-dev  # deploy/fuzz.sh: libFuzzer + ASan/UBSan runtimes
 )
 
 # What the installed binaries (grasp_server, grasp_client) load; the

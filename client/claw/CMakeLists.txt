@@ -11,6 +11,7 @@ add_library(clawplan_claw_driver STATIC
   simulated_plant.cc
   simulated_claw_driver.cc
   modbus_claw_driver.cc
+  modbus_reply.cc
   plant_modbus_server.cc
 )
 target_include_directories(clawplan_claw_driver PUBLIC ${PROJECT_SOURCE_DIR}/client)

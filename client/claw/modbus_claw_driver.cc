@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cstring>
 
+#include "claw/modbus_reply.h"
 #include "claw/register_map.h"
 
 namespace clawplan::claw {
@@ -151,10 +152,10 @@ Result<std::uint16_t> ModbusClawDriver::ReadInputRegister(int address, const std
   errno = 0;
   const int n = modbus_read_input_registers(ctx_, address, 1, &value);
   if (n == -1) return FailureLocked(what, errno);
-  if (n != 1) {
+  Status count = modbus_reply::CheckRegisterCount(n, what, Peer());
+  if (!count.ok()) {
     DisconnectLocked();
-    return DataLoss(what + " at " + Peer() + ": reply holds " + std::to_string(n) +
-                    " registers, asked for 1");
+    return count;
   }
   return value;
 }
@@ -206,9 +207,7 @@ Result<double> ModbusClawDriver::ReadPressure(Cylinder cylinder) {
   Result<std::uint16_t> raw = ReadInputRegister(registers::PressureRegister(cylinder),
                                                 registers::DescribePressureRegister(cylinder));
   if (!raw.ok()) return raw.status();
-  Result<double> kpa = registers::DecodePressure(cylinder, *raw);
-  if (!kpa.ok()) return DataLoss(kpa.status().message() + " (from " + Peer() + ")");
-  return kpa;
+  return modbus_reply::PressureFromReply(cylinder, *raw, Peer());
 }
 
 Result<double> ModbusClawDriver::ReadPosition(Cylinder cylinder) {
@@ -216,9 +215,7 @@ Result<double> ModbusClawDriver::ReadPosition(Cylinder cylinder) {
   Result<std::uint16_t> raw = ReadInputRegister(registers::PositionRegister(cylinder),
                                                 registers::DescribePositionRegister(cylinder));
   if (!raw.ok()) return raw.status();
-  Result<double> mm = registers::DecodePosition(cylinder, *raw);
-  if (!mm.ok()) return DataLoss(mm.status().message() + " (from " + Peer() + ")");
-  return mm;
+  return modbus_reply::PositionFromReply(cylinder, *raw, Peer());
 }
 
 Result<ClawStatus> ModbusClawDriver::ReadStatus() {
@@ -226,9 +223,7 @@ Result<ClawStatus> ModbusClawDriver::ReadStatus() {
       registers::kStatusRegister,
       "input register " + std::to_string(registers::kStatusRegister) + " (status)");
   if (!raw.ok()) return raw.status();
-  Result<ClawStatus> status = registers::DecodeStatus(*raw);
-  if (!status.ok()) return DataLoss(status.status().message() + " (from " + Peer() + ")");
-  return status;
+  return modbus_reply::StatusFromReply(*raw, Peer());
 }
 
 }  // namespace clawplan::claw

@@ -386,5 +386,52 @@ TEST(PosePlanner, TimingOn300x300RoughWall) {
       (s.grasp_s + s.sweep_s) / s.contacts_s);
 }
 
+// Regressions found by tests/fuzz (analyze_request_fuzzer, input
+// tests/fuzz/regressions/analyze_request_fuzzer/contact_finder_ring_overflow.pb).
+// The pose count used to be converted to size_t before the max_poses
+// check, and the yaws listed before it: a tiny yaw step over a full turn
+// meant ~6e9 yaws pushed into a vector (tens of GB) before the search was
+// refused, and a count beyond 2^64 was an undefined conversion.
+TEST(PosePlanner, TinyYawStepIsRefusedBeforeListingTheYaws) {
+  PosePlannerOptions o = SmallOptions();
+  o.yaw_min_rad = -std::numbers::pi;
+  o.yaw_max_rad = std::numbers::pi;
+  o.yaw_step_rad = 1e-9;  // 6.3e9 yaws
+  const auto start = std::chrono::steady_clock::now();
+  Result<PosePlan> plan = PlanClawPoses(TwoBandWall(24, kUp, kDown).points, SmallClaw(), o);
+  ASSERT_FALSE(plan.ok());
+  EXPECT_EQ(plan.status().code(), StatusCode::kResourceExhausted);
+  EXPECT_NE(plan.status().message().find("exceeds PosePlannerOptions.max_poses"),
+            std::string::npos)
+      << plan.status().message();
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 30);
+}
+
+TEST(PosePlanner, PoseCountBeyondTwoToThe64IsRefused) {
+  PosePlannerOptions o = SmallOptions();
+  o.position_step_m = 1e-300;  // ~1e295 centres per axis
+  o.yaw_min_rad = 0;
+  o.yaw_max_rad = 1;
+  o.yaw_step_rad = 1e-300;
+  Result<PosePlan> plan = PlanClawPoses(TwoBandWall(24, kUp, kDown).points, SmallClaw(), o);
+  ASSERT_FALSE(plan.ok());
+  EXPECT_EQ(plan.status().code(), StatusCode::kResourceExhausted);
+}
+
+// Regression found by tests/fuzz (analyze_request_fuzzer, input
+// tests/fuzz/regressions/analyze_request_fuzzer/coverage_segment_nan_length.pb):
+// 10,000 hooks 1e308 m apart put rest positions at +-Inf; the coverage
+// test converted the NaN segment length's sample count to int (undefined)
+// and would have sampled ~2^31 points for a merely huge one.
+TEST(PosePlanner, HooksAtOverflowingPositionsAreSimplyUncovered) {
+  ClawModel claw = SmallClaw();
+  claw.claws[0].hook_count = 10000;
+  claw.claws[0].hook_spacing_m = 1e308;
+  const auto start = std::chrono::steady_clock::now();
+  Result<PosePlan> plan = PlanClawPoses(TwoBandWall(24, kUp, kDown).points, claw, SmallOptions());
+  ASSERT_TRUE(plan.ok()) << plan.status().ToString();
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 60);
+}
+
 }  // namespace
 }  // namespace clawplan

@@ -11,3 +11,7 @@ target_link_libraries(claw_modbus_driver_test PRIVATE clawplan_claw_driver)
 clawplan_add_test(claw_plant_modbus_server_test plant_modbus_server_test.cc)
 target_link_libraries(claw_plant_modbus_server_test PRIVATE clawplan_claw_driver
                       PkgConfig::LIBMODBUS)
+
+# The driver's reply handling as plain functions (also fuzzed, tests/fuzz).
+clawplan_add_test(claw_modbus_reply_test modbus_reply_test.cc)
+target_link_libraries(claw_modbus_reply_test PRIVATE clawplan_claw_driver)

@@ -247,5 +247,71 @@ TEST(FrictionLink, ThetaMinFromFriction) {
   EXPECT_NEAR(*ThetaMinFromFriction(10, DegToRad(30)), 0.0, 0);
 }
 
+// Regressions found by tests/fuzz (analyze_request_fuzzer, input
+// tests/fuzz/regressions/analyze_request_fuzzer/contact_finder_ring_overflow.pb).
+// 1. The contact finder converted d2 * scale to int for every grid
+//    candidate, undefined once far points make that beyond INT_MAX or Inf
+//    (UBSan: "inf is outside the range of representable values of type
+//    'int'"; the clang fuzz build traps on it, gcc's -fsanitize=undefined
+//    does not check float casts). Far (but supported) outliers must leave
+//    the contacts of the ordinary points exactly as they are.
+// 2. Coordinates near 1e300 are finite, but their squared differences are
+//    Inf: the radius grid then looped forever (cell size growing to Inf).
+//    They are refused now, naming the point.
+std::vector<Eigen::Vector3d> FuzzRegressionGrid() {
+  std::vector<Eigen::Vector3d> P;
+  for (int j = 0; j < 12; ++j) {
+    for (int i = 0; i < 12; ++i) {
+      P.emplace_back(i * 1e-3, j * 1e-3, 0.4e-3 * std::sin(1.7 * i + 2.3 * j));
+    }
+  }
+  return P;
+}
+
+DiscriminatorOptions FuzzRegressionOptions() {
+  DiscriminatorOptions o;
+  o.hook_radius_m = 1.5e-3;
+  o.include_boundary = true;  // the outliers would move the footprint
+  o.num_threads = 1;
+  return o;
+}
+
+TEST(DiscriminatorCases, FarOutliersLeaveTheContactsUnchanged) {
+  const std::vector<Eigen::Vector3d> P = FuzzRegressionGrid();
+  Result<ContactSet> plain = FindContacts(P, FuzzRegressionOptions());
+  ASSERT_TRUE(plain.ok()) << plain.status().ToString();
+  ASSERT_FALSE(plain->contacts.empty());
+
+  std::vector<Eigen::Vector3d> Q = P;  // outliers last: indices unchanged
+  Q.emplace_back(0.0, 0.0, 4.4999302294453146e+45);
+  Q.emplace_back(-4.4658129466575636e+39, -5.77874469868716e+20, 4.5000076658249317e+45);
+  Q.emplace_back(1.6436709313281726e+30, 1.5269968376096076e+17, -4.500018380911004e+45);
+  Q.emplace_back(0.0, 4.4997765316905995e+45, 0.0);
+  Result<ContactSet> with = FindContacts(Q, FuzzRegressionOptions());
+  ASSERT_TRUE(with.ok()) << with.status().ToString();
+  ASSERT_EQ(with->contacts.size(), plain->contacts.size());
+  for (std::size_t i = 0; i < plain->contacts.size(); ++i) {
+    EXPECT_EQ(with->contacts[i].triangle, plain->contacts[i].triangle) << i;
+    EXPECT_EQ(with->contacts[i].centre, plain->contacts[i].centre) << i;
+  }
+}
+
+TEST(DiscriminatorCases, CoordinatesWhoseSquaresOverflowAreRefused) {
+  std::vector<Eigen::Vector3d> Q = FuzzRegressionGrid();
+  Q.emplace_back(1e308, -1e308, 1e308);
+  Q.emplace_back(0.0, 0.0, 4.4999302294453146e+303);
+  Result<ContactSet> r = FindContacts(Q, FuzzRegressionOptions());
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.status().code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(r.status().message(),
+            "point 144 has a coordinate beyond the supported magnitude of 1e50 m");
+
+  DiscriminatorOptions o = FuzzRegressionOptions();
+  o.hook_radius_m = 1e300;
+  r = FindContacts(FuzzRegressionGrid(), o);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.status().code(), StatusCode::kInvalidArgument);
+}
+
 }  // namespace
 }  // namespace clawplan

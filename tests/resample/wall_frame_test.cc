@@ -234,5 +234,22 @@ TEST(WallFrame, ApplyRejectsBadFrames) {
   EXPECT_EQ(empty.origin, Eigen::Vector3d(1, 2, 3));
 }
 
+// Regression found by tests/fuzz (analyze_request_fuzzer, input
+// tests/fuzz/regressions/analyze_request_fuzzer/wall_frame_covariance_overflow_internal.pb):
+// finite points near +-1e308 overflow the covariance, and the failing
+// eigen-decomposition was reported as INTERNAL (a bug) instead of bad input.
+TEST(WallFrame, CovarianceOverflowIsInvalidArgumentNotInternal) {
+  PointPatch p;
+  for (int j = 0; j < 6; ++j) {
+    for (int i = 0; i < 6; ++i) p.points.emplace_back(i * 1e-3, j * 1e-3, 0.0);
+  }
+  p.points.emplace_back(1e308, -1e308, 1e308);
+  p.points.emplace_back(-1e308, 1e308, -1e308);
+  Result<WallFrame> frame = EstimateWallFrame(p, WallFrameOptions{});
+  ASSERT_FALSE(frame.ok());
+  EXPECT_EQ(frame.status().code(), StatusCode::kInvalidArgument) << frame.status().ToString();
+  EXPECT_NE(frame.status().message().find("covariance overflows"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace clawplan

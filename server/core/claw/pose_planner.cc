@@ -82,6 +82,11 @@ class Coverage {
   bool Segment(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
     if (!valid_) return false;
     const double len = (b - a).norm();
+    // A segment longer than the box's diagonal cannot lie inside it; NaN
+    // (hooks at overflowing positions: 10,000 hooks 1e308 m apart) cannot
+    // either. Returning early also keeps n in int's range: converting a
+    // huge or NaN count was undefined (found by tests/fuzz).
+    if (!(len <= std::hypot(ix1_ - ix0_, iy1_ - iy0_))) return false;
     const int n = static_cast<int>(std::ceil(len / (0.5 * cell_))) + 1;
     for (int k = 0; k <= n; ++k) {
       const Eigen::Vector2d q = a + (b - a) * (static_cast<double>(k) / n);
@@ -371,13 +376,29 @@ Result<PosePlan> PlanClawPosesWithContacts(PointsView points, const ContactSet& 
   } else {
     plan.range = {coverage.x0(), coverage.x1(), coverage.y0(), coverage.y1()};
   }
+  // Grid sizes are counted in doubles and checked against max_poses before
+  // any becomes a size_t: a wide range over a tiny step (or a tiny yaw
+  // step) counts far beyond 2^64, and converting such a double to size_t
+  // is undefined behaviour (found by tests/fuzz/analyze_request_fuzzer);
+  // the yaws are only listed once the search is known to fit.
   auto count = [](double lo, double hi, double step) {
-    return static_cast<std::size_t>(std::floor((hi - lo) / step * (1 + 1e-12) + 1e-9)) + 1;
+    return std::floor((hi - lo) / step * (1 + 1e-12) + 1e-9) + 1;
   };
-  plan.nx = count(plan.range.x_min, plan.range.x_max, plan.step);
-  plan.ny = count(plan.range.y_min, plan.range.y_max, plan.step);
-  if (options.yaw_max_rad > options.yaw_min_rad) {
-    const std::size_t n = count(options.yaw_min_rad, options.yaw_max_rad, options.yaw_step_rad);
+  const double nx = count(plan.range.x_min, plan.range.x_max, plan.step);
+  const double ny = count(plan.range.y_min, plan.range.y_max, plan.step);
+  const bool yaw_range = options.yaw_max_rad > options.yaw_min_rad;
+  const double nyaw =
+      yaw_range ? count(options.yaw_min_rad, options.yaw_max_rad, options.yaw_step_rad) : 1;
+  const double searched = nx * ny * nyaw;
+  if (!(searched <= static_cast<double>(options.max_poses))) {
+    return ResourceExhausted("pose search of " + Num(searched) +
+                             " poses exceeds PosePlannerOptions.max_poses (" +
+                             std::to_string(options.max_poses) + ")");
+  }
+  plan.nx = static_cast<std::size_t>(nx);
+  plan.ny = static_cast<std::size_t>(ny);
+  if (yaw_range) {
+    const std::size_t n = static_cast<std::size_t>(nyaw);
     for (std::size_t k = 0; k < n; ++k) {
       plan.yaws.push_back(options.yaw_min_rad + static_cast<double>(k) * options.yaw_step_rad);
     }
@@ -385,13 +406,6 @@ Result<PosePlan> PlanClawPosesWithContacts(PointsView points, const ContactSet& 
     plan.yaws.push_back(options.yaw_min_rad);
   }
   sum.yaws = static_cast<int>(plan.yaws.size());
-  const double searched = static_cast<double>(plan.nx) * static_cast<double>(plan.ny) *
-                          static_cast<double>(plan.yaws.size());
-  if (searched > static_cast<double>(options.max_poses)) {
-    return ResourceExhausted("pose search of " + Num(searched) +
-                             " poses exceeds PosePlannerOptions.max_poses (" +
-                             std::to_string(options.max_poses) + ")");
-  }
   sum.poses_searched = static_cast<std::size_t>(searched);
 
   // Grasp tests: once per yaw and secondary claw.

@@ -255,6 +255,15 @@ class ContactFinder {
     return false;
   }
 
+  // A scaled squared distance as a ring index, saturated at kRings. A far
+  // candidate's d2 can be huge or +Inf (coordinates near 1e300 are finite
+  // but their squared differences overflow), and converting a double that
+  // is out of int's range to int is undefined behaviour (found by
+  // tests/fuzz/analyze_request_fuzzer).
+  static int RingIndex(double scaled) {
+    return scaled < kRings ? static_cast<int>(scaled) : kRings;
+  }
+
   // Fills scratch with N(a) (every other point within 2r(1+tau) of a),
   // bucketed by distance rings, nearest ring first, with coordinates
   // relative to a. Recomputed in both passes: storing N(a) would cost
@@ -269,7 +278,7 @@ class ContactFinder {
       // Branch-free: write every candidate, keep it by advancing k (about
       // one candidate in five is kept, too unpredictable for a branch).
       if (k == s.raw.size()) s.raw.resize(2 * k);
-      s.raw[k] = {dx, dy, dz, d2, j, std::min(kRings - 1, static_cast<int>(d2 * ring_scale))};
+      s.raw[k] = {dx, dy, dz, d2, j, std::min(kRings - 1, RingIndex(d2 * ring_scale))};
       k += (d2 <= max_side2_) & (j != a);
     });
     std::size_t start[kRings + 1] = {};
@@ -297,7 +306,7 @@ class ContactFinder {
   // Number of leading neighbours in rings that can hold a point closer
   // than sqrt(d2) to a.
   std::size_t NeighboursWithin(const Scratch& s, double d2) const {
-    const int ring = static_cast<int>(d2 * (kRings / max_side2_));
+    const int ring = RingIndex(d2 * (kRings / max_side2_));
     return ring >= kRings ? s.neighbours.size() : s.ring_end[ring];
   }
 
@@ -476,12 +485,26 @@ Result<ContactSet> FindContacts(PointsView points, const DiscriminatorOptions& o
     return InvalidArgument("too many points: " + std::to_string(points.size()) +
                            " (at most 4294967294)");
   }
+  // Finite is not enough: the geometry squares distances (and multiplies
+  // squares), so coordinates or a radius near 1e300 overflow to Inf/NaN,
+  // which made the radius grid loop forever and its cell conversions
+  // undefined (found by tests/fuzz/analyze_request_fuzzer). No scan is
+  // within orders of magnitude of kMaxMagnitudeM.
+  constexpr double kMaxMagnitudeM = 1e50;
+  if (!(options.hook_radius_m <= kMaxMagnitudeM)) {
+    return InvalidArgument("hook radius " + std::to_string(options.hook_radius_m) +
+                           " m is beyond the supported magnitude of 1e50 m");
+  }
   std::vector<Vec> copy(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
     copy[i] = points[i];
     if (!copy[i].allFinite()) {
       return InvalidArgument("point " + std::to_string(i) +
                              " has a non-finite coordinate");
+    }
+    if (!(copy[i].cwiseAbs().maxCoeff() <= kMaxMagnitudeM)) {
+      return InvalidArgument("point " + std::to_string(i) +
+                             " has a coordinate beyond the supported magnitude of 1e50 m");
     }
   }
   ContactFinder finder(std::move(copy), options);

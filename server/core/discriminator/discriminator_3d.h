@@ -58,8 +58,9 @@ struct DiscriminatorResult {
 };
 
 // Steps 1-6: every contact of `points`. Fails with INVALID_ARGUMENT on bad
-// options (see ValidateDiscriminatorOptions), non-finite coordinates (the
-// message names the point index) or more than 2^32 - 1 points; CANCELLED if
+// options (see ValidateDiscriminatorOptions), non-finite coordinates or
+// coordinates beyond +-1e50 m (the message names the point index), a hook
+// radius beyond 1e50 m, or more than 2^32 - 1 points; CANCELLED if
 // options.should_stop returned true.
 Result<ContactSet> FindContacts(PointsView points,
                                 const DiscriminatorOptions& options);

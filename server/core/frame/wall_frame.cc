@@ -64,6 +64,15 @@ Result<WallFrame> EstimateWallFrame(const PointPatch& patch,
   }
   cov /= static_cast<double>(n);
 
+  // Finite points far apart (near 1e300) overflow the covariance (or its
+  // centroid); that is bad input, not the INTERNAL error the failing
+  // eigen-decomposition would report (found by
+  // tests/fuzz/analyze_request_fuzzer).
+  if (!cov.allFinite() || !centroid.allFinite()) {
+    return InvalidArgument(
+        "wall frame: the points' covariance overflows (coordinates too large to fit a plane)" +
+        (patch.source.empty() ? std::string() : " in " + patch.source));
+  }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
   if (eig.info() != Eigen::Success) {
     return Internal("wall frame: eigen-decomposition of the covariance failed");
