@@ -301,6 +301,12 @@ TEST(TiledDiscriminator, RejectsBadInput) {
   auto r = DiscriminateTiled(pts, Options(10e-6, 40, false), Counts(2));
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.status().ToString().find("point 3"), std::string::npos);
+  pts[2].y() = -1e60;
+  r = DiscriminateTiled(pts, Options(10e-6, 40, false), Counts(2));
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.status().message().find("point 2 has a coordinate beyond"), std::string::npos)
+      << r.status().message();
+  pts[2].y() = 0;
   pts[3].x() = 0;
   TilingOptions bad = Counts(0);
   EXPECT_FALSE(DiscriminateTiled(pts, Options(10e-6, 40, false), bad).ok());

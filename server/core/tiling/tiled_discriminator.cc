@@ -46,6 +46,11 @@ Result<TilePlan> PlanTiles(PointsView points, const DiscriminatorOptions& option
     if (!points[i].allFinite()) {
       return InvalidArgument("point " + std::to_string(i) + " has a non-finite coordinate");
     }
+    // FindContacts' own limit, checked here to name the global index.
+    if (!(points[i].cwiseAbs().maxCoeff() <= 1e50)) {
+      return InvalidArgument("point " + std::to_string(i) +
+                             " has a coordinate beyond the supported magnitude of 1e50 m");
+    }
   }
   const double r = options.hook_radius_m, tau = options.tolerance;
   const double halo = tiling.halo_override_m >= 0 ? tiling.halo_override_m
