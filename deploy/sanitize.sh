@@ -64,7 +64,8 @@ case "$mode" in
     build_targets=(grasp_server grasp_client claw_adapter
                    service_unit_test grasp_service_test plan_grasp_test
                    client_retry_policy_test planner_client_test plan_grasp_client_test
-                   remote_cli_test claw_adapter_test claw_adapter_units_test)
+                   remote_cli_test fan_out_test tile_request_test
+                   claw_adapter_test claw_adapter_units_test)
     test_dirs=(tests/service tests/client tests/adapter)
     # Only the targets above are built: tests of other executables that
     # live in these folders show up as <target>_NOT_BUILT placeholders.

@@ -70,5 +70,33 @@ TEST(HookSweep, IndexMatchesLinearScanOnRandomData) {
   }
 }
 
+// Found by tests/fuzz/plan_grasp_request_fuzzer (input kept in
+// tests/fuzz/regressions/plan_grasp_request_fuzzer/): a rest position far
+// from every target made the bin number overflow long long (undefined
+// behaviour), and targets spread far wider than the bin width would need
+// an unbounded bin count. Both now give the linear scan's answer.
+TEST(HookSweep, FarRestPositionsAndWidelySpreadTargetsMatchTheLinearScan) {
+  DirectionResult g;
+  g.direction = {0, -1, 0};
+  g.graspable_triangles = {Tri(0, 0.0, 1.0, 0.1), Tri(3, 1e40, 5.0, 0.2),
+                           Tri(6, -1e35, 2.0, 0.3), Tri(9, 2e-5, 0.5, 0.4)};
+  const Eigen::Vector2d d(0, -1);
+  const HookSweepIndex index(g, d, 1e-5);
+  const Eigen::Vector2d rests[] = {{-2.6e33, 3}, {2.6e33, 3},  {0, 3}, {1e40, 8},
+                                   {-1e35, 2.5}, {2e-5, 0.75}, {1e300, 0}, {-1e300, 0}};
+  for (const Eigen::Vector2d& rest : rests) {
+    const HookCatch want = SweepHook(g, d, rest, 4, 1e-5);
+    const HookCatch got = index.Sweep(rest, 4, 1e-5);
+    ASSERT_EQ(got.caught, want.caught) << rest.transpose();
+    if (want.caught) {
+      EXPECT_EQ(got.triangle, want.triangle) << rest.transpose();
+      EXPECT_EQ(got.travel_m, want.travel_m);
+    }
+  }
+  EXPECT_TRUE(index.Sweep({1e40, 8}, 4, 1e-5).caught);
+  EXPECT_TRUE(index.Sweep({0, 3}, 4, 1e-5).caught);
+  EXPECT_FALSE(index.Sweep({-2.6e33, 3}, 4, 1e-5).caught);
+}
+
 }  // namespace
 }  // namespace clawplan

@@ -34,19 +34,27 @@ HookSweepIndex::HookSweepIndex(const DirectionResult& grasp, const Eigen::Vector
       targets_(grasp.graspable_triangles) {
   if (targets_.empty()) return;
   std::vector<Target> all(targets_.size());
-  long long lo = 0, hi = 0;
+  double l_max = 0;
   for (std::size_t i = 0; i < targets_.size(); ++i) {
     const Eigen::Vector2d o = targets_[i].centre.head<2>();
     all[i] = {o.dot(d_), o.dot(p_), static_cast<std::uint32_t>(i)};
-    const long long b = static_cast<long long>(std::floor(all[i].l / bin_width_));
-    if (i == 0 || b < lo) lo = b;
-    if (i == 0 || b > hi) hi = b;
+    if (i == 0 || all[i].l < l_min_) l_min_ = all[i].l;
+    if (i == 0 || all[i].l > l_max) l_max = all[i].l;
   }
-  l_min_bin_ = lo;
-  bins_.resize(static_cast<std::size_t>(hi - lo + 1));
+  l_abs_max_ = std::max(std::abs(l_min_), std::abs(l_max));
+  // Bins are only a filter (Sweep's exact test decides), so their width
+  // may grow: targets spread far wider than the tolerance (coordinates up
+  // to the core's 1e50 m) would otherwise need an unbounded bin count, and
+  // a double bin number beyond long long's range is undefined behaviour
+  // (found by tests/fuzz/plan_grasp_request_fuzzer).
+  const double max_bins = 4.0 * static_cast<double>(all.size()) + 16;
+  if (!((l_max - l_min_) / bin_width_ < max_bins - 1)) bin_width_ = (l_max - l_min_) / (max_bins - 2);
+  const std::size_t n_bins =
+      static_cast<std::size_t>(std::floor((l_max - l_min_) / bin_width_)) + 1;
+  bins_.resize(n_bins);
   for (const Target& t : all) {
-    const long long b = static_cast<long long>(std::floor(t.l / bin_width_));
-    bins_[static_cast<std::size_t>(b - lo)].push_back(t);
+    const double b = std::floor((t.l - l_min_) / bin_width_);
+    bins_[std::min(n_bins - 1, static_cast<std::size_t>(std::max(0.0, b)))].push_back(t);
   }
   for (auto& bin : bins_) {
     std::sort(bin.begin(), bin.end(), [](const Target& a, const Target& b) {
@@ -62,14 +70,17 @@ HookCatch HookSweepIndex::Sweep(const Eigen::Vector2d& rest, double stroke_m,
   const double s0 = rest.dot(d_), l0 = rest.dot(p_);
   // Bins of l0 +- tol, padded by far more than the rounding difference
   // between the absolute (binned) and relative (tested) lateral offsets.
-  const double pad = 1e-9 * (bin_width_ + std::abs(l0));
-  const long long b_lo =
-      std::max(l_min_bin_, static_cast<long long>(std::floor((l0 - tol - pad) / bin_width_)));
-  const long long b_hi =
-      std::min(l_min_bin_ + static_cast<long long>(bins_.size()) - 1,
-               static_cast<long long>(std::floor((l0 + tol + pad) / bin_width_)));
-  for (long long b = b_lo; b <= b_hi; ++b) {
-    const std::vector<Target>& bin = bins_[static_cast<std::size_t>(b - l_min_bin_)];
+  const double pad = 1e-9 * (bin_width_ + std::abs(l0) + l_abs_max_);
+  // Bin numbers in double, clamped to the bins before any conversion: a
+  // rest position far from every target lies outside long long's range.
+  const double last = static_cast<double>(bins_.size() - 1);
+  const double lo = std::floor((l0 - tol - pad - l_min_) / bin_width_);
+  const double hi = std::floor((l0 + tol + pad - l_min_) / bin_width_);
+  if (!(hi >= 0 && lo <= last)) return best;  // also NaN
+  const std::size_t b_lo = static_cast<std::size_t>(std::max(0.0, lo));
+  const std::size_t b_hi = static_cast<std::size_t>(std::min(last, hi));
+  for (std::size_t b = b_lo; b <= b_hi; ++b) {
+    const std::vector<Target>& bin = bins_[b];
     // The travel is computed exactly as SweepHook does, from the points,
     // so the window test below is the authoritative one; the binary search
     // only starts a little early.

@@ -68,8 +68,11 @@ class HookSweepIndex {
   };
   Eigen::Vector2d d_ = Eigen::Vector2d(0, -1), p_ = Eigen::Vector2d(1, 0);
   double bin_width_ = 1;
-  long long l_min_bin_ = 0;
-  std::vector<std::vector<Target>> bins_;  // by floor(l / w) - l_min_bin_, sorted by (s, index)
+  double l_min_ = 0;      // smallest l of the targets
+  double l_abs_max_ = 0;  // largest |l|, for the rounding pad
+  // By floor((l - l_min_) / bin_width_), sorted by (s, index). At most
+  // 4n + 16 bins: the width grows when the targets spread wider.
+  std::vector<std::vector<Target>> bins_;
   std::vector<GraspableTriangle> targets_;
 };
 
