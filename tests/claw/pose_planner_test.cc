@@ -433,5 +433,24 @@ TEST(PosePlanner, HooksAtOverflowingPositionsAreSimplyUncovered) {
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 60);
 }
 
+// Regression found by tests/fuzz (plan_grasp_request_fuzzer, input
+// tests/fuzz/regressions/plan_grasp_request_fuzzer/ranking_huge_stroke_quantise.pb):
+// a stroke of 1e300 m gave stroke reserves whose 1e-9 quantisation was out
+// of int64's range, and the ranking negated the result (undefined for
+// INT64_MIN). Reserves now saturate and the ranking does not negate.
+TEST(PosePlanner, HugeStrokeRanksWithoutOverflow) {
+  ClawModel claw = SmallClaw();
+  claw.stroke_m = 1e300;
+  Result<PosePlan> plan = PlanClawPoses(TwoBandWall(24, kUp, kDown).points, claw, SmallOptions());
+  ASSERT_TRUE(plan.ok()) << plan.status().ToString();
+  Result<PosePlan> again = PlanClawPoses(TwoBandWall(24, kUp, kDown).points, claw, SmallOptions());
+  ASSERT_TRUE(again.ok());
+  ASSERT_EQ(plan->poses.size(), again->poses.size());
+  for (std::size_t i = 0; i < plan->poses.size(); ++i) {
+    EXPECT_EQ(plan->poses[i].x_m, again->poses[i].x_m);
+    EXPECT_EQ(plan->poses[i].y_m, again->poses[i].y_m);
+  }
+}
+
 }  // namespace
 }  // namespace clawplan

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numbers>
 #include <sstream>
 #include <tuple>
@@ -145,14 +146,23 @@ struct Candidate {
 };
 
 bool Before(const Candidate& a, const Candidate& b) {
-  // Larger is better for the first six keys; the tie key ascends.
-  return std::make_tuple(!a.feasible, !a.full, -a.claws, -a.hooks, -a.reserve_q, -a.margin_q,
-                         a.yaw, a.row, a.col) <
-         std::make_tuple(!b.feasible, !b.full, -b.claws, -b.hooks, -b.reserve_q, -b.margin_q,
-                         b.yaw, b.row, b.col);
+  // Larger is better for claws, hooks, reserve and margin: b's value on the
+  // left (not a negation, which overflows for INT64_MIN); the tie key ascends.
+  return std::make_tuple(!a.feasible, !a.full, b.claws, b.hooks, b.reserve_q, b.margin_q, a.yaw,
+                         a.row, a.col) <
+         std::make_tuple(!b.feasible, !b.full, a.claws, a.hooks, a.reserve_q, a.margin_q, b.yaw,
+                         b.row, b.col);
 }
 
-std::int64_t Quantise(double v) { return static_cast<std::int64_t>(std::llround(v * 1e9)); }
+// v in units of 1e-9, saturated: a huge stroke (1e300 m) makes a reserve
+// whose llround is out of range (found by plan_grasp_request_fuzzer); NaN
+// ranks lowest.
+std::int64_t Quantise(double v) {
+  const double q = v * 1e9;
+  if (std::isnan(q)) return std::numeric_limits<std::int64_t>::min();
+  constexpr double kLimit = 9.2e18;  // below 2^63
+  return static_cast<std::int64_t>(std::llround(std::clamp(q, -kLimit, kLimit)));
+}
 
 struct Plan {
   explicit Plan(const ClawModel& c) : claw(c) {}
