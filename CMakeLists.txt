@@ -32,12 +32,24 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 
-# Geometry core: no gRPC, no PCL in its headers. Linked by the server, the
-# client tools and the tests alike.
-add_subdirectory(server/core)
-add_subdirectory(proto)
-add_subdirectory(server)
-add_subdirectory(client)
+include(GNUInstallDirs)
+include(cmake/ClawplanTargets.cmake)
+
+# The products' executables (grasp_server, grasp_client, claw_adapter,
+# sim_claw) land in <build>/bin; test executables stay beside their folder.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# One folder a product (README.md, "Layout"):
+add_subdirectory(core)      # clawplan::core, the geometry library (no gRPC)
+add_subdirectory(proto)     # grasp.v1 and its codecs (clawplan::proto, clawplan::api)
+add_subdirectory(flags)     # the command-line flags library of every tool
+add_subdirectory(server)    # grasp_server, the gRPC service
+add_subdirectory(client)    # clawplan::client, the C++ client library
+add_subdirectory(cli)       # grasp_client, the reference command-line tool
+add_subdirectory(robot)     # claw driver, controller, adapter and the simulated claw
+unset(CMAKE_RUNTIME_OUTPUT_DIRECTORY)
+
+include(cmake/ClawplanInstall.cmake)
 
 if(CLAWPLAN_BUILD_TESTS)
   enable_testing()

@@ -1,4 +1,27 @@
-# server/: the geometry core (core/), the wire-format codecs (api/) and the
-# gRPC service (service/, grasp_server).
-add_subdirectory(api)
-add_subdirectory(service)
+# grasp_server: the grasp.v1.GraspPlanner gRPC service. clawplan_service
+# holds everything but main(), so tests can link the pieces (config parsing,
+# admission, the chunk protocol) directly. Headers: "server/NAME.h".
+find_package(gRPC CONFIG REQUIRED)
+find_package(spdlog REQUIRED)
+
+add_library(clawplan_service STATIC
+  admission_control.cc
+  call_cancellation.cc
+  call_log.cc
+  grasp_server.cc
+  grasp_service.cc
+  patch_analyzer.cc
+  patch_assembler.cc
+  server_config.cc
+  server_credentials.cc
+  shutdown_signal.cc
+  token_auth.cc
+)
+target_include_directories(clawplan_service PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(clawplan_service
+  PUBLIC clawplan_api clawplan_flags gRPC::grpc++ spdlog::spdlog Threads::Threads
+  PRIVATE gRPC::grpc++_reflection)
+target_compile_definitions(clawplan_service PRIVATE CLAWPLAN_VERSION="${PROJECT_VERSION}")
+
+add_executable(grasp_server grasp_server_main.cc)
+target_link_libraries(grasp_server PRIVATE clawplan_service)

@@ -12,9 +12,9 @@
 
 #include <benchmark/benchmark.h>
 
-#include "core/discriminator/discriminator_3d.h"
-#include "core/synth/synthetic_wall.h"
-#include "core/tiling/tiled_discriminator.h"
+#include "clawplan/discriminator/discriminator_3d.h"
+#include "clawplan/synth/synthetic_wall.h"
+#include "clawplan/tiling/tiled_discriminator.h"
 #include "oracle/brute_force_discriminator.h"
 
 namespace clawplan {

@@ -10,10 +10,10 @@
 
 #include <benchmark/benchmark.h>
 
-#include "core/claw/pose_planner.h"
-#include "core/discriminator/discriminator_3d.h"
-#include "core/synth/synthetic_wall.h"
-#include "core/units.h"
+#include "clawplan/claw/pose_planner.h"
+#include "clawplan/discriminator/discriminator_3d.h"
+#include "clawplan/synth/synthetic_wall.h"
+#include "clawplan/units.h"
 
 namespace clawplan {
 namespace {

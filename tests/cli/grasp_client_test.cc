@@ -11,9 +11,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "core/io/scan_reader.h"
-#include "core/pipeline/analysis.h"
-#include "core/synth/synthetic_wall.h"
+#include "clawplan/io/scan_reader.h"
+#include "clawplan/pipeline/analysis.h"
+#include "clawplan/synth/synthetic_wall.h"
 #include "support/command_run.h"
 #include "support/temp_dir.h"
 

@@ -1,5 +1,5 @@
-# Client library and grasp_client's remote commands, against a real
-# grasp_server on loopback (tests/support/server_process.h).
+# The client library (client/) against a real grasp_server on loopback
+# (tests/support/server_process.h).
 clawplan_add_test(client_retry_policy_test retry_policy_test.cc)
 target_link_libraries(client_retry_policy_test PRIVATE clawplan_client)
 
@@ -15,14 +15,6 @@ target_link_libraries(plan_grasp_client_test PRIVATE clawplan_client clawplan_te
 target_compile_definitions(plan_grasp_client_test PRIVATE
   GRASP_SERVER="$<TARGET_FILE:grasp_server>")
 add_dependencies(plan_grasp_client_test grasp_server)
-
-clawplan_add_test(remote_cli_test remote_cli_test.cc unused_loopback_address.cc)
-target_link_libraries(remote_cli_test PRIVATE clawplan_cli clawplan_test_support
-                      clawplan_test_wall_requests nlohmann_json::nlohmann_json)
-target_compile_definitions(remote_cli_test PRIVATE
-  GRASP_SERVER="$<TARGET_FILE:grasp_server>"
-  GRASP_CLIENT="$<TARGET_FILE:grasp_client>")
-add_dependencies(remote_cli_test grasp_server grasp_client)
 
 clawplan_add_test(fan_out_test fan_out_test.cc)
 target_link_libraries(fan_out_test PRIVATE clawplan_client clawplan_test_support

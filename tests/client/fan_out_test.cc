@@ -3,7 +3,7 @@
 // in tiles returns exactly what one server answers for the whole scan, the
 // tiles spread over all three servers, and killing one server mid-run costs
 // retries, not exactness.
-#include "lib/fan_out_analysis.h"
+#include "clawplan/client/fan_out_analysis.h"
 
 #include <google/protobuf/util/message_differencer.h>
 #include <gtest/gtest.h>
@@ -19,7 +19,7 @@
 
 #include "api/request_codec.h"
 #include "api/response_codec.h"
-#include "core/discriminator/discriminator_3d.h"
+#include "clawplan/discriminator/discriminator_3d.h"
 #include "support/server_process.h"
 #include "support/wall_requests.h"
 

@@ -7,10 +7,10 @@
 
 #include "api/plan_codec.h"
 #include "api/request_codec.h"
-#include "claw/claw_test_walls.h"
-#include "core/claw/pose_planner.h"
-#include "core/units.h"
-#include "lib/planner_client.h"
+#include "core/claw/claw_test_walls.h"
+#include "clawplan/claw/pose_planner.h"
+#include "clawplan/units.h"
+#include "clawplan/client/planner_client.h"
 #include "support/server_process.h"
 #include "unused_loopback_address.h"
 

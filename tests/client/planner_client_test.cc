@@ -1,7 +1,7 @@
 // PlannerClient and AnalyzeStream against a real grasp_server on loopback:
 // retries (unreachable server, a full queue), no retry where it is pointless,
 // the total deadline, bearer tokens, and chunked streaming equal to Analyze.
-#include "lib/planner_client.h"
+#include "clawplan/client/planner_client.h"
 
 #include <google/protobuf/util/message_differencer.h>
 #include <gtest/gtest.h>
@@ -16,8 +16,8 @@
 #include <vector>
 
 #include "api/request_codec.h"
-#include "core/pipeline/analysis.h"
-#include "lib/analyze_stream.h"
+#include "clawplan/pipeline/analysis.h"
+#include "clawplan/client/analyze_stream.h"
 #include "support/server_process.h"
 #include "support/temp_dir.h"
 #include "support/test_certificates.h"

@@ -1,9 +1,9 @@
 // The retry rule of the client library, without a server.
-#include "lib/retry_policy.h"
+#include "clawplan/client/retry_policy.h"
 
 #include <gtest/gtest.h>
 
-#include "lib/planner_client.h"
+#include "clawplan/client/planner_client.h"
 
 namespace clawplan::client {
 namespace {

@@ -1,11 +1,19 @@
-add_library(clawplan_oracle_cases STATIC oracle_cases.cc)
-target_include_directories(clawplan_oracle_cases PUBLIC ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(clawplan_oracle_cases PUBLIC Eigen3::Eigen)
+# Tests of the geometry core, one folder a concept (core/<concept>).
+add_subdirectory(base)
+add_subdirectory(geometry)
+add_subdirectory(discriminator)
+add_subdirectory(io)
+add_subdirectory(frame)
+add_subdirectory(resample)
+add_subdirectory(profile)
+add_subdirectory(roughness)
+add_subdirectory(synth)
+add_subdirectory(tiling)
+add_subdirectory(claw)
 
-clawplan_add_test(discriminator_oracle_test discriminator_oracle_test.cc)
-target_link_libraries(discriminator_oracle_test PRIVATE clawplan_oracle_cases)
-
-clawplan_add_test(discriminator_cases_test discriminator_cases_test.cc)
-clawplan_add_test(orient2d_test orient2d_test.cc)
-clawplan_add_test(paper_trends_test paper_trends_test.cc)
-clawplan_add_test(units_test units_test.cc)
+# The layering: no core source includes gRPC, protobuf, spdlog or a concept
+# its library does not declare (core/CMakeLists.txt), and no internal header
+# is reachable from core/include.
+add_test(NAME core_layering
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.py
+                 ${PROJECT_SOURCE_DIR}/core ${PROJECT_BINARY_DIR}/core_layers.txt)

@@ -18,8 +18,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "claw/modbus_reply.h"
-#include "claw/register_map.h"
+#include "robot/driver/modbus_reply.h"
+#include "robot/driver/register_map.h"
 
 namespace {
 

@@ -12,8 +12,8 @@
 #include "api/plan_codec.h"
 #include "api/request_codec.h"
 #include "api/response_codec.h"
-#include "core/claw/pose_planner.h"
-#include "core/pipeline/analysis.h"
+#include "clawplan/claw/pose_planner.h"
+#include "clawplan/pipeline/analysis.h"
 #include "grasp/v1/grasp.pb.h"
 
 namespace clawplan::fuzz {

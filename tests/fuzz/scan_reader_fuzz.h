@@ -14,7 +14,7 @@
 #include <string>
 #include <string_view>
 
-#include "core/io/scan_reader.h"
+#include "clawplan/io/scan_reader.h"
 
 namespace clawplan::fuzz {
 

@@ -7,7 +7,7 @@
 
 #include <Eigen/Geometry>
 
-#include "core/geometry/orient2d.h"
+#include "geometry/orient2d.h"
 
 namespace clawplan::oracle {
 namespace {

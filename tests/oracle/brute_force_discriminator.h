@@ -13,7 +13,7 @@
 
 #include <Eigen/Core>
 
-#include "core/discriminator/discriminator_options.h"
+#include "clawplan/discriminator/discriminator_options.h"
 
 namespace clawplan::oracle {
 

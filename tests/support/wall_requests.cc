@@ -1,7 +1,7 @@
 #include "support/wall_requests.h"
 
 #include "api/request_codec.h"
-#include "core/synth/synthetic_wall.h"
+#include "clawplan/synth/synthetic_wall.h"
 
 namespace clawplan::testing {
 

@@ -9,8 +9,8 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "core/pipeline/analysis.h"
-#include "core/point_patch.h"
+#include "clawplan/pipeline/analysis.h"
+#include "clawplan/point_patch.h"
 #include "grasp/v1/grasp.pb.h"
 
 namespace clawplan::testing {

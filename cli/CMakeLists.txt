@@ -1,0 +1,33 @@
+# grasp_client, the reference command-line tool: one command a file
+# (analyze, plan, profile, synth, and the remote ones), the result writers
+# for people (output/: SVG, PLY). Headers: "cli/NAME.h", "cli/output/NAME.h".
+add_library(clawplan_output STATIC
+  output/graspability_ply.cc
+  output/graspability_svg.cc
+)
+target_include_directories(clawplan_output PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(clawplan_output PUBLIC clawplan_core)
+
+add_library(clawplan_cli STATIC
+  analysis_flags.cc
+  analyze_command.cc
+  analyze_outputs.cc
+  exit_codes.cc
+  plan_command.cc
+  profile_command.cc
+  remote_analyze.cc
+  remote_bench.cc
+  remote_common.cc
+  remote_info.cc
+  remote_stream.cc
+  response_json.cc
+  synth_command.cc
+  text_output.cc
+)
+target_include_directories(clawplan_cli PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(clawplan_cli PUBLIC clawplan_core clawplan_api clawplan_client
+                      clawplan_output clawplan_claw_json clawplan_flags
+                      nlohmann_json::nlohmann_json)
+
+add_executable(grasp_client grasp_client_main.cc)
+target_link_libraries(grasp_client PRIVATE clawplan_cli)

@@ -1,0 +1,31 @@
+// The analysis flags shared by every command that analyses a cloud
+// (analyze now; plan and the remote modes later), parsed into the core's
+// AnalysisOptions so that every command means the same by the same flag.
+#pragma once
+
+#include <string>
+
+#include "flags/flag_parser.h"
+#include "clawplan/io/scan_reader.h"
+#include "clawplan/pipeline/analysis.h"
+
+namespace clawplan::cli {
+
+// Declares --hook-radius, --theta-min, --direction, --claw-directions,
+// --resample, --resample-method, --crop, --wall-frame, --up,
+// --include-boundary, --threads, --gaussian-cutoff, --no-roughness,
+// --max-points, --units, --drop-non-finite.
+void AddAnalysisFlags(FlagParser& flags);
+
+struct AnalysisConfig {
+  ScanReadOptions read;
+  std::string units_name = "m";
+  AnalysisOptions analysis;
+};
+
+// INVALID_ARGUMENT naming the flag for any value that does not parse or is
+// out of range (the core re-validates, but a flag name is the better
+// message for a person).
+Result<AnalysisConfig> ParseAnalysisFlags(const FlagParser& flags);
+
+}  // namespace clawplan::cli

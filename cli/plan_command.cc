@@ -1,0 +1,409 @@
+#include "cli/plan_command.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/analysis_flags.h"
+#include "cli/exit_codes.h"
+#include "flags/flag_values.h"
+#include "cli/text_output.h"
+#include "clawplan/claw/claw_model_json.h"
+#include "clawplan/claw/holding_force.h"
+#include "clawplan/claw/pose_planner.h"
+#include "clawplan/io/scan_reader.h"
+#include "clawplan/pipeline/analysis.h"
+#include "clawplan/units.h"
+#include "cli/output/graspability_svg.h"
+
+namespace clawplan::cli {
+namespace {
+
+using Json = nlohmann::json;
+
+void DeclareFlags(FlagParser& f) {
+  f.AddSwitch("local", "run the analysis and the planner in this process");
+  AddAnalysisFlags(f);
+  f.AddValue("claw", "FILE.json", "claw model (default: the paper's claw; see --print-claw)");
+  f.AddValue("yaw-range", "DEG", "search yaws in [-DEG, DEG] (default 0: upper claw up the wall)");
+  f.AddValue("yaw-step", "DEG", "yaw step of the search (default 5)");
+  f.AddValue("step", "LEN", "grid step of the claw centres (default stroke / 8)");
+  f.AddValue("top", "K", "poses reported (default 5)");
+  f.AddValue("min-separation", "LEN", "minimum distance between reported centres (default stroke)");
+  f.AddValue("safety-factor", "S", "holding force must exceed weight x S (default 2)");
+  f.AddValue("json", "OUT", "write poses, per-claw details and summary as JSON ('-' = stdout)");
+  f.AddValue("svg", "OUT.svg", "graspability map with the best poses drawn");
+  f.AddSwitch("print-claw", "print the claw model as JSON and exit");
+  f.AddSwitch("quiet", "no progress and no ranking on stdout");
+  f.AddSwitch("help", "show this help");
+}
+
+int Fail(const Status& status, bool input_error) {
+  std::fprintf(stderr, "grasp_client plan: %s\n", status.message().c_str());
+  return ExitCodeFor(status, input_error);
+}
+
+// "12.0 µm" below a millimetre, "1.250 mm" from there.
+std::string Length(double m) {
+  char buf[64];
+  if (std::abs(m) < 1e-3) {
+    std::snprintf(buf, sizeof(buf), "%.1f \u00b5m", m * 1e6);
+  } else {
+    std::snprintf(buf, sizeof(buf), "%.3f mm", m * 1e3);
+  }
+  return buf;
+}
+
+std::string Format(const char* fmt, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), fmt, v);
+  return buf;
+}
+
+Result<double> DegreesFlag(const FlagParser& f, const char* flag, double min, double max,
+                           bool min_included) {
+  const std::string v = *f.Get(flag);
+  Result<double> d = ParseNumber(v, std::string("--") + flag);
+  if (!d.ok()) return d.status();
+  if (!((min_included ? *d >= min : *d > min) && *d <= max)) {
+    return InvalidArgument(std::string("--") + flag + " must be in " + (min_included ? "[" : "(") +
+                           Format("%g", min) + ", " + Format("%g", max) + "] degrees (got '" + v +
+                           "')");
+  }
+  return *d;
+}
+
+// Per secondary claw: the largest travel and the smallest angle margin over
+// its caught hooks (0 when none).
+struct ClawFigures {
+  double max_travel_m = 0, min_margin_rad = 0;
+};
+ClawFigures Figures(const SecondaryClawResult& c) {
+  ClawFigures f;
+  bool first = true;
+  for (const HookResult& h : c.hooks) {
+    if (!h.contact.caught) continue;
+    f.max_travel_m = first ? h.contact.travel_m : std::max(f.max_travel_m, h.contact.travel_m);
+    f.min_margin_rad = first ? h.angle_margin_rad : std::min(f.min_margin_rad, h.angle_margin_rad);
+    first = false;
+  }
+  return f;
+}
+
+std::string Ranking(const PosePlan& plan, const ClawModel& claw) {
+  std::string out;
+  for (std::size_t k = 0; k < plan.poses.size(); ++k) {
+    const ClawPose& p = plan.poses[k];
+    out += "#" + std::to_string(k + 1) + " centre (" + Format("%.4f", p.x_m * 1e3) + ", " +
+           Format("%.4f", p.y_m * 1e3) + ") mm, yaw " + Format("%.1f", RadToDeg(p.yaw_rad)) +
+           " deg" + (p.feasible ? "" : " [infeasible: " + p.infeasible_reason + "]") +
+           (p.partial_coverage ? " [partial coverage]" : "") + "\n";
+    out += "   holding " + Format("%.2f", p.holding.holding_force_n) + " N (weight " +
+           Format("%.2f", p.holding.weight_n) + " N), tolerated wall acceleration " +
+           Format("%.1f", p.holding.max_wall_acceleration_mps2) + " m/s^2 (paper, with driving force: " +
+           Format("%.1f", kPaperVibrationAccelerationDrivenMps2) + " m/s^2)\n";
+    for (const SecondaryClawResult& c : p.claws) {
+      const ClawFigures f = Figures(c);
+      char line[256];
+      std::snprintf(line, sizeof(line), "   %-6s %d/%zu hooks caught (%d locking)",
+                    SecondaryClawName(c.id), c.caught_hooks, c.hooks.size(), c.locking_hooks);
+      out += line;
+      if (c.caught_hooks > 0) {
+        out += ", travel used " + Length(f.max_travel_m) + " of " + Length(claw.stroke_m) +
+               ", angle margin " + Format("%.1f", RadToDeg(f.min_margin_rad)) + " deg, " +
+               Format("%.2f", c.holding_force_n) + " N";
+      }
+      out += "\n";
+    }
+  }
+  return out;
+}
+
+Json Vec(const Eigen::Vector2d& v) { return Json::array({v.x(), v.y()}); }
+Json Vec(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
+
+Json PoseJson(const ClawPose& p, int rank) {
+  Json claws = Json::array();
+  for (const SecondaryClawResult& c : p.claws) {
+    Json hooks = Json::array();
+    for (const HookResult& h : c.hooks) {
+      Json j = {{"hook", h.hook},
+                {"rest_m", Vec(h.rest_xy)},
+                {"path_covered", h.path_covered},
+                {"caught", h.contact.caught}};
+      if (h.contact.caught) {
+        j["travel_m"] = h.contact.travel_m;
+        j["lateral_offset_m"] = h.contact.lateral_offset_m;
+        j["theta_deg"] = RadToDeg(h.contact.theta_rad);
+        j["stroke_reserve_m"] = h.stroke_reserve_m;
+        j["angle_margin_deg"] = RadToDeg(h.angle_margin_rad);
+        j["self_locking"] = h.self_locking;
+        j["contact_centre_m"] = Vec(h.contact.contact_centre);
+        j["contact_normal"] = Vec(h.contact.contact_normal);
+        j["triangle"] = h.contact.triangle;
+      }
+      hooks.push_back(std::move(j));
+    }
+    const ClawFigures f = Figures(c);
+    claws.push_back({{"name", SecondaryClawName(c.id)},
+                     {"drag_wall", Vec(c.drag_wall)},
+                     {"caught_hooks", c.caught_hooks},
+                     {"locking_hooks", c.locking_hooks},
+                     {"max_travel_m", f.max_travel_m},
+                     {"min_angle_margin_deg", RadToDeg(f.min_margin_rad)},
+                     {"holding_force_n", c.holding_force_n},
+                     {"hooks", std::move(hooks)}});
+  }
+  return {{"rank", rank},
+          {"x_m", p.x_m},
+          {"y_m", p.y_m},
+          {"yaw_deg", RadToDeg(p.yaw_rad)},
+          {"feasible", p.feasible},
+          {"infeasible_reason", p.infeasible_reason},
+          {"partial_coverage", p.partial_coverage},
+          {"claws_catching", p.claws_catching},
+          {"caught_hooks", p.caught_hooks},
+          {"min_stroke_reserve_m", p.min_stroke_reserve_m},
+          {"min_angle_margin_deg", RadToDeg(p.min_angle_margin_rad)},
+          {"holding_force_n", p.holding.holding_force_n},
+          {"up_n", p.holding.up_n},
+          {"down_n", p.holding.down_n},
+          {"weight_n", p.holding.weight_n},
+          {"max_wall_acceleration_mps2", p.holding.max_wall_acceleration_mps2},
+          {"claws", std::move(claws)}};
+}
+
+Json PlanJson(const std::string& file, const AnalysisReport& report, const ClawModel& claw,
+              const PosePlannerOptions& o, const PosePlan& plan) {
+  const PosePlannerSummary& s = plan.summary;
+  Json poses = Json::array();
+  for (std::size_t k = 0; k < plan.poses.size(); ++k) {
+    poses.push_back(PoseJson(plan.poses[k], static_cast<int>(k + 1)));
+  }
+  return {{"file", file},
+          {"input_points", report.input_points},
+          {"points", report.analysed.size()},
+          {"origin_m", Vec(report.analysed.origin)},
+          {"coordinates", "x_m, y_m, rest_m and contact_centre_m are relative to origin_m, "
+                          "in the analysed cloud's frame"},
+          {"claw", Json::parse(ClawModelToJson(claw))},
+          {"options",
+           {{"yaw_min_deg", RadToDeg(o.yaw_min_rad)},
+            {"yaw_max_deg", RadToDeg(o.yaw_max_rad)},
+            {"yaw_step_deg", RadToDeg(o.yaw_step_rad)},
+            {"top_k", o.top_k},
+            {"safety_factor", o.safety_factor},
+            {"min_longitudinal_hooks", o.min_longitudinal_hooks}}},
+          {"summary",
+           {{"contacts", s.contacts},
+            {"poses_searched", s.poses_searched},
+            {"poses_covered", s.poses_covered},
+            {"poses_evaluated", s.poses_evaluated},
+            {"feasible_poses", s.feasible_poses},
+            {"yaws", s.yaws},
+            {"position_step_m", s.position_step_m},
+            {"lateral_tolerance_m", s.lateral_tolerance_m},
+            {"nms_min_distance_m", s.nms_min_distance_m},
+            {"grasp_s", s.grasp_s},
+            {"sweep_s", s.sweep_s},
+            {"total_s", s.total_s}}},
+          {"paper_wall_acceleration_driven_mps2", kPaperVibrationAccelerationDrivenMps2},
+          {"paper_wall_acceleration_undriven_mps2", kPaperVibrationAccelerationUndrivenMps2},
+          {"reason", s.reason},
+          {"poses", std::move(poses)}};
+}
+
+Status WriteSvg(const std::string& out, const AnalysisReport& report, const ClawModel& claw,
+                const PosePlan& plan) {
+  std::vector<DirectionPoints> sets;
+  for (const DirectionResult& d : report.discrimination.directions) {
+    sets.push_back({d.direction, d.graspable_points});
+  }
+  SvgOptions svg;
+  svg.title = "Claw poses: r = " + Length(claw.hook_tip_radius_m) + ", theta_min = " +
+              Format("%g", RadToDeg(claw.theta_min_rad)) + " deg, stroke " +
+              Length(claw.stroke_m);
+  for (std::size_t k = 0; k < plan.poses.size(); ++k) {
+    const ClawPose& p = plan.poses[k];
+    DrawnPose d;
+    d.centre = {p.x_m, p.y_m, 0};
+    d.yaw_rad = p.yaw_rad;
+    d.rank = static_cast<int>(k + 1);
+    for (const SecondaryClawResult& c : p.claws) {
+      for (const HookResult& h : c.hooks) {
+        const Eigen::Vector2d end = h.rest_xy + claw.stroke_m * c.drag_wall;
+        d.hook_paths.emplace_back(Eigen::Vector3d(h.rest_xy.x(), h.rest_xy.y(), 0),
+                                  Eigen::Vector3d(end.x(), end.y(), 0));
+        if (h.contact.caught) d.catches.push_back(h.contact.contact_centre);
+      }
+    }
+    svg.poses.push_back(std::move(d));
+  }
+  return WriteGraspabilitySvg(out, report.analysed, sets, svg);
+}
+
+}  // namespace
+
+std::string PlanHelp() {
+  FlagParser f;
+  DeclareFlags(f);
+  return "usage: grasp_client plan FILE --local [flags]\n"
+         "       grasp_client plan --print-claw [--claw FILE.json]\n"
+         "Recommends claw poses (centre, yaw) on the scanned wall in FILE: every secondary\n"
+         "claw's hooks are dragged over the graspable ground; a pose is feasible when the\n"
+         "upper and lower claws catch and the holding force exceeds weight x safety factor.\n"
+         "The scan is prepared as by 'analyze' (--wall-frame, --crop, --resample);\n"
+         "--hook-radius and --theta-min override the claw file.\n\nflags:\n" +
+         f.Help();
+}
+
+int RunPlanCommand(const std::vector<std::string>& args) {
+  FlagParser flags;
+  DeclareFlags(flags);
+  if (Status s = flags.Parse(args); !s.ok()) return Fail(s, false);
+  if (flags.Has("help")) {
+    std::fputs(PlanHelp().c_str(), stdout);
+    return kExitOk;
+  }
+  ClawModel claw;
+  if (auto path = flags.Get("claw")) {
+    Result<ClawModel> c = ReadClawModelFile(*path);
+    if (!c.ok()) return Fail(c.status(), true);
+    claw = *c;
+  }
+  if (flags.Has("print-claw")) {
+    std::fputs(ClawModelToJson(claw).c_str(), stdout);
+    return kExitOk;
+  }
+  for (const char* refused : {"direction", "claw-directions", "include-boundary"}) {
+    if (flags.Has(refused)) {
+      return Fail(InvalidArgument(std::string("--") + refused +
+                                  " is not a plan flag: the claw model gives the drag "
+                                  "directions and boundary contacts are always excluded"),
+                  false);
+    }
+  }
+  if (flags.positional().size() != 1) {
+    return Fail(InvalidArgument("expected exactly one input FILE (see --help)"), false);
+  }
+  if (!flags.Has("local")) {
+    return Fail(InvalidArgument("give --local (plan runs in-process only)"), false);
+  }
+  Result<AnalysisConfig> config = ParseAnalysisFlags(flags);
+  if (!config.ok()) return Fail(config.status(), false);
+  AnalysisOptions analysis = config->analysis;
+  if (flags.Has("hook-radius")) claw.hook_tip_radius_m = analysis.discriminator.hook_radius_m;
+  if (flags.Has("theta-min")) claw.theta_min_rad = analysis.discriminator.theta_min_rad;
+  if (Status s = ValidateClawModel(claw); !s.ok()) return Fail(s, false);
+
+  PosePlannerOptions options;
+  if (flags.Has("yaw-range")) {
+    Result<double> r = DegreesFlag(flags, "yaw-range", 0, 180, true);
+    if (!r.ok()) return Fail(r.status(), false);
+    options.yaw_min_rad = -DegToRad(*r);
+    options.yaw_max_rad = DegToRad(*r);
+  }
+  if (flags.Has("yaw-step")) {
+    Result<double> r = DegreesFlag(flags, "yaw-step", 0, 360, false);
+    if (!r.ok()) return Fail(r.status(), false);
+    options.yaw_step_rad = DegToRad(*r);
+  }
+  if (auto v = flags.Get("step")) {
+    Result<double> s = ParseLengthFlag("step", *v);
+    if (!s.ok()) return Fail(s.status(), false);
+    if (!(*s > 0)) return Fail(InvalidArgument("--step must be > 0 (got '" + *v + "')"), false);
+    options.position_step_m = *s;
+  }
+  if (auto v = flags.Get("top")) {
+    Result<std::size_t> k = ParseCountFlag("top", *v, 1, 100000);
+    if (!k.ok()) return Fail(k.status(), false);
+    options.top_k = static_cast<int>(*k);
+  }
+  if (auto v = flags.Get("min-separation")) {
+    Result<double> s = ParseLengthFlag("min-separation", *v);
+    if (!s.ok()) return Fail(s.status(), false);
+    if (!(*s > 0)) {
+      return Fail(InvalidArgument("--min-separation must be > 0 (got '" + *v + "')"), false);
+    }
+    options.nms_min_distance_m = *s;
+  }
+  if (auto v = flags.Get("safety-factor")) {
+    Result<double> s = ParseNumber(*v, "--safety-factor");
+    if (!s.ok()) return Fail(s.status(), false);
+    if (!(*s >= 1)) {
+      return Fail(InvalidArgument("--safety-factor must be >= 1 (got '" + *v + "')"), false);
+    }
+    options.safety_factor = *s;
+  }
+  options.num_threads = analysis.discriminator.num_threads;
+  options.discriminator_tolerance = analysis.discriminator.tolerance;
+  if (Status s = ValidatePosePlannerOptions(options); !s.ok()) return Fail(s, false);
+
+  const std::string& file = flags.positional()[0];
+  const bool quiet = flags.Has("quiet");
+  Result<PointPatch> patch = ReadScan(file, config->read);
+  if (!patch.ok()) return Fail(patch.status(), true);
+
+  // The analysis of `analyze`, with the claw's tip, theta_min and yaw-0
+  // drag directions: its contacts are what the planner needs.
+  DiscriminatorOptions& d = analysis.discriminator;
+  d.hook_radius_m = claw.hook_tip_radius_m;
+  d.theta_min_rad = claw.theta_min_rad;
+  d.include_boundary = false;
+  d.footprint.reset();
+  d.drag_directions.clear();
+  for (const SecondaryClawModel& c : claw.claws) {
+    const Eigen::Vector2d u = UnitDragDirection(c);
+    d.drag_directions.emplace_back(u.x(), u.y(), 0);
+  }
+  if (!quiet && isatty(STDERR_FILENO)) {
+    d.on_progress = [](double f) {
+      std::fprintf(stderr, "\r  discriminating %3.0f%%", 100 * f);
+      if (f >= 1) std::fputs("\r                      \r", stderr);
+    };
+  }
+  Result<AnalysisReport> report = RunAnalysis(std::move(patch).value(), analysis);
+  if (!report.ok()) {
+    return Fail(report.status(), report.status().code() == StatusCode::kInvalidArgument &&
+                                     report.status().message().find("points") != std::string::npos);
+  }
+  Result<PosePlan> plan = PlanClawPosesWithContacts(report->analysed.points,
+                                                    report->discrimination.contacts, claw, options);
+  if (!plan.ok()) return Fail(plan.status(), false);
+
+  if (!quiet) {
+    const PosePlannerSummary& s = plan->summary;
+    std::string text = file + ": " + std::to_string(report->analysed.size()) +
+                       " points analysed, " + std::to_string(s.contacts) + " contacts; " +
+                       std::to_string(s.poses_searched) + " poses searched (" +
+                       std::to_string(s.yaws) + (s.yaws == 1 ? " yaw" : " yaws") + "), " +
+                       std::to_string(s.feasible_poses) + " feasible\n";
+    text += "claw: stroke " + Length(claw.stroke_m) + ", tip radius " +
+            Length(claw.hook_tip_radius_m) + ", driving force " +
+            Format("%g", claw.driving_force_n) + " N per secondary claw, weight " +
+            Format("%.2f", claw.mass_kg * kStandardGravityMps2) + " N (needs > " +
+            Format("%.2f", claw.mass_kg * kStandardGravityMps2 * options.safety_factor) +
+            " N)\n";
+    if (plan->poses.empty()) {
+      text += "no feasible pose: " + s.reason + "\n";
+    } else {
+      text += Ranking(*plan, claw);
+    }
+    if (flags.Get("json") != std::optional<std::string>("-")) std::fputs(text.c_str(), stdout);
+  }
+  if (auto out = flags.Get("json")) {
+    const Json doc = PlanJson(file, *report, claw, options, *plan);
+    if (Status s = WriteTextOutput(*out, doc.dump(2) + "\n"); !s.ok()) return Fail(s, false);
+  }
+  if (auto out = flags.Get("svg")) {
+    if (Status s = WriteSvg(*out, *report, claw, *plan); !s.ok()) return Fail(s, false);
+  }
+  return kExitOk;
+}
+
+}  // namespace clawplan::cli

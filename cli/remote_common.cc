@@ -1,0 +1,116 @@
+#include "cli/remote_common.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "flags/flag_values.h"
+#include "clawplan/units.h"
+
+namespace clawplan::cli {
+namespace {
+
+std::string Seconds(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", s);
+  return buf;
+}
+
+}  // namespace
+
+void AddConnectionFlags(FlagParser& f, double default_deadline_s, int default_attempts) {
+  f.AddValue("server", "HOST:PORT", "address of the grasp_server");
+  f.AddValue("token", "T", "bearer token (sent as 'authorization: Bearer T')");
+  f.AddValue("token-file", "F", "read the bearer token from file F (first line)");
+  f.AddSwitch("tls", "use TLS with the system's root certificates");
+  f.AddValue("tls-ca", "F", "use TLS, trusting the CA certificate(s) in PEM file F");
+  f.AddValue("tls-cert", "F", "client certificate (PEM) for servers that require one");
+  f.AddValue("tls-key", "F", "private key (PEM) of --tls-cert");
+  f.AddValue("tls-server-name", "NAME",
+             "check the server's certificate against NAME instead of the host");
+  f.AddValue("deadline-s", "S",
+             "total time of a call, retries included, seconds; 0 = none (default " +
+                 Seconds(default_deadline_s) + ")");
+  f.AddValue("attempts", "N",
+             "attempts per call, retrying UNAVAILABLE and RESOURCE_EXHAUSTED with "
+             "exponential backoff (default " + std::to_string(default_attempts) + ")");
+}
+
+Result<client::ClientOptions> ParseConnectionFlags(const FlagParser& f,
+                                                   double default_deadline_s,
+                                                   int default_attempts) {
+  client::ClientOptions o;
+  const std::optional<std::string> server = f.Get("server");
+  if (!server || server->empty()) return InvalidArgument("--server HOST:PORT is required");
+  o.address = *server;
+  if (f.Has("token") && f.Has("token-file")) {
+    return InvalidArgument("--token and --token-file: give one, not both");
+  }
+  if (auto t = f.Get("token")) {
+    if (t->empty()) return InvalidArgument("--token: empty value");
+    o.token = *t;
+  }
+  if (auto path = f.Get("token-file")) {
+    std::ifstream in(*path);
+    if (!in) return NotFound("--token-file " + *path + ": cannot open");
+    std::string line;
+    std::getline(in, line);
+    while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
+    if (line.empty()) return InvalidArgument("--token-file " + *path + ": empty first line");
+    o.token = line;
+  }
+  o.tls = f.Has("tls");
+  if (auto v = f.Get("tls-ca")) o.tls_root_ca_file = *v;
+  if (auto v = f.Get("tls-cert")) o.tls_client_cert_file = *v;
+  if (auto v = f.Get("tls-key")) o.tls_client_key_file = *v;
+  if (o.tls_client_cert_file.empty() != o.tls_client_key_file.empty()) {
+    return InvalidArgument("--tls-cert and --tls-key: give both or neither");
+  }
+  if (auto v = f.Get("tls-server-name")) o.tls_server_name = *v;
+  double deadline_s = default_deadline_s;
+  if (auto v = f.Get("deadline-s")) {
+    Result<double> d = ParseNumber(*v, "--deadline-s");
+    if (!d.ok()) return d.status();
+    if (*d < 0 || *d > 1e7) {
+      return InvalidArgument("--deadline-s must be in [0, 1e7] seconds (got '" + *v + "')");
+    }
+    deadline_s = *d;
+  }
+  o.deadline = std::chrono::milliseconds(static_cast<std::int64_t>(std::llround(deadline_s * 1e3)));
+  if (deadline_s > 0 && o.deadline.count() == 0) o.deadline = std::chrono::milliseconds(1);
+  o.max_attempts = default_attempts;
+  if (auto v = f.Get("attempts")) {
+    Result<std::size_t> n = ParseCountFlag("attempts", *v, 1, 1000);
+    if (!n.ok()) return n.status();
+    o.max_attempts = static_cast<int>(*n);
+  }
+  return o;
+}
+
+std::string OneLine(std::string message) {
+  for (char& c : message) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  return message;
+}
+
+std::string ServerError(const client::ClientOptions& options, const Status& status) {
+  switch (status.code()) {
+    case StatusCode::kUnavailable:
+      return OneLine("cannot reach server " + options.address + ": " + status.message());
+    case StatusCode::kDeadlineExceeded:
+      return OneLine("server " + options.address + ": no answer within the deadline of " +
+                     Seconds(options.deadline.count() / 1e3) + " s (--deadline-s): " +
+                     status.message());
+    default:
+      return OneLine("server " + options.address + ": " + status.message());
+  }
+}
+
+int PrintError(const std::string& command, const std::string& message, int exit_code) {
+  std::fprintf(stderr, "grasp_client %s: %s\n", command.c_str(), OneLine(message).c_str());
+  return exit_code;
+}
+
+}  // namespace clawplan::cli

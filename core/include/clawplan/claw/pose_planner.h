@@ -1,0 +1,183 @@
+// Pose planner: recommended claw poses on a scanned patch (issue 4).
+//
+// Typical use:
+//   ClawModel claw;                       // the paper's claw (claw_model.h)
+//   PosePlannerOptions options;           // yaw 0 only, top 5
+//   Result<PosePlan> plan = PlanClawPoses(patch.points, claw, options);
+//   if (!plan.ok()) ...                   // bad options or data: an error
+//   if (plan->poses.empty()) ...          // an answer: plan->summary.reason
+//
+// Units: metres, radians, newtons, in the coordinates of the points (the
+// wall frame: x, y in the wall, y up, z out). Nothing assumes the paper's
+// scale; tests run a claw scaled to tens of micrometres.
+//
+// Method.
+//  1. FindContacts once, with ball radius = claw.hook_tip_radius_m
+//     (boundary contacts excluded, as in the discriminator's default).
+//  2. For every searched yaw psi and secondary claw c, the wall-frame drag
+//     direction R(psi) d_c; EvaluateGrasp(contacts, d, theta_min) gives its
+//     graspable triangles (only this angle test repeats per direction and
+//     yaw), indexed by HookSweepIndex.
+//  3. Poses: centres on the grid x = x_min + i * step, y = y_min + j * step
+//     inside position range, yaw = yaw_min + k * yaw_step up to yaw_max.
+//     Each hook's path (its rest position, claw frame rotated by psi and
+//     moved to the centre, to rest + stroke * d) must lie inside the scanned
+//     area: every sample along it (spacing <= half an occupancy cell, ends
+//     included) inside the points' x-y bounding box shrunk by the tip radius
+//     (the discriminator's boundary rule) and in an occupied cell of an x-y
+//     occupancy grid of the points (so holes and the empty corners of a
+//     rotated scan do not count). Poses failing this are dropped, or kept and
+//     flagged partial_coverage when allow_partial_coverage.
+//  4. Every hook is swept (hook_sweep.h); the holding force estimate is in
+//     holding_force.h.
+//  5. A pose is feasible when the upper and the lower claw each catch at
+//     least min_longitudinal_hooks hooks and holding_force_n > weight *
+//     safety_factor.
+//  6. Ranking, best first, lexicographic: feasible; full coverage; number of
+//     secondary claws that catch >= 1 hook; caught hooks; minimum stroke
+//     reserve (stroke - travel) over caught hooks; minimum angle margin over
+//     caught hooks; then the tie key (yaw index, row j, column i) ascending.
+//     Reserve and margin are compared after rounding to 1e-9 m / 1e-9 rad so
+//     that rounding noise does not reorder equal poses.
+//  7. Non-maximum suppression: walking down the ranking, a pose is kept when
+//     its centre is at least nms_min_distance_m (x-y distance, any yaw) from
+//     every pose kept so far, until top_k are kept.
+// Determinism: all steps above are sequential or merged in a fixed order;
+// the same input gives the same poses in the same order for any thread count.
+//
+// No feasible pose is an answer, not an error: OK with no poses (unless
+// return_infeasible) and summary.reason saying why, e.g. "no graspable
+// ground for the lower claw within stroke".
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "clawplan/claw/claw_model.h"
+#include "clawplan/claw/holding_force.h"
+#include "clawplan/claw/hook_sweep.h"
+#include "clawplan/discriminator/contact.h"
+#include "clawplan/points_view.h"
+#include "clawplan/status.h"
+
+namespace clawplan {
+
+struct PositionRange {
+  double x_min = 0, x_max = 0, y_min = 0, y_max = 0;  // metres, inclusive
+};
+
+struct PosePlannerOptions {
+  // Claw centres searched; default: the x-y bounding box of the points.
+  std::optional<PositionRange> position_range;
+  // Grid step of the centres (metres, > 0); 0 (default) = stroke_m / 8.
+  double position_step_m = 0;
+  // Yaws searched: yaw_min_rad + k * yaw_step_rad <= yaw_max_rad (radians,
+  // within [-pi, pi], min <= max; step > 0, used only when max > min).
+  // Default yaw 0 only: the upper claw must face up the wall.
+  double yaw_min_rad = 0;
+  double yaw_max_rad = 0;
+  double yaw_step_rad = 0.08726646259971647;  // 5 degrees
+  // Lateral tolerance of a hook's path (metres, >= 0); 0 (default) = the
+  // hook tip radius. (A value 0 cannot be asked for; use a tiny one.)
+  double lateral_tolerance_m = 0;
+  // Hooks the upper and the lower claw must each catch (>= 1). ASSUMPTION: 1.
+  int min_longitudinal_hooks = 1;
+  // Holding force must exceed weight * safety_factor (>= 1, finite).
+  // ASSUMPTION: 2.
+  double safety_factor = 2.0;
+  // Keep poses whose hook paths leave the scanned area, flagged.
+  bool allow_partial_coverage = false;
+  // Occupancy cell of the coverage test (metres, >= 0); 0 (default) = twice
+  // the mean point spacing sqrt(bounding-box area / points).
+  double coverage_cell_m = 0;
+  // Poses returned (>= 1) and their minimum centre distance (metres, >= 0);
+  // nms_min_distance_m 0 (default) = stroke_m; a negative value is invalid.
+  int top_k = 5;
+  double nms_min_distance_m = 0;
+  // Also return the best infeasible poses (after every feasible one).
+  bool return_infeasible = false;
+  // Limit on searched poses (centres x yaws), >= 1; more is RESOURCE_EXHAUSTED.
+  std::size_t max_poses = 20'000'000;
+  // Discriminator threads (0 = hardware concurrency) and relative tolerance.
+  int num_threads = 0;
+  double discriminator_tolerance = 1e-9;
+  // Polled between stages and yaws; true stops with CANCELLED.
+  std::function<bool()> should_stop;
+};
+
+// OK, or INVALID_ARGUMENT naming the bad field (see each field above).
+Status ValidatePosePlannerOptions(const PosePlannerOptions& options);
+
+struct HookResult {
+  int hook = 0;                                     // index in the row
+  Eigen::Vector2d rest_xy = Eigen::Vector2d::Zero();  // wall frame, metres
+  bool path_covered = true;
+  HookCatch contact;                 // caught?, where, travel, theta
+  double stroke_reserve_m = 0;       // stroke - travel (0 if not caught)
+  double angle_margin_rad = 0;       // (pi/2 - theta) - theta_min (0 if not caught)
+  bool self_locking = false;         // Eq. 1 (false if not caught)
+};
+
+struct SecondaryClawResult {
+  SecondaryClawId id = SecondaryClawId::kUpper;
+  Eigen::Vector2d drag_wall = Eigen::Vector2d::Zero();  // unit, wall frame
+  std::vector<HookResult> hooks;
+  int caught_hooks = 0;
+  int locking_hooks = 0;
+  double holding_force_n = 0;  // H_c of holding_force.h
+};
+
+struct ClawPose {
+  double x_m = 0, y_m = 0, yaw_rad = 0;  // claw centre and yaw, wall frame
+  int column = 0, row = 0, yaw_index = 0;  // grid indices (the tie key)
+  bool feasible = false;
+  bool partial_coverage = false;
+  int claws_catching = 0;
+  int caught_hooks = 0;
+  double min_stroke_reserve_m = 0;  // over caught hooks; 0 if none
+  double min_angle_margin_rad = 0;  // over caught hooks; 0 if none
+  HoldingEstimate holding;
+  std::array<SecondaryClawResult, kSecondaryClawCount> claws;
+  std::string infeasible_reason;  // empty when feasible
+};
+
+struct PosePlannerSummary {
+  std::size_t contacts = 0;
+  std::size_t poses_searched = 0;  // grid centres x yaws
+  std::size_t poses_covered = 0;   // full coverage
+  std::size_t poses_evaluated = 0; // swept (covered, or partial when allowed)
+  std::size_t feasible_poses = 0;
+  int yaws = 0;
+  double position_step_m = 0, lateral_tolerance_m = 0, nms_min_distance_m = 0;
+  double contacts_s = 0;  // FindContacts (0 when contacts were given)
+  double grasp_s = 0;     // all EvaluateGrasp calls
+  double sweep_s = 0;     // index building, coverage, sweeps, ranking
+  double total_s = 0;
+  // Why no feasible pose exists; empty when there is one.
+  std::string reason;
+};
+
+struct PosePlan {
+  std::vector<ClawPose> poses;  // best first
+  PosePlannerSummary summary;
+};
+
+// The planner above. Errors (as values): INVALID_ARGUMENT for a bad claw or
+// bad options (field named) or bad points (as FindContacts), RESOURCE_EXHAUSTED
+// beyond max_poses, CANCELLED when should_stop says so.
+Result<PosePlan> PlanClawPoses(PointsView points, const ClawModel& claw,
+                               const PosePlannerOptions& options);
+
+// Same, reusing `contacts` found on `points` by FindContacts with
+// hook_radius_m == claw.hook_tip_radius_m (a precondition not checked).
+Result<PosePlan> PlanClawPosesWithContacts(PointsView points, const ContactSet& contacts,
+                                           const ClawModel& claw,
+                                           const PosePlannerOptions& options);
+
+}  // namespace clawplan

@@ -1,0 +1,234 @@
+#include "clawplan/tiling/tiled_discriminator.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <mutex>
+#include <string>
+#include <thread>
+
+namespace clawplan {
+namespace {
+
+Status ValidateTiling(const TilingOptions& t) {
+  if (!(t.tile_size_m >= 0) || !std::isfinite(t.tile_size_m)) {
+    return InvalidArgument("tiling: tile_size_m must be finite and >= 0");
+  }
+  if (t.target_tile_points == 0 && t.tile_size_m == 0 &&
+      (t.tile_count_x < 1 || t.tile_count_y < 1 || t.tile_count_x > 4096 ||
+       t.tile_count_y > 4096)) {
+    return InvalidArgument("tiling: tile counts must be in [1, 4096]");
+  }
+  if (!(t.halo_margin_m >= 0) || !std::isfinite(t.halo_margin_m)) {
+    return InvalidArgument("tiling: halo_margin_m must be finite and >= 0");
+  }
+  if (t.concurrent_tiles < 1 || t.concurrent_tiles > 1024) {
+    return InvalidArgument("tiling: concurrent_tiles must be in [1, 1024]");
+  }
+  return Status();
+}
+
+bool HasCore(const TilePoints& tile) {
+  return std::find(tile.core.begin(), tile.core.end(), true) != tile.core.end();
+}
+
+}  // namespace
+
+Result<TilePlan> PlanTiles(PointsView points, const DiscriminatorOptions& options,
+                           const TilingOptions& tiling) {
+  CLAWPLAN_RETURN_IF_ERROR(ValidateDiscriminatorOptions(options));
+  CLAWPLAN_RETURN_IF_ERROR(ValidateTiling(tiling));
+  if (points.size() >= 0xffffffffu) {
+    return InvalidArgument("too many points: " + std::to_string(points.size()) +
+                           " (at most 4294967294)");
+  }
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!points[i].allFinite()) {
+      return InvalidArgument("point " + std::to_string(i) + " has a non-finite coordinate");
+    }
+    // FindContacts' own limit, checked here to name the global index.
+    if (!(points[i].cwiseAbs().maxCoeff() <= 1e50)) {
+      return InvalidArgument("point " + std::to_string(i) +
+                             " has a coordinate beyond the supported magnitude of 1e50 m");
+    }
+  }
+  const double r = options.hook_radius_m, tau = options.tolerance;
+  const double halo = tiling.halo_override_m >= 0 ? tiling.halo_override_m
+                                                   : ExactHalo(r, tau, tiling.halo_margin_m);
+  TilePlan plan;
+  if (tiling.target_tile_points > 0) {
+    plan.layout = TileLayout::FromTargetPoints(points, tiling.target_tile_points, halo);
+  } else if (tiling.tile_size_m > 0) {
+    plan.layout = TileLayout::FromSize(points, tiling.tile_size_m, tiling.tile_size_m, halo);
+  } else {
+    plan.layout = TileLayout::FromCounts(points, tiling.tile_count_x, tiling.tile_count_y, halo);
+  }
+  plan.tiles = AssignTilePoints(points, plan.layout);
+  plan.tile_options = options;
+  if (!plan.tile_options.footprint) plan.tile_options.footprint = plan.layout.bounds;
+  return plan;
+}
+
+Result<ContactSet> FindOwnedContacts(PointsView points, const std::vector<bool>& owned,
+                                     const DiscriminatorOptions& options) {
+  if (!options.footprint) {
+    return InvalidArgument("tile: the whole cloud's footprint must be given");
+  }
+  if (owned.size() != points.size()) {
+    return InvalidArgument("tile: " + std::to_string(owned.size()) + " ownership flags for " +
+                           std::to_string(points.size()) + " points");
+  }
+  DiscriminatorOptions o = options;
+  o.include_boundary = true;  // classified below, on owned contacts only
+  o.drag_directions = {Eigen::Vector3d(0, -1, 0)};
+  Result<ContactSet> all = FindContacts(points, o);
+  if (!all.ok()) return all.status();
+
+  const FootprintRect box = *options.footprint;
+  const double margin = options.hook_radius_m * (1 - options.tolerance);  // IsBoundary, verbatim
+  auto is_boundary = [&](const Eigen::Vector3d& c) {
+    return c.x() < box.x_min + margin || c.x() > box.x_max - margin ||
+           c.y() < box.y_min + margin || c.y() > box.y_max - margin;
+  };
+  ContactSet kept;
+  kept.stats = all->stats;
+  kept.stats.boundary_contacts = 0;
+  for (const Contact& c : all->contacts) {
+    if (!owned[c.triangle[0]]) continue;  // another tile's triangle
+    if (is_boundary(c.centre)) {
+      ++kept.stats.boundary_contacts;
+      if (!options.include_boundary) continue;
+    }
+    if (kept.contacts.empty() || kept.contacts.back().triangle != c.triangle) {
+      ++kept.contactable_triangle_count;
+    }
+    kept.contacts.push_back(c);
+  }
+  return kept;
+}
+
+ContactSet MergeOwnedContacts(const TilePlan& plan, std::vector<ContactSet> owned,
+                              std::size_t point_count) {
+  ContactSet merged;
+  merged.stats.points = point_count;
+  std::size_t total = 0;
+  for (const ContactSet& cs : owned) total += cs.contacts.size();
+  merged.contacts.reserve(total);
+  for (std::size_t t = 0; t < owned.size() && t < plan.tiles.size(); ++t) {
+    const TilePoints& tile = plan.tiles[t];
+    ContactSet& cs = owned[t];
+    merged.stats.neighbour_pairs += cs.stats.neighbour_pairs;
+    merged.stats.surviving_edges += cs.stats.surviving_edges;
+    merged.stats.candidate_triangles += cs.stats.candidate_triangles;
+    merged.stats.boundary_contacts += cs.stats.boundary_contacts;
+    merged.stats.neighbours_s += cs.stats.neighbours_s;
+    merged.stats.triangles_s += cs.stats.triangles_s;
+    merged.stats.threads = std::max(merged.stats.threads, cs.stats.threads);
+    for (const Contact& c : cs.contacts) {
+      merged.contacts.push_back(Contact{
+          {tile.global[c.triangle[0]], tile.global[c.triangle[1]], tile.global[c.triangle[2]]},
+          c.centre,
+          c.normal});
+    }
+    // Contacts dominate the memory of a large cloud (56 bytes each): free
+    // the tile's copy as soon as it is merged.
+    std::vector<Contact>().swap(cs.contacts);
+  }
+  // Sort by global triangle; stable, so a triangle's two contacts keep the
+  // finder's order (+m first): both come from the same (owning) tile.
+  std::stable_sort(merged.contacts.begin(), merged.contacts.end(),
+                   [](const Contact& x, const Contact& y) { return x.triangle < y.triangle; });
+  for (std::size_t i = 0; i < merged.contacts.size(); ++i) {
+    if (i == 0 || merged.contacts[i].triangle != merged.contacts[i - 1].triangle) {
+      ++merged.contactable_triangle_count;
+    }
+  }
+  return merged;
+}
+
+Result<ContactSet> FindContactsTiled(PointsView points, const DiscriminatorOptions& options,
+                                     const TilingOptions& tiling, TiledStats* stats) {
+  Result<TilePlan> planned = PlanTiles(points, options, tiling);
+  if (!planned.ok()) return planned.status();
+  const TilePlan& plan = *planned;
+  if (points.size() < 3) {
+    if (stats) *stats = TiledStats{};
+    ContactSet none;
+    none.stats.points = points.size();
+    return none;
+  }
+
+  const int nt = plan.layout.tile_count();
+  TiledStats ts;
+  ts.tiles = nt;
+  ts.halo_m = plan.layout.halo;
+  std::vector<int> run;  // tiles with core points, in tile order
+  for (int t = 0; t < nt; ++t) {
+    if (!HasCore(plan.tiles[t])) continue;
+    run.push_back(t);
+    ts.tile_points += plan.tiles[t].global.size();
+  }
+  ts.tiles_run = static_cast<int>(run.size());
+
+  const int workers = std::min<int>(tiling.concurrent_tiles, static_cast<int>(run.size()));
+  DiscriminatorOptions tile_options = plan.tile_options;
+  tile_options.on_progress = nullptr;
+  if (workers > 1) tile_options.num_threads = 1;
+
+  std::vector<ContactSet> owned(nt);
+  std::vector<Status> errors(nt);
+  std::atomic<std::size_t> next{0}, done{0};
+  std::mutex progress_mutex;
+  auto work = [&] {
+    for (std::size_t k = next++; k < run.size(); k = next++) {
+      const int t = run[k];
+      const TilePoints& tile = plan.tiles[t];
+      std::vector<Eigen::Vector3d> local(tile.global.size());
+      for (std::size_t i = 0; i < local.size(); ++i) local[i] = points[tile.global[i]];
+      DiscriminatorOptions o = tile_options;
+      if (options.on_progress && workers == 1) {
+        o.on_progress = [&, k](double f) {
+          options.on_progress((static_cast<double>(k) + f) / static_cast<double>(run.size()));
+        };
+      }
+      Result<ContactSet> part = FindOwnedContacts(local, tile.core, o);
+      if (part.ok()) {
+        owned[t] = std::move(part).value();
+      } else {
+        errors[t] = part.status();
+      }
+      const std::size_t finished = ++done;
+      if (options.on_progress && workers > 1) {
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        options.on_progress(static_cast<double>(finished) / static_cast<double>(run.size()));
+      }
+    }
+  };
+  if (workers <= 1) {
+    work();
+  } else {
+    std::vector<std::thread> threads;
+    for (int w = 0; w < workers; ++w) threads.emplace_back(work);
+    for (std::thread& th : threads) th.join();
+  }
+  for (int t : run) {
+    if (!errors[t].ok()) return errors[t];
+  }
+  ContactSet merged = MergeOwnedContacts(plan, std::move(owned), points.size());
+  if (options.on_progress) options.on_progress(1.0);
+  if (stats) *stats = ts;
+  return merged;
+}
+
+Result<DiscriminatorResult> DiscriminateTiled(PointsView points,
+                                              const DiscriminatorOptions& options,
+                                              const TilingOptions& tiling,
+                                              TiledStats* stats) {
+  return DiscriminateWith(
+      [&](PointsView p, const DiscriminatorOptions& o) {
+        return FindContactsTiled(p, o, tiling, stats);
+      },
+      points, options);
+}
+
+}  // namespace clawplan

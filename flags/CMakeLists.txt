@@ -1,0 +1,5 @@
+# clawplan_flags: the command-line flags of grasp_client, grasp_server and
+# claw_adapter (flag_parser.h), with unit-suffixed values (flag_values.h).
+add_library(clawplan_flags STATIC flag_parser.cc flag_values.cc)
+target_include_directories(clawplan_flags PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(clawplan_flags PUBLIC clawplan_base)

@@ -1,0 +1,352 @@
+#include "api/plan_codec.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "clawplan/number_text.h"
+#include "clawplan/units.h"
+
+namespace clawplan::api {
+namespace {
+
+const char* const kArmNames[kSecondaryClawCount] = {"upper", "lower", "left", "right"};
+
+Status Bad(const std::string& field, const std::string& rule, double got) {
+  return InvalidArgument(field + " must be " + rule + " (got " + NumberText(got) + ")");
+}
+
+bool Positive(double v) { return std::isfinite(v) && v > 0; }
+
+const grasp::v1::ClawArm& Arm(const grasp::v1::ClawModel& c, int i) {
+  switch (i) {
+    case 0: return c.upper();
+    case 1: return c.lower();
+    case 2: return c.left();
+    default: return c.right();
+  }
+}
+
+grasp::v1::ClawArm* MutableArm(grasp::v1::ClawModel& c, int i) {
+  switch (i) {
+    case 0: return c.mutable_upper();
+    case 1: return c.mutable_lower();
+    case 2: return c.mutable_left();
+    default: return c.mutable_right();
+  }
+}
+
+Status DecodeArm(const grasp::v1::ClawArm& a, const std::string& p, SecondaryClawModel& out) {
+  if (a.has_offset_m()) {
+    const Eigen::Vector2d v(a.offset_m().u(), a.offset_m().v());
+    if (!v.allFinite()) return InvalidArgument(p + "offset_m must be finite");
+    out.arm_offset_m = v;
+  }
+  if (a.has_drag_direction()) {
+    const Eigen::Vector2d d(a.drag_direction().u(), a.drag_direction().v());
+    if (!d.allFinite() || d.squaredNorm() == 0 || !std::isfinite(d.norm())) {
+      return InvalidArgument(p + "drag_direction must be finite and non-zero");
+    }
+    out.drag_direction = d;
+  }
+  if (a.has_hook_count()) {
+    if (a.hook_count() < 1 || a.hook_count() > 10000) {
+      return Bad(p + "hook_count", "in [1, 10000]", a.hook_count());
+    }
+    out.hook_count = a.hook_count();
+  }
+  if (a.has_hook_spacing_m()) {
+    if (!std::isfinite(a.hook_spacing_m()) || a.hook_spacing_m() < 0) {
+      return Bad(p + "hook_spacing_m", "finite and >= 0", a.hook_spacing_m());
+    }
+    out.hook_spacing_m = a.hook_spacing_m();
+  }
+  if (out.hook_count > 1 && !(out.hook_spacing_m > 0)) {
+    return Bad(p + "hook_spacing_m", "> 0 when hook_count > 1", out.hook_spacing_m);
+  }
+  return Status::Ok();
+}
+
+Status CheckPositive(bool has, double v, const std::string& field) {
+  if (has && !Positive(v)) return Bad(field, "finite and > 0", v);
+  return Status::Ok();
+}
+
+// A range rule on an optional wire number: the field is named on failure.
+Status CheckFinite(double v, const std::string& field) {
+  if (!std::isfinite(v)) return InvalidArgument(field + " must be finite (got " + NumberText(v) + ")");
+  return Status::Ok();
+}
+
+void SetVec3(const Eigen::Vector3d& v, grasp::v1::Vec3* out) {
+  out->set_x(v.x());
+  out->set_y(v.y());
+  out->set_z(v.z());
+}
+
+}  // namespace
+
+PosePlannerOptions PlanJob::RelativeTo(const Eigen::Vector3d& origin) const {
+  PosePlannerOptions o = options;
+  if (centre_range) {
+    o.position_range = PositionRange{centre_range->x_min - origin.x(),
+                                     centre_range->x_max - origin.x(),
+                                     centre_range->y_min - origin.y(),
+                                     centre_range->y_max - origin.y()};
+  }
+  return o;
+}
+
+Result<ClawModel> DecodeClawModel(const grasp::v1::ClawModel& c, const std::string& field) {
+  const std::string p = field + ".";
+  ClawModel m;
+  for (int i = 0; i < kSecondaryClawCount; ++i) {
+    CLAWPLAN_RETURN_IF_ERROR(
+        DecodeArm(Arm(c, i), p + kArmNames[i] + ".", m.claws[static_cast<std::size_t>(i)]));
+  }
+  CLAWPLAN_RETURN_IF_ERROR(
+      CheckPositive(c.has_hook_tip_radius_m(), c.hook_tip_radius_m(), p + "hook_tip_radius_m"));
+  if (c.has_hook_tip_radius_m()) m.hook_tip_radius_m = c.hook_tip_radius_m();
+  CLAWPLAN_RETURN_IF_ERROR(CheckPositive(c.has_stroke_m(), c.stroke_m(), p + "stroke_m"));
+  if (c.has_stroke_m()) m.stroke_m = c.stroke_m();
+  CLAWPLAN_RETURN_IF_ERROR(
+      CheckPositive(c.has_driving_force_n(), c.driving_force_n(), p + "driving_force_n"));
+  if (c.has_driving_force_n()) m.driving_force_n = c.driving_force_n();
+  CLAWPLAN_RETURN_IF_ERROR(CheckPositive(c.has_mass_kg(), c.mass_kg(), p + "mass_kg"));
+  if (c.has_mass_kg()) m.mass_kg = c.mass_kg();
+  if (c.has_friction_coefficient()) {
+    if (!std::isfinite(c.friction_coefficient()) || c.friction_coefficient() < 0) {
+      return Bad(p + "friction_coefficient", "finite and >= 0", c.friction_coefficient());
+    }
+    m.friction_coefficient = c.friction_coefficient();
+  }
+  if (c.has_theta_min_deg()) {
+    if (!(c.theta_min_deg() >= 0 && c.theta_min_deg() < 90)) {
+      return Bad(p + "theta_min_deg", "in [0, 90)", c.theta_min_deg());
+    }
+    m.theta_min_rad = DegToRad(c.theta_min_deg());
+  }
+  if (c.has_pull_angle_deg()) {
+    if (!(c.pull_angle_deg() >= 0 && c.pull_angle_deg() <= 90)) {
+      return Bad(p + "pull_angle_deg", "in [0, 90]", c.pull_angle_deg());
+    }
+    m.grasp_force_angle_rad = DegToRad(c.pull_angle_deg());
+  }
+  // The core's own check as a backstop (rounding at the ends of a range).
+  if (Status s = ValidateClawModel(m); !s.ok()) {
+    return InvalidArgument(field + ": " + s.message());
+  }
+  return m;
+}
+
+Result<PlanJob> DecodePlanJob(const grasp::v1::ClawModel& claw,
+                              const grasp::v1::PoseSearch& s, const std::string& claw_field,
+                              const std::string& search_field) {
+  PlanJob job;
+  Result<ClawModel> model = DecodeClawModel(claw, claw_field);
+  if (!model.ok()) return model.status();
+  job.claw = *model;
+  PosePlannerOptions& o = job.options;
+  const std::string p = search_field + ".";
+  if (s.has_position_step_m()) {
+    if (!Positive(s.position_step_m())) {
+      return Bad(p + "position_step_m", "finite and > 0", s.position_step_m());
+    }
+    o.position_step_m = s.position_step_m();
+  }
+  if (s.has_centre_range()) {
+    const grasp::v1::Rect& r = s.centre_range();
+    for (double v : {r.x_min_m(), r.x_max_m(), r.y_min_m(), r.y_max_m()}) {
+      CLAWPLAN_RETURN_IF_ERROR(CheckFinite(v, p + "centre_range"));
+    }
+    if (r.x_min_m() > r.x_max_m()) return Bad(p + "centre_range.x_min_m", "<= x_max_m", r.x_min_m());
+    if (r.y_min_m() > r.y_max_m()) return Bad(p + "centre_range.y_min_m", "<= y_max_m", r.y_min_m());
+    job.centre_range = PositionRange{r.x_min_m(), r.x_max_m(), r.y_min_m(), r.y_max_m()};
+  }
+  const double yaw_min = s.has_yaw_min_deg() ? s.yaw_min_deg() : 0.0;
+  const double yaw_max = s.has_yaw_max_deg() ? s.yaw_max_deg() : yaw_min;
+  if (!(yaw_min >= -180 && yaw_min <= 180)) return Bad(p + "yaw_min_deg", "in [-180, 180]", yaw_min);
+  if (!(yaw_max >= yaw_min && yaw_max <= 180)) {
+    return Bad(p + "yaw_max_deg", "in [yaw_min_deg, 180]", yaw_max);
+  }
+  o.yaw_min_rad = std::clamp(DegToRad(yaw_min), -std::numbers::pi, std::numbers::pi);
+  o.yaw_max_rad = std::clamp(DegToRad(yaw_max), o.yaw_min_rad, std::numbers::pi);
+  if (s.has_yaw_step_deg()) {
+    if (!Positive(s.yaw_step_deg())) return Bad(p + "yaw_step_deg", "finite and > 0", s.yaw_step_deg());
+    o.yaw_step_rad = DegToRad(s.yaw_step_deg());
+  }
+  if (s.has_top_k()) {
+    if (s.top_k() < 1) return Bad(p + "top_k", ">= 1", s.top_k());
+    o.top_k = s.top_k();
+  }
+  if (s.has_min_separation_m()) {
+    if (!std::isfinite(s.min_separation_m()) || s.min_separation_m() < 0) {
+      return Bad(p + "min_separation_m", "finite and >= 0", s.min_separation_m());
+    }
+    // The core reads 0 as "stroke_m"; a wire 0 means no suppression.
+    o.nms_min_distance_m = s.min_separation_m() > 0 ? s.min_separation_m() : 1e-300;
+  }
+  if (s.has_min_longitudinal_hooks()) {
+    if (s.min_longitudinal_hooks() < 1) {
+      return Bad(p + "min_longitudinal_hooks", ">= 1", s.min_longitudinal_hooks());
+    }
+    o.min_longitudinal_hooks = s.min_longitudinal_hooks();
+  }
+  if (s.has_safety_factor()) {
+    if (!(std::isfinite(s.safety_factor()) && s.safety_factor() >= 1)) {
+      return Bad(p + "safety_factor", "finite and >= 1", s.safety_factor());
+    }
+    o.safety_factor = s.safety_factor();
+  }
+  if (s.has_allow_partial_coverage()) o.allow_partial_coverage = s.allow_partial_coverage();
+  if (s.has_return_infeasible()) o.return_infeasible = s.return_infeasible();
+  if (s.has_lateral_tolerance_m()) {
+    if (!Positive(s.lateral_tolerance_m())) {
+      return Bad(p + "lateral_tolerance_m", "finite and > 0", s.lateral_tolerance_m());
+    }
+    o.lateral_tolerance_m = s.lateral_tolerance_m();
+  }
+  if (s.has_coverage_cell_m()) {
+    if (!Positive(s.coverage_cell_m())) {
+      return Bad(p + "coverage_cell_m", "finite and > 0", s.coverage_cell_m());
+    }
+    o.coverage_cell_m = s.coverage_cell_m();
+  }
+  if (Status st = ValidatePosePlannerOptions(job.RelativeTo(Eigen::Vector3d::Zero())); !st.ok()) {
+    return InvalidArgument(search_field + ": " + st.message());
+  }
+  return job;
+}
+
+Result<std::optional<PlanJob>> DecodeAnalyzePlanOption(const grasp::v1::AnalyzeRequest& request) {
+  if (!request.has_plan()) {
+    if (request.has_claw()) {
+      return InvalidArgument("claw: set plan (a PoseSearch, may be empty) to plan claw poses");
+    }
+    return std::optional<PlanJob>();
+  }
+  Result<PlanJob> job = DecodePlanJob(request.claw(), request.plan(), "claw", "plan");
+  if (!job.ok()) return job.status();
+  return std::optional<PlanJob>(std::move(job).value());
+}
+
+grasp::v1::ClawModel EncodeClawModel(const ClawModel& m) {
+  grasp::v1::ClawModel c;
+  for (int i = 0; i < kSecondaryClawCount; ++i) {
+    const SecondaryClawModel& s = m.claws[static_cast<std::size_t>(i)];
+    grasp::v1::ClawArm* a = MutableArm(c, i);
+    a->mutable_offset_m()->set_u(s.arm_offset_m.x());
+    a->mutable_offset_m()->set_v(s.arm_offset_m.y());
+    a->mutable_drag_direction()->set_u(s.drag_direction.x());
+    a->mutable_drag_direction()->set_v(s.drag_direction.y());
+    a->set_hook_count(s.hook_count);
+    a->set_hook_spacing_m(s.hook_spacing_m);
+  }
+  c.set_hook_tip_radius_m(m.hook_tip_radius_m);
+  c.set_stroke_m(m.stroke_m);
+  c.set_driving_force_n(m.driving_force_n);
+  c.set_mass_kg(m.mass_kg);
+  c.set_friction_coefficient(m.friction_coefficient);
+  c.set_theta_min_deg(RadToDegRoundTrip(m.theta_min_rad));
+  c.set_pull_angle_deg(RadToDegRoundTrip(m.grasp_force_angle_rad));
+  return c;
+}
+
+grasp::v1::PoseSearch EncodePoseSearch(const PosePlannerOptions& o) {
+  grasp::v1::PoseSearch s;
+  if (o.position_step_m > 0) s.set_position_step_m(o.position_step_m);
+  if (o.position_range) {
+    grasp::v1::Rect* r = s.mutable_centre_range();
+    r->set_x_min_m(o.position_range->x_min);
+    r->set_x_max_m(o.position_range->x_max);
+    r->set_y_min_m(o.position_range->y_min);
+    r->set_y_max_m(o.position_range->y_max);
+  }
+  s.set_yaw_min_deg(RadToDegRoundTrip(o.yaw_min_rad));
+  s.set_yaw_max_deg(RadToDegRoundTrip(o.yaw_max_rad));
+  s.set_yaw_step_deg(RadToDegRoundTrip(o.yaw_step_rad));
+  s.set_top_k(o.top_k);
+  if (o.nms_min_distance_m > 0) s.set_min_separation_m(o.nms_min_distance_m);
+  s.set_min_longitudinal_hooks(o.min_longitudinal_hooks);
+  s.set_safety_factor(o.safety_factor);
+  s.set_allow_partial_coverage(o.allow_partial_coverage);
+  s.set_return_infeasible(o.return_infeasible);
+  if (o.lateral_tolerance_m > 0) s.set_lateral_tolerance_m(o.lateral_tolerance_m);
+  if (o.coverage_cell_m > 0) s.set_coverage_cell_m(o.coverage_cell_m);
+  return s;
+}
+
+void EncodePosePlan(const PosePlan& plan, const Eigen::Vector3d& origin,
+                    bool contacts_reused,
+                    google::protobuf::RepeatedPtrField<grasp::v1::ClawPose>* poses,
+                    std::string* reason, grasp::v1::PlanSummary* summary) {
+  if (poses != nullptr) {
+    poses->Reserve(static_cast<int>(plan.poses.size()));
+    for (const ClawPose& p : plan.poses) {
+      grasp::v1::ClawPose* w = poses->Add();
+      w->set_x_m(origin.x() + p.x_m);
+      w->set_y_m(origin.y() + p.y_m);
+      w->set_yaw_deg(RadToDegRoundTrip(p.yaw_rad));
+      w->set_feasible(p.feasible);
+      w->set_partial_coverage(p.partial_coverage);
+      w->set_claws_catching(static_cast<std::uint32_t>(p.claws_catching));
+      w->set_caught_hooks(static_cast<std::uint32_t>(p.caught_hooks));
+      w->set_min_stroke_reserve_m(p.min_stroke_reserve_m);
+      w->set_min_angle_margin_deg(RadToDeg(p.min_angle_margin_rad));
+      w->set_holding_force_n(p.holding.holding_force_n);
+      w->set_holding_force_down_n(p.holding.down_n);
+      w->set_weight_n(p.holding.weight_n);
+      w->set_max_acceleration_mps2(p.holding.max_wall_acceleration_mps2);
+      for (const SecondaryClawResult& c : p.claws) {
+        grasp::v1::SecondaryClawPose* wc = w->add_claws();
+        wc->set_claw(SecondaryClawName(c.id));
+        wc->set_drag_x(c.drag_wall.x());
+        wc->set_drag_y(c.drag_wall.y());
+        wc->set_caught_hooks(static_cast<std::uint32_t>(c.caught_hooks));
+        wc->set_locking_hooks(static_cast<std::uint32_t>(c.locking_hooks));
+        wc->set_holding_force_n(c.holding_force_n);
+        for (const HookResult& h : c.hooks) {
+          grasp::v1::HookCatch* wh = wc->add_hooks();
+          wh->set_hook(static_cast<std::uint32_t>(h.hook));
+          wh->set_rest_x_m(origin.x() + h.rest_xy.x());
+          wh->set_rest_y_m(origin.y() + h.rest_xy.y());
+          wh->set_caught(h.contact.caught);
+          wh->set_path_covered(h.path_covered);
+          if (!h.contact.caught) continue;
+          wh->set_travel_m(h.contact.travel_m);
+          wh->set_lateral_offset_m(h.contact.lateral_offset_m);
+          wh->set_theta_deg(RadToDeg(h.contact.theta_rad));
+          SetVec3(origin + h.contact.contact_centre, wh->mutable_catch_point_m());
+          wh->set_angle_margin_deg(RadToDeg(h.angle_margin_rad));
+          wh->set_stroke_reserve_m(h.stroke_reserve_m);
+          wh->set_self_locking(h.self_locking);
+        }
+      }
+      w->set_infeasible_reason(p.infeasible_reason);
+      w->set_column(static_cast<std::uint32_t>(p.column));
+      w->set_row(static_cast<std::uint32_t>(p.row));
+      w->set_yaw_index(static_cast<std::uint32_t>(p.yaw_index));
+    }
+  }
+  if (reason != nullptr) *reason = plan.summary.reason;
+  if (summary != nullptr) {
+    const PosePlannerSummary& s = plan.summary;
+    summary->set_contacts(s.contacts);
+    summary->set_contacts_reused(contacts_reused);
+    summary->set_poses_searched(s.poses_searched);
+    summary->set_poses_covered(s.poses_covered);
+    summary->set_poses_evaluated(s.poses_evaluated);
+    summary->set_feasible_poses(s.feasible_poses);
+    summary->set_yaws(static_cast<std::uint32_t>(s.yaws));
+    summary->set_position_step_m(s.position_step_m);
+    summary->set_lateral_tolerance_m(s.lateral_tolerance_m);
+    summary->set_min_separation_m(s.nms_min_distance_m);
+    summary->set_contacts_s(s.contacts_s);
+    summary->set_grasp_s(s.grasp_s);
+    summary->set_sweep_s(s.sweep_s);
+    summary->set_total_s(s.total_s);
+  }
+}
+
+}  // namespace clawplan::api

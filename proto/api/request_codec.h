@@ -1,0 +1,62 @@
+// AnalyzeRequest <-> the core's AnalysisOptions and PointPatch.
+//
+// The one place where the wire format meets the geometry core: the server
+// decodes with it, the client library encodes with it, so that a request
+// built from a file means on the server exactly what --local means.
+#pragma once
+
+#include <cstddef>
+
+#include "clawplan/pipeline/analysis.h"
+#include "clawplan/point_patch.h"
+#include "clawplan/status.h"
+#include "grasp/v1/grasp.pb.h"
+
+namespace clawplan::api {
+
+// Limits the service enforces while decoding.
+struct RequestLimits {
+  // Points per request: received, and after resampling.
+  std::size_t max_points = 5'000'000;
+};
+
+// A decoded request, ready for RunAnalysis.
+struct AnalysisJob {
+  PointPatch patch;
+  AnalysisOptions options;
+  grasp::v1::ResultDetail detail;
+  // A tile of a fanned-out scan (request.tile set): options.find_contacts
+  // is then FindOwnedContacts with the tile's ownership flags, roughness is
+  // off, and the answer must carry AnalyzeResponse.tile_contacts.
+  bool tile = false;
+};
+
+// Validates and converts `request`. Unset parameters take the defaults of
+// DefaultDiscriminatorParams(). Errors name the field, e.g.
+// "cloud.xyz: length 10 is not a multiple of 3":
+//   INVALID_ARGUMENT  empty cloud, fewer than 3 points, both or neither of
+//                     xyz / xyz_f64, length not a multiple of 3, NaN/Inf
+//                     coordinates (with the point index), width*height not
+//                     matching, hook radius <= 0 or NaN, theta_min outside
+//                     [0, 90), zero or non-finite direction, resample
+//                     spacing <= 0, inverted rectangles, unknown enum values
+//                     tile: combined with wall_frame / crop / resample /
+//                     plan / claw, without discriminator.footprint, or a
+//                     bad tile.core_mask (see tile_codec.h)
+//   RESOURCE_EXHAUSTED more points than limits.max_points, or a resample
+//                     grid that would be larger (checked before allocating)
+Result<AnalysisJob> DecodeAnalyzeRequest(const grasp::v1::AnalyzeRequest& request,
+                                         const RequestLimits& limits);
+
+// The request that asks the server for `options` on `patch`. Coordinates
+// go as xyz_f64 relative to patch.origin, so the server sees exactly the
+// doubles the caller has (use_float: xyz as float, half the bytes, rounded).
+grasp::v1::AnalyzeRequest EncodeAnalyzeRequest(const PointPatch& patch,
+                                               const AnalysisOptions& options,
+                                               const grasp::v1::ResultDetail& detail,
+                                               bool use_float = false);
+
+// The server's defaults, as GetServerInfo reports them.
+grasp::v1::DiscriminatorParams DefaultDiscriminatorParams();
+
+}  // namespace clawplan::api

@@ -1,1 +1,0 @@
-target_sources(clawplan_core PRIVATE orient2d.cc)

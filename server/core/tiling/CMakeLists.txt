@@ -1,4 +1,0 @@
-target_sources(clawplan_core PRIVATE
-  tile_layout.cc
-  tiled_discriminator.cc
-)

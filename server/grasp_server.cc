@@ -1,0 +1,139 @@
+#include "server/grasp_server.h"
+
+#include <grpcpp/ext/proto_server_reflection_plugin.h>
+#include <grpcpp/grpcpp.h>
+#include <grpcpp/health_check_service_interface.h>
+#include <spdlog/sinks/stdout_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <thread>
+
+#include "clawplan/number_text.h"
+#include "server/admission_control.h"
+#include "server/grasp_service.h"
+#include "server/server_credentials.h"
+#include "server/shutdown_signal.h"
+#include "server/token_auth.h"
+
+namespace clawplan::service {
+namespace {
+
+constexpr char kServiceName[] = "grasp.v1.GraspPlanner";
+
+void SetUpLogging(const std::string& level) {
+  auto logger = spdlog::stderr_logger_mt("grasp_server");
+  spdlog::set_default_logger(logger);
+  spdlog::set_pattern("%Y-%m-%dT%H:%M:%S.%e %^%l%$ %v");
+  spdlog::set_level(spdlog::level::from_str(level));
+}
+
+void Fail(const std::string& message) {
+  std::fprintf(stderr, "grasp_server: %s\n", message.c_str());
+}
+
+// "HOST:PORT" with PORT replaced by the bound one.
+std::string BoundAddress(const std::string& listen, int port) {
+  return listen.substr(0, listen.rfind(':')) + ":" + std::to_string(port);
+}
+
+}  // namespace
+
+int RunGraspServer(const ServerConfig& config) {
+  SetUpLogging(config.log_level);
+
+  TokenAuth auth;
+  if (!config.token.empty()) {
+    auth = TokenAuth(config.token);
+  } else if (!config.token_file.empty()) {
+    Result<std::string> token = ReadTokenFile(config.token_file);
+    if (!token.ok()) {
+      Fail(token.status().message());
+      return kExitUsage;
+    }
+    auth = TokenAuth(std::move(token).value());
+  }
+  Result<std::shared_ptr<grpc::ServerCredentials>> credentials = MakeServerCredentials(config);
+  if (!credentials.ok()) {
+    Fail(credentials.status().message());
+    return kExitUsage;
+  }
+
+  ShutdownSignal signals;
+  if (Status installed = signals.Install(); !installed.ok()) {
+    Fail(installed.message());
+    return kExitCannotStart;
+  }
+
+  std::atomic<bool> stopping{false};
+  AdmissionControl admission(config.workers, config.queue);
+  GraspService service(config, &auth, &admission, &stopping);
+
+  grpc::EnableDefaultHealthCheckService(true);
+  grpc::reflection::InitProtoReflectionServerBuilderPlugin();
+  grpc::ServerBuilder builder;
+  int port = 0;
+  builder.AddListeningPort(config.listen, *credentials, &port);
+  builder.SetMaxReceiveMessageSize(config.max_message_bytes);
+  // A second server on the same port must fail, not share its connections.
+  builder.AddChannelArgument(GRPC_ARG_ALLOW_REUSEPORT, 0);
+  builder.RegisterService(&service);
+  std::unique_ptr<grpc::Server> server = builder.BuildAndStart();
+  if (server == nullptr || port == 0) {
+    Fail("cannot listen on " + config.listen +
+         " (address in use or invalid, or TLS material rejected: see gRPC's log above)");
+    return kExitCannotStart;
+  }
+  grpc::HealthCheckServiceInterface* health = server->GetHealthCheckService();
+  if (health != nullptr) {
+    health->SetServingStatus(true);
+    health->SetServingStatus(kServiceName, true);
+  }
+
+  const std::string address = BoundAddress(config.listen, port);
+  std::printf("listening on %s\n", address.c_str());
+  std::fflush(stdout);
+  spdlog::info(
+      "serving {} version={} workers={} queue={} threads_per_request={} max_points={} "
+      "tile_points={} max_message_bytes={} auth={} tls={} mutual_tls={}",
+      address, ServerVersion(), config.workers, config.queue, config.threads_per_request,
+      config.max_points, config.tile_points, config.max_message_bytes, auth.required() ? "token" : "none",
+      config.tls() ? "yes" : "no", config.tls_client_ca.empty() ? "no" : "yes");
+
+  // The signal watcher: first signal -> graceful Shutdown (on its own
+  // thread, it blocks); a second -> stop every call now.
+  std::thread watcher([&] {
+    const int first = signals.Wait();
+    if (first == 0) return;
+    spdlog::info("signal {}: shutting down, in-flight calls get {} s (running={} waiting={})",
+                 first, NumberText(config.shutdown_grace_s), admission.running(),
+                 admission.waiting());
+    if (health != nullptr) health->SetServingStatus(false);
+    const auto grace = std::chrono::duration_cast<std::chrono::system_clock::duration>(
+        std::chrono::duration<double>(config.shutdown_grace_s));
+    std::thread shutdown(
+        [&server, grace] { server->Shutdown(std::chrono::system_clock::now() + grace); });
+    const int second = signals.Wait();
+    if (second != 0) {
+      spdlog::warn("signal {}: cancelling the calls in flight", second);
+      stopping.store(true);
+    }
+    shutdown.join();
+  });
+
+  const auto serve_start = std::chrono::steady_clock::now();
+  server->Wait();  // returns once Shutdown is done
+  signals.Wake();  // releases the watcher's second Wait
+  watcher.join();
+  spdlog::info(
+      "stopped after {:.1f} s of service",
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - serve_start).count());
+  server.reset();
+  spdlog::default_logger()->flush();
+  return kExitOk;
+}
+
+}  // namespace clawplan::service

@@ -1,0 +1,33 @@
+// RunGraspServer: grasp_server's life, from a parsed config to its exit
+// code.
+//
+//  - Logging: spdlog to stderr at config.log_level (stdout carries only the
+//    "listening on" line).
+//  - Serves GraspService, the standard health service
+//    (grpc.health.v1.Health: "" and "grasp.v1.GraspPlanner" SERVING) and
+//    server reflection, on config.listen with the credentials of
+//    server_credentials.h; receive limit config.max_message_bytes.
+//  - Prints "listening on HOST:PORT" with the port actually bound (so
+//    port 0 works) as the first stdout line, flushed.
+//  - On the first SIGINT/SIGTERM: health NOT_SERVING, stop accepting calls,
+//    let in-flight calls finish for config.shutdown_grace_s seconds, then
+//    cancel the rest (their analyses stop within milliseconds). A second
+//    signal cancels them at once (UNAVAILABLE).
+#pragma once
+
+#include "server/server_config.h"
+
+namespace clawplan::service {
+
+// Exit codes of grasp_server.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitCannotStart = 1;  // bind failed, TLS material rejected
+inline constexpr int kExitUsage = 2;        // bad flag, value or unreadable file
+
+// Runs until a signal has shut the server down. Returns kExitOk then,
+// kExitUsage if a file named by a flag cannot be used, kExitCannotStart if
+// the server cannot be built or bound; the reason goes to stderr as one
+// line.
+int RunGraspServer(const ServerConfig& config);
+
+}  // namespace clawplan::service

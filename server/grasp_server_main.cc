@@ -1,0 +1,25 @@
+// grasp_server: the grasp.v1.GraspPlanner gRPC service. See --help.
+#include <cstdio>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "server/grasp_server.h"
+#include "server/server_config.h"
+
+int main(int argc, char** argv) {
+  namespace svc = clawplan::service;
+  const int cores = static_cast<int>(std::thread::hardware_concurrency());
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  clawplan::Result<svc::ServerConfig> config =
+      svc::ParseServerConfig(args, svc::ProcessEnvironment(), cores);
+  if (!config.ok()) {
+    std::fprintf(stderr, "grasp_server: %s\n", config.status().message().c_str());
+    return svc::kExitUsage;
+  }
+  if (config->help) {
+    std::fputs(svc::Usage(cores).c_str(), stdout);
+    return svc::kExitOk;
+  }
+  return svc::RunGraspServer(*config);
+}

@@ -1,0 +1,192 @@
+#include "server/patch_analyzer.h"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cstdio>
+#include <thread>
+#include <utility>
+
+#include "api/request_codec.h"
+#include "api/response_codec.h"
+#include "api/tile_codec.h"
+#include "clawplan/claw/pose_planner.h"
+#include "clawplan/pipeline/analysis.h"
+#include "clawplan/tiling/tiled_discriminator.h"
+
+namespace clawplan::service {
+namespace {
+
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+Status Prefixed(const Status& status, const std::string& prefix) {
+  if (status.ok() || prefix.empty()) return status;
+  return Status(status.code(), prefix + status.message());
+}
+
+}  // namespace
+
+Status PatchAnalyzer::Analyze(const grasp::v1::AnalyzeRequest& request, CallCancellation& cancel,
+                              grasp::v1::AnalyzeResponse* response, CallRecord* record) {
+  PlanOutput out{response->mutable_poses(), response->mutable_no_pose_reason(),
+                 response->mutable_plan_summary()};
+  const bool planning = request.has_plan() || request.has_claw();
+  Status status = Run(
+      request, "", [&request] { return api::DecodeAnalyzePlanOption(request); }, cancel,
+      response, planning ? out : PlanOutput{}, record);
+  if (!planning) response->clear_plan_summary();
+  return status;
+}
+
+Status PatchAnalyzer::PlanGrasp(const grasp::v1::PlanGraspRequest& request,
+                                CallCancellation& cancel, grasp::v1::PlanGraspResponse* response,
+                                CallRecord* record) {
+  auto decode = [&request]() -> Result<std::optional<api::PlanJob>> {
+    if (request.analysis().has_tile()) {
+      return InvalidArgument(
+          "analysis.tile: PlanGrasp needs the whole scan (tiles are for Analyze only)");
+    }
+    if (request.analysis().has_plan() || request.analysis().has_claw()) {
+      return InvalidArgument(
+          "analysis.plan / analysis.claw: give the claw and the search in "
+          "PlanGraspRequest.claw and .search");
+    }
+    Result<api::PlanJob> job = api::DecodePlanJob(request.claw(), request.search());
+    if (!job.ok()) return job.status();
+    return std::optional<api::PlanJob>(std::move(job).value());
+  };
+  PlanOutput out{response->mutable_poses(), response->mutable_no_pose_reason(),
+                 response->mutable_summary()};
+  return Run(request.analysis(), "analysis.", decode, cancel, response->mutable_analysis(), out,
+             record);
+}
+
+Status PatchAnalyzer::Run(const grasp::v1::AnalyzeRequest& request,
+                          const std::string& analysis_prefix, const PlanDecoder& decode_plan,
+                          CallCancellation& cancel, grasp::v1::AnalyzeResponse* response,
+                          const PlanOutput& plan_out, CallRecord* record) {
+  CallRecord scratch;
+  CallRecord& r = record != nullptr ? *record : scratch;
+  r.DescribeRequest(request);
+
+  Result<AdmissionControl::Slot> slot =
+      admission_->Acquire([&cancel] { return cancel.ShouldStop(); }, &r.queue_s);
+  if (!slot.ok()) return cancel.Explain(slot.status());
+  spdlog::debug("admitted rpc={} peer={} queue_s={:.6f}", r.method, r.peer, r.queue_s);
+  if (cancel.ShouldStop()) return cancel.Explain(Cancelled("stopped before decoding"));
+
+  auto start = std::chrono::steady_clock::now();
+  api::RequestLimits limits;
+  limits.max_points = settings_.max_points;
+  Result<api::AnalysisJob> job = api::DecodeAnalyzeRequest(request, limits);
+  if (!job.ok()) {
+    r.decode_s = SecondsSince(start);
+    return Prefixed(job.status(), analysis_prefix);
+  }
+  std::optional<api::PlanJob> plan_job;
+  if (plan_out.poses != nullptr) {
+    Result<std::optional<api::PlanJob>> decoded = decode_plan();
+    if (!decoded.ok()) {
+      r.decode_s = SecondsSince(start);
+      return decoded.status();
+    }
+    plan_job = std::move(decoded).value();
+  }
+  r.decode_s = SecondsSince(start);
+
+  AnalysisOptions& options = job->options;
+  options.discriminator.num_threads = settings_.threads_per_request;
+  options.discriminator.should_stop = [&cancel] { return cancel.ShouldStop(); };
+  TiledStats tiled;
+  if (!job->tile && settings_.tile_points > 0) {
+    TilingOptions tiling;
+    tiling.target_tile_points = settings_.tile_points;
+    tiling.concurrent_tiles =
+        settings_.threads_per_request > 0
+            ? settings_.threads_per_request
+            : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const std::size_t limit = settings_.tile_points;
+    options.find_contacts = [tiling, limit, &tiled](PointsView points,
+                                                    const DiscriminatorOptions& o) {
+      return points.size() > limit ? FindContactsTiled(points, o, tiling, &tiled)
+                                   : FindContacts(points, o);
+    };
+  }
+  start = std::chrono::steady_clock::now();
+  Result<AnalysisReport> report = RunAnalysis(std::move(job->patch), options);
+  if (!report.ok()) {
+    r.analysis_s = SecondsSince(start);
+    return cancel.Explain(report.status());
+  }
+
+  std::optional<PosePlan> plan;
+  bool contacts_reused = false;
+  double plan_s = 0;
+  if (plan_job) {
+    if (cancel.ShouldStop()) return cancel.Explain(Cancelled("stopped before planning"));
+    const auto plan_start = std::chrono::steady_clock::now();
+    const PointPatch& patch = report->analysed;
+    PosePlannerOptions po = plan_job->RelativeTo(patch.origin);
+    po.num_threads = settings_.threads_per_request;
+    po.discriminator_tolerance = options.discriminator.tolerance;
+    po.should_stop = [&cancel] { return cancel.ShouldStop(); };
+    const DiscriminatorOptions& d = options.discriminator;
+    contacts_reused = d.hook_radius_m == plan_job->claw.hook_tip_radius_m &&
+                      !d.include_boundary && !d.footprint;
+    Result<PosePlan> planned =
+        contacts_reused
+            ? PlanClawPosesWithContacts(patch.points, report->discrimination.contacts,
+                                        plan_job->claw, po)
+            : PlanClawPoses(patch.points, plan_job->claw, po);
+    plan_s = SecondsSince(plan_start);
+    if (!planned.ok()) {
+      r.analysis_s = SecondsSince(start);
+      return cancel.Explain(planned.status());
+    }
+    plan = std::move(planned).value();
+  }
+  r.analysis_s = SecondsSince(start);
+
+  start = std::chrono::steady_clock::now();
+  api::EncodeAnalyzeResponse(*report, options, job->detail, response);
+  if (job->tile) {
+    api::EncodeTileContacts(report->discrimination.contacts, response->mutable_tile_contacts());
+  }
+  if (plan) {
+    api::EncodePosePlan(*plan, report->analysed.origin, contacts_reused, plan_out.poses,
+                        plan_out.reason, plan_out.summary);
+  }
+  r.encode_s = SecondsSince(start);
+
+  grasp::v1::Timings* t = response->mutable_timings();
+  t->set_queue_s(r.queue_s);
+  t->set_decode_s(r.decode_s);
+  t->set_encode_s(r.encode_s);
+  r.points_analysed = response->points_analysed();
+  for (const grasp::v1::DirectionResult& d : response->directions()) {
+    r.graspable.push_back(d.graspable_point_count());
+  }
+  if (plan) {
+    char text[160];
+    std::snprintf(text, sizeof text, "poses=%zu feasible=%zu contacts_reused=%s plan_s=%.6f",
+                  plan->poses.size(), plan->summary.feasible_poses,
+                  contacts_reused ? "yes" : "no", plan_s);
+    r.extra = text;
+  }
+  if (tiled.tiles_run > 0 || job->tile) {
+    char text[96];
+    if (job->tile) {
+      std::snprintf(text, sizeof text, "tile=yes contacts=%zu",
+                    report->discrimination.contacts.contacts.size());
+    } else {
+      std::snprintf(text, sizeof text, "tiles=%d tile_points=%zu", tiled.tiles_run,
+                    tiled.tile_points);
+    }
+    r.extra += (r.extra.empty() ? "" : " ") + std::string(text);
+  }
+  return Status::Ok();
+}
+
+}  // namespace clawplan::service

@@ -1,0 +1,94 @@
+// ServerConfig: grasp_server's settings from its flags and the environment.
+//
+// Every flag --some-name has an environment variable CLAWPLAN_SOME_NAME; a
+// flag given on the command line wins over the variable, the variable over
+// the built-in default. Flags are written `--name VALUE` or `--name=VALUE`.
+// `--token` / `--token-file` are one setting: either given as a flag
+// overrides both variables.
+//
+// Parsing only checks syntax and ranges; files named by flags (token, TLS)
+// are read later, when the server is built (token_auth.h,
+// server_credentials.h).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "clawplan/status.h"
+
+namespace clawplan::service {
+
+struct ServerConfig {
+  // HOST:PORT to listen on; PORT 0 picks a free port (reported on stdout).
+  std::string listen = "127.0.0.1:50051";
+  // Analyses that run at once (Analyze calls and stream patches alike).
+  int workers = 1;  // default: the number of cores
+  // Requests that may wait for a worker; beyond workers + queue a request
+  // is RESOURCE_EXHAUSTED at once.
+  int queue = 2;  // default: 2 * workers
+  // Discriminator threads per analysis; 0 = all cores.
+  int threads_per_request = 0;
+  // Points per request, as received and after resampling.
+  std::size_t max_points = 5'000'000;
+  // Clouds of more points are discriminated in exact tiles of about this
+  // many points, threads_per_request tiles at once; 0 = never tile.
+  std::size_t tile_points = 250'000;
+  // Receive limit of one message, bytes. Default: enough for max_points
+  // double coordinates (24 bytes a point) plus 1 MiB, at least 128 MiB.
+  int max_message_bytes = 128 << 20;
+  // Bearer token every GraspPlanner call must carry; empty = no auth.
+  std::string token;
+  std::string token_file;
+  // Server TLS (PEM files); tls_client_ca additionally requires and
+  // verifies client certificates (mutual TLS).
+  std::string tls_cert;
+  std::string tls_key;
+  std::string tls_client_ca;
+  // spdlog level name: trace, debug, info, warn, error, critical, off.
+  std::string log_level = "info";
+  // On SIGINT/SIGTERM: seconds in-flight calls get to finish before they
+  // are cancelled.
+  double shutdown_grace_s = 30;
+  // StreamAnalyze: completed patches that may wait for analysis before the
+  // server stops reading the stream (backpressure).
+  int stream_pending = 2;
+
+  // --help was given: print Usage() and exit 0, nothing else is valid.
+  bool help = false;
+
+  bool tls() const { return !tls_cert.empty(); }
+  bool auth_required() const { return !token.empty() || !token_file.empty(); }
+};
+
+// Looks a variable up; nullptr when unset. Tests pass their own.
+using EnvLookup = std::function<const char*(const char* name)>;
+
+// The process environment (std::getenv).
+EnvLookup ProcessEnvironment();
+
+// Parses `args` (without the program name) over `env`. INVALID_ARGUMENT
+// with a one-line message naming the flag (or variable) for: an unknown
+// flag, a missing value, a positional argument, a value that does not
+// parse or is out of range (workers 1..1024, queue 0..1000000,
+// threads-per-request 0..1024, max-points 3..715827882, tile-points 0 or
+// 16..715827882, max-message-bytes
+// 1024..2147483647, shutdown-grace-s 0..3600, stream-pending 1..64), a
+// bad --listen (not HOST:PORT, port 0..65535), an unknown log level,
+// --token together with --token-file, an empty token, --tls-cert without
+// --tls-key (or the reverse), --tls-client-ca without --tls-cert.
+// `cores` is what the defaults of workers and queue derive from (>= 1).
+Result<ServerConfig> ParseServerConfig(const std::vector<std::string>& args, const EnvLookup& env,
+                                       int cores);
+
+// The --help text: every flag, its variable, its meaning and its default
+// (computed for `cores`), the exit codes.
+std::string Usage(int cores);
+
+// The default of --max-message-bytes for a given --max-points.
+int DefaultMaxMessageBytes(std::size_t max_points);
+
+}  // namespace clawplan::service

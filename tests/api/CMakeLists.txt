@@ -1,3 +1,0 @@
-# The wire-format codecs (server/api) in process, without a server.
-clawplan_add_test(request_codec_test request_codec_test.cc)
-target_link_libraries(request_codec_test PRIVATE clawplan_api clawplan_test_wall_requests)

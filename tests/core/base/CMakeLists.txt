@@ -1,0 +1,1 @@
+clawplan_add_test(units_test units_test.cc)

@@ -1,0 +1,1 @@
+clawplan_add_test(wall_frame_test wall_frame_test.cc)

@@ -1,0 +1,1 @@
+clawplan_add_test(orient2d_test orient2d_test.cc)

@@ -1,0 +1,1 @@
+clawplan_add_test(synthetic_wall_test synthetic_wall_test.cc)

@@ -1,0 +1,150 @@
+#include "server/server_config.h"
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace clawplan::service {
+namespace {
+
+EnvLookup Env(std::map<std::string, std::string> vars) {
+  return [vars = std::move(vars)](const char* name) -> const char* {
+    const auto it = vars.find(name);
+    return it == vars.end() ? nullptr : it->second.c_str();
+  };
+}
+
+Result<ServerConfig> Parse(const std::vector<std::string>& args,
+                           std::map<std::string, std::string> env = {}, int cores = 4) {
+  return ParseServerConfig(args, Env(std::move(env)), cores);
+}
+
+std::string Error(const Result<ServerConfig>& r) { return r.ok() ? "(ok)" : r.status().message(); }
+
+TEST(ServiceConfig, DefaultsFollowTheCores) {
+  const Result<ServerConfig> c = Parse({}, {}, 4);
+  ASSERT_TRUE(c.ok()) << Error(c);
+  EXPECT_EQ(c->listen, "127.0.0.1:50051");
+  EXPECT_EQ(c->workers, 4);
+  EXPECT_EQ(c->queue, 8);
+  EXPECT_EQ(c->threads_per_request, 0);
+  EXPECT_EQ(c->max_points, 5'000'000u);
+  EXPECT_EQ(c->max_message_bytes, 128 << 20);
+  EXPECT_EQ(c->log_level, "info");
+  EXPECT_EQ(c->shutdown_grace_s, 30);
+  EXPECT_FALSE(c->auth_required());
+  EXPECT_FALSE(c->tls());
+  // The queue default follows --workers.
+  EXPECT_EQ(Parse({"--workers", "3"})->queue, 6);
+}
+
+TEST(ServiceConfig, MessageLimitDefaultCoversMaxPointsAsDoubles) {
+  const Result<ServerConfig> c = Parse({"--max-points=10000000"});
+  ASSERT_TRUE(c.ok()) << Error(c);
+  EXPECT_EQ(c->max_message_bytes, 10'000'000 * 24 + (1 << 20));
+  EXPECT_EQ(Parse({"--max-points", "1000"})->max_message_bytes, 128 << 20);
+  EXPECT_EQ(Parse({"--max-points", "1000", "--max-message-bytes", "4096"})->max_message_bytes,
+            4096);
+}
+
+TEST(ServiceConfig, FlagWinsOverEnvironment) {
+  const Result<ServerConfig> c =
+      Parse({"--queue", "7", "--log-level=debug"}, {{"CLAWPLAN_WORKERS", "3"},
+                                                    {"CLAWPLAN_QUEUE", "9"},
+                                                    {"CLAWPLAN_LOG_LEVEL", "warn"},
+                                                    {"CLAWPLAN_MAX_POINTS", "4321"},
+                                                    {"CLAWPLAN_LISTEN", "0.0.0.0:1234"}});
+  ASSERT_TRUE(c.ok()) << Error(c);
+  EXPECT_EQ(c->workers, 3);
+  EXPECT_EQ(c->queue, 7);
+  EXPECT_EQ(c->log_level, "debug");
+  EXPECT_EQ(c->max_points, 4321u);
+  EXPECT_EQ(c->listen, "0.0.0.0:1234");
+}
+
+TEST(ServiceConfig, TokenFlagOverridesBothTokenVariables) {
+  Result<ServerConfig> c = Parse({"--token", "t"}, {{"CLAWPLAN_TOKEN_FILE", "/f"}});
+  ASSERT_TRUE(c.ok()) << Error(c);
+  EXPECT_EQ(c->token, "t");
+  EXPECT_EQ(c->token_file, "");
+  c = Parse({"--token-file", "/g"}, {{"CLAWPLAN_TOKEN", "t"}});
+  ASSERT_TRUE(c.ok()) << Error(c);
+  EXPECT_EQ(c->token, "");
+  EXPECT_EQ(c->token_file, "/g");
+  EXPECT_TRUE(c->auth_required());
+  EXPECT_NE(
+      Error(Parse({}, {{"CLAWPLAN_TOKEN", "t"}, {"CLAWPLAN_TOKEN_FILE", "/f"}})).find("not both"),
+      std::string::npos);
+  EXPECT_NE(Error(Parse({"--token", "t", "--token-file", "/f"})).find("--token"),
+            std::string::npos);
+  EXPECT_NE(Error(Parse({"--token="})).find("empty"), std::string::npos);
+}
+
+TEST(ServiceConfig, TlsFlagsGoTogether) {
+  EXPECT_TRUE(Parse({"--tls-cert", "c", "--tls-key", "k"})->tls());
+  EXPECT_NE(Error(Parse({"--tls-cert", "c"})).find("--tls-key"), std::string::npos);
+  EXPECT_NE(Error(Parse({"--tls-key", "k"})).find("--tls-cert"), std::string::npos);
+  EXPECT_NE(Error(Parse({"--tls-client-ca", "ca"})).find("--tls-cert"), std::string::npos);
+}
+
+TEST(ServiceConfig, BadValuesNameTheirOrigin) {
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"--workers", "0"}, "--workers"},
+      {{"--workers", "2x"}, "--workers"},
+      {{"--workers", ""}, "--workers"},
+      {{"--queue", "-1"}, "--queue"},
+      {{"--threads-per-request", "2000"}, "--threads-per-request"},
+      {{"--max-points", "2"}, "--max-points"},
+      {{"--max-points", "99999999999"}, "--max-points"},
+      {{"--max-message-bytes", "3000000000"}, "--max-message-bytes"},
+      {{"--listen", "localhost"}, "--listen"},
+      {{"--listen", ":80"}, "--listen"},
+      {{"--listen", "h:port"}, "--listen"},
+      {{"--listen", "[::1:80"}, "--listen"},
+      {{"--log-level", "verbose"}, "--log-level"},
+      {{"--shutdown-grace-s", "nan"}, "--shutdown-grace-s"},
+      {{"--shutdown-grace-s", "1e9"}, "--shutdown-grace-s"},
+      {{"--stream-pending", "0"}, "--stream-pending"},
+      {{"--nope"}, "--nope"},
+      {{"--workers"}, "--workers"},
+      {{"positional"}, "positional"},
+      {{"--help=yes"}, "--help"},
+  };
+  for (const auto& [args, named] : cases) {
+    SCOPED_TRACE(args[0] + (args.size() > 1 ? " " + args[1] : ""));
+    const Result<ServerConfig> c = Parse(args);
+    ASSERT_FALSE(c.ok());
+    EXPECT_EQ(c.status().code(), StatusCode::kInvalidArgument);
+    EXPECT_NE(c.status().message().find(named), std::string::npos) << c.status().message();
+    EXPECT_EQ(c.status().message().find('\n'), std::string::npos);
+  }
+  const Result<ServerConfig> env = Parse({}, {{"CLAWPLAN_QUEUE", "many"}});
+  ASSERT_FALSE(env.ok());
+  EXPECT_NE(env.status().message().find("CLAWPLAN_QUEUE"), std::string::npos);
+}
+
+TEST(ServiceConfig, AcceptedEdgeValues) {
+  const Result<ServerConfig> c =
+      Parse({"--listen", "[::1]:0", "--queue", "0", "--shutdown-grace-s", "0.5",
+             "--threads-per-request", "2", "--stream-pending", "64"});
+  ASSERT_TRUE(c.ok()) << Error(c);
+  EXPECT_EQ(c->listen, "[::1]:0");
+  EXPECT_EQ(c->queue, 0);
+  EXPECT_EQ(c->shutdown_grace_s, 0.5);
+  EXPECT_EQ(c->threads_per_request, 2);
+  EXPECT_EQ(c->stream_pending, 64);
+}
+
+TEST(ServiceConfig, HelpNeedsNothingElse) {
+  const Result<ServerConfig> c = Parse({"--help"}, {{"CLAWPLAN_WORKERS", "bad"}});
+  ASSERT_TRUE(c.ok()) << Error(c);
+  EXPECT_TRUE(c->help);
+  const std::string usage = Usage(4);
+  EXPECT_NE(usage.find("default 4 (the cores)"), std::string::npos) << usage;
+  EXPECT_NE(usage.find("CLAWPLAN_MAX_MESSAGE_BYTES"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace clawplan::service
