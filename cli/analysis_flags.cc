@@ -2,8 +2,8 @@
 
 #include <vector>
 
-#include "flags/flag_values.h"
 #include "clawplan/units.h"
+#include "flags/flag_values.h"
 
 namespace clawplan::cli {
 namespace {
@@ -80,10 +80,15 @@ Result<AnalysisConfig> ParseAnalysisFlags(const FlagParser& f) {
     ResampleOptions r;
     r.spacing_m = *s;
     if (auto m = f.Get("resample-method")) {
-      if (*m == "auto") r.method = ResampleMethod::kAuto;
-      else if (*m == "bicubic") r.method = ResampleMethod::kBicubic;
-      else if (*m == "scattered") r.method = ResampleMethod::kScattered;
-      else return InvalidArgument("--resample-method: expected auto, bicubic or scattered (got '" + *m + "')");
+      if (*m == "auto")
+        r.method = ResampleMethod::kAuto;
+      else if (*m == "bicubic")
+        r.method = ResampleMethod::kBicubic;
+      else if (*m == "scattered")
+        r.method = ResampleMethod::kScattered;
+      else
+        return InvalidArgument("--resample-method: expected auto, bicubic or scattered (got '" +
+                               *m + "')");
     }
     c.analysis.resample = r;
   } else if (f.Has("resample-method")) {
@@ -91,8 +96,7 @@ Result<AnalysisConfig> ParseAnalysisFlags(const FlagParser& f) {
   }
   if (auto v = f.Get("crop")) {
     double b[4];
-    CLAWPLAN_RETURN_IF_ERROR(
-        ParseListFlag("crop", *v, FlagValueKind::kLength, "X0,X1,Y0,Y1", b));
+    CLAWPLAN_RETURN_IF_ERROR(ParseListFlag("crop", *v, FlagValueKind::kLength, "X0,X1,Y0,Y1", b));
     if (b[0] >= b[1] || b[2] >= b[3]) {
       return InvalidArgument("--crop: need X0 < X1 and Y0 < Y1 (got '" + *v + "')");
     }

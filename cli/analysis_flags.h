@@ -5,9 +5,9 @@
 
 #include <string>
 
-#include "flags/flag_parser.h"
 #include "clawplan/io/scan_reader.h"
 #include "clawplan/pipeline/analysis.h"
+#include "flags/flag_parser.h"
 
 namespace clawplan::cli {
 

@@ -5,11 +5,11 @@
 #include <cstdio>
 
 #include "api/response_codec.h"
+#include "clawplan/io/scan_reader.h"
 #include "cli/analysis_flags.h"
 #include "cli/analyze_outputs.h"
 #include "cli/exit_codes.h"
 #include "cli/remote_analyze.h"
-#include "clawplan/io/scan_reader.h"
 
 namespace clawplan::cli {
 namespace {

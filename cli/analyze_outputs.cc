@@ -3,13 +3,13 @@
 #include <cstdio>
 #include <vector>
 
-#include "cli/response_json.h"
-#include "cli/text_output.h"
 #include "clawplan/io/scan_reader.h"
 #include "clawplan/number_text.h"
 #include "clawplan/roughness/roughness.h"
 #include "cli/output/graspability_ply.h"
 #include "cli/output/graspability_svg.h"
+#include "cli/response_json.h"
+#include "cli/text_output.h"
 
 namespace clawplan::cli {
 namespace {
@@ -34,7 +34,7 @@ PointPatch AnalysedCloud(const grasp::v1::PointCloud& c, const std::string& file
 }
 
 void PrintSummary(const std::string& file, const std::string& units,
-                          const grasp::v1::AnalyzeResponse& r) {
+                  const grasp::v1::AnalyzeResponse& r) {
   const grasp::v1::DiscriminatorParams& d = r.effective();
   std::printf("clawplan analyze: %s\n", file.c_str());
   std::printf("  points read %llu (units %s), analysed %llu%s%s\n",
@@ -50,10 +50,11 @@ void PrintSummary(const std::string& file, const std::string& units,
   }
   std::printf("  hook radius %s, theta_min %.4g deg\n", Micro(d.hook_radius_m()).c_str(),
               d.theta_min_deg());
-  std::printf("  contactable triangles %llu (contacts %llu, boundary contacts %llu excluded)\n",
-              static_cast<unsigned long long>(r.contactable_triangle_count()),
-              static_cast<unsigned long long>(r.contact_count()),
-              static_cast<unsigned long long>(d.include_boundary() ? 0 : r.boundary_contact_count()));
+  std::printf(
+      "  contactable triangles %llu (contacts %llu, boundary contacts %llu excluded)\n",
+      static_cast<unsigned long long>(r.contactable_triangle_count()),
+      static_cast<unsigned long long>(r.contact_count()),
+      static_cast<unsigned long long>(d.include_boundary() ? 0 : r.boundary_contact_count()));
   for (const grasp::v1::DirectionResult& dir : r.directions()) {
     const double share =
         r.points_analysed() == 0 ? 0 : 100.0 * dir.graspable_point_count() / r.points_analysed();
@@ -87,10 +88,13 @@ void PrintSummary(const std::string& file, const std::string& units,
 
 void AddAnalyzeOutputFlags(FlagParser& f) {
   f.AddValue("json", "OUT", "write the JSON report to OUT ('-' for standard output)");
-  f.AddSwitch("triangle-details", "add centre, normal and theta of each graspable triangle to the JSON");
+  f.AddSwitch("triangle-details",
+              "add centre, normal and theta of each graspable triangle to the JSON");
   f.AddValue("dump-points", "OUT.xyz", "write the cloud actually analysed (analysis order) as XYZ");
-  f.AddValue("svg", "OUT.svg", "top view coloured by height, graspable points marked per direction");
-  f.AddValue("ply", "OUT.ply", "the analysed cloud with graspable points coloured (CloudCompare, MeshLab)");
+  f.AddValue("svg", "OUT.svg",
+             "top view coloured by height, graspable points marked per direction");
+  f.AddValue("ply", "OUT.ply",
+             "the analysed cloud with graspable points coloured (CloudCompare, MeshLab)");
   f.AddSwitch("quiet", "print nothing but errors");
 }
 
@@ -115,8 +119,8 @@ Status EmitAnalyzeOutputs(const FlagParser& flags, const std::string& file,
     }
     if (auto out = flags.Get("svg")) {
       SvgOptions svg;
-      svg.title = "r = " + MicrometreText(response.effective().hook_radius_m()) +
-                  ", theta_min " + NumberText(response.effective().theta_min_deg()) + " deg";
+      svg.title = "r = " + MicrometreText(response.effective().hook_radius_m()) + ", theta_min " +
+                  NumberText(response.effective().theta_min_deg()) + " deg";
       CLAWPLAN_RETURN_IF_ERROR(WriteGraspabilitySvg(*out, analysed, sets, svg));
     }
     if (auto out = flags.Get("ply")) {
@@ -124,8 +128,8 @@ Status EmitAnalyzeOutputs(const FlagParser& flags, const std::string& file,
     }
   }
   if (auto out = flags.Get("json")) {
-    const JsonContext context = MakeJsonContext(file, config.units_name, config.analysis,
-                                                flags.Has("triangle-details"));
+    const JsonContext context =
+        MakeJsonContext(file, config.units_name, config.analysis, flags.Has("triangle-details"));
     CLAWPLAN_RETURN_IF_ERROR(
         WriteTextOutput(*out, ResponseToJson(response, context).dump(1) + "\n"));
   }

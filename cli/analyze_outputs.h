@@ -6,9 +6,9 @@
 
 #include <string>
 
+#include "clawplan/status.h"
 #include "cli/analysis_flags.h"
 #include "flags/flag_parser.h"
-#include "clawplan/status.h"
 #include "grasp/v1/grasp.pb.h"
 
 namespace clawplan::cli {
@@ -23,7 +23,6 @@ grasp::v1::ResultDetail DetailForOutputs(const FlagParser& flags);
 // (unless --quiet or --json -). Errors name the file that could not be
 // written.
 Status EmitAnalyzeOutputs(const FlagParser& flags, const std::string& file,
-                          const AnalysisConfig& config,
-                          const grasp::v1::AnalyzeResponse& response);
+                          const AnalysisConfig& config, const grasp::v1::AnalyzeResponse& response);
 
 }  // namespace clawplan::cli

@@ -9,17 +9,17 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/analysis_flags.h"
-#include "cli/exit_codes.h"
-#include "flags/flag_values.h"
-#include "cli/text_output.h"
 #include "clawplan/claw/claw_model_json.h"
 #include "clawplan/claw/holding_force.h"
 #include "clawplan/claw/pose_planner.h"
 #include "clawplan/io/scan_reader.h"
 #include "clawplan/pipeline/analysis.h"
 #include "clawplan/units.h"
+#include "cli/analysis_flags.h"
+#include "cli/exit_codes.h"
 #include "cli/output/graspability_svg.h"
+#include "cli/text_output.h"
+#include "flags/flag_values.h"
 
 namespace clawplan::cli {
 namespace {
@@ -105,7 +105,8 @@ std::string Ranking(const PosePlan& plan, const ClawModel& claw) {
            (p.partial_coverage ? " [partial coverage]" : "") + "\n";
     out += "   holding " + Format("%.2f", p.holding.holding_force_n) + " N (weight " +
            Format("%.2f", p.holding.weight_n) + " N), tolerated wall acceleration " +
-           Format("%.1f", p.holding.max_wall_acceleration_mps2) + " m/s^2 (paper, with driving force: " +
+           Format("%.1f", p.holding.max_wall_acceleration_mps2) +
+           " m/s^2 (paper, with driving force: " +
            Format("%.1f", kPaperVibrationAccelerationDrivenMps2) + " m/s^2)\n";
     for (const SecondaryClawResult& c : p.claws) {
       const ClawFigures f = Figures(c);
@@ -189,8 +190,9 @@ Json PlanJson(const std::string& file, const AnalysisReport& report, const ClawM
           {"input_points", report.input_points},
           {"points", report.analysed.size()},
           {"origin_m", Vec(report.analysed.origin)},
-          {"coordinates", "x_m, y_m, rest_m and contact_centre_m are relative to origin_m, "
-                          "in the analysed cloud's frame"},
+          {"coordinates",
+           "x_m, y_m, rest_m and contact_centre_m are relative to origin_m, "
+           "in the analysed cloud's frame"},
           {"claw", Json::parse(ClawModelToJson(claw))},
           {"options",
            {{"yaw_min_deg", RadToDeg(o.yaw_min_rad)},
@@ -225,8 +227,8 @@ Status WriteSvg(const std::string& out, const AnalysisReport& report, const Claw
     sets.push_back({d.direction, d.graspable_points});
   }
   SvgOptions svg;
-  svg.title = "Claw poses: r = " + Length(claw.hook_tip_radius_m) + ", theta_min = " +
-              Format("%g", RadToDeg(claw.theta_min_rad)) + " deg, stroke " +
+  svg.title = "Claw poses: r = " + Length(claw.hook_tip_radius_m) +
+              ", theta_min = " + Format("%g", RadToDeg(claw.theta_min_rad)) + " deg, stroke " +
               Length(claw.stroke_m);
   for (std::size_t k = 0; k < plan.poses.size(); ++k) {
     const ClawPose& p = plan.poses[k];
@@ -387,8 +389,7 @@ int RunPlanCommand(const std::vector<std::string>& args) {
             Length(claw.hook_tip_radius_m) + ", driving force " +
             Format("%g", claw.driving_force_n) + " N per secondary claw, weight " +
             Format("%.2f", claw.mass_kg * kStandardGravityMps2) + " N (needs > " +
-            Format("%.2f", claw.mass_kg * kStandardGravityMps2 * options.safety_factor) +
-            " N)\n";
+            Format("%.2f", claw.mass_kg * kStandardGravityMps2 * options.safety_factor) + " N)\n";
     if (plan->poses.empty()) {
       text += "no feasible pose: " + s.reason + "\n";
     } else {

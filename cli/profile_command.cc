@@ -5,16 +5,16 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/exit_codes.h"
-#include "flags/flag_parser.h"
-#include "flags/flag_values.h"
-#include "cli/text_output.h"
 #include "clawplan/frame/wall_frame.h"
 #include "clawplan/io/scan_reader.h"
 #include "clawplan/profile/curve_typing.h"
 #include "clawplan/profile/discriminator_2d.h"
 #include "clawplan/profile/profile_extraction.h"
 #include "clawplan/units.h"
+#include "cli/exit_codes.h"
+#include "cli/text_output.h"
+#include "flags/flag_parser.h"
+#include "flags/flag_values.h"
 
 namespace clawplan::cli {
 namespace {
@@ -24,7 +24,8 @@ void DeclareFlags(FlagParser& f) {
   f.AddValue("units", "m|mm|um", "unit of the coordinates in the input file (default m)");
   f.AddSwitch("wall-frame", "fit the wall plane first and take the profile in the wall frame");
   f.AddValue("through", "X,Y", "a point of the line (lengths; default 0,0 = the local origin)");
-  f.AddValue("line-direction", "DX,DY", "direction of the line in the wall plane (default 0,1: up)");
+  f.AddValue("line-direction", "DX,DY",
+             "direction of the line in the wall plane (default 0,1: up)");
   f.AddValue("band", "LEN", "half-width of the band of points taken (default 10um)");
   f.AddValue("bin", "LEN", "average points into bins of this length along the line (default off)");
   f.AddValue("datum", "LEN", "datum length l of the interpolation (default off)");
@@ -59,7 +60,8 @@ int RunProfileCommand(const std::vector<std::string>& args) {
     return kExitOk;
   }
   if (f.positional().size() != 1) return Fail(InvalidArgument("expected exactly one input FILE"));
-  if (!f.Has("local")) return Fail(InvalidArgument("give --local: this version runs in-process only"));
+  if (!f.Has("local"))
+    return Fail(InvalidArgument("give --local: this version runs in-process only"));
 
   ScanReadOptions read;
   if (auto u = f.Get("units")) {
@@ -79,11 +81,10 @@ int RunProfileCommand(const std::vector<std::string>& args) {
     if (!d.ok()) return Fail(d.status());
     extraction.line_direction = *d;
   }
-  for (auto [flag, target, fallback] :
-       {std::tuple{"band", &extraction.half_width, 10e-6},
-        std::tuple{"bin", &extraction.bin_length, 0.0},
-        std::tuple{"datum", &disc.datum_length, 0.0},
-        std::tuple{"hook-radius", &disc.hook_radius, 10e-6}}) {
+  for (auto [flag, target, fallback] : {std::tuple{"band", &extraction.half_width, 10e-6},
+                                        std::tuple{"bin", &extraction.bin_length, 0.0},
+                                        std::tuple{"datum", &disc.datum_length, 0.0},
+                                        std::tuple{"hook-radius", &disc.hook_radius, 10e-6}}) {
     Result<double> x = Length(f, flag, fallback);
     if (!x.ok()) return Fail(x.status());
     *target = *x;
@@ -128,10 +129,10 @@ int RunProfileCommand(const std::vector<std::string>& args) {
                 sum.num_boundary_contacts);
     std::printf("  graspable: %zu segments, %zu points (drag %s, r %.4g um, theta_min %.4g deg)\n",
                 sum.num_graspable_segments, sum.num_graspable_points,
-                f.Has("drag-up") ? "up" : "down", disc.hook_radius * 1e6,
-                RadToDeg(disc.theta_min));
-    std::printf("  curve types: %zu A (no groove), %zu B (groove), %zu C (graspable from below only)\n",
-                counts[0], counts[1], counts[2]);
+                f.Has("drag-up") ? "up" : "down", disc.hook_radius * 1e6, RadToDeg(disc.theta_min));
+    std::printf(
+        "  curve types: %zu A (no groove), %zu B (groove), %zu C (graspable from below only)\n",
+        counts[0], counts[1], counts[2]);
   }
   if (auto out = f.Get("json")) {
     nlohmann::json doc;

@@ -9,16 +9,16 @@
 #include <thread>
 
 #include "api/request_codec.h"
-#include "cli/analysis_flags.h"
-#include "cli/analyze_outputs.h"
-#include "cli/exit_codes.h"
-#include "flags/flag_values.h"
-#include "cli/remote_common.h"
-#include "clawplan/io/scan_reader.h"
-#include "clawplan/units.h"
 #include "api/response_codec.h"
 #include "clawplan/client/fan_out_analysis.h"
 #include "clawplan/client/planner_client.h"
+#include "clawplan/io/scan_reader.h"
+#include "clawplan/units.h"
+#include "cli/analysis_flags.h"
+#include "cli/analyze_outputs.h"
+#include "cli/exit_codes.h"
+#include "cli/remote_common.h"
+#include "flags/flag_values.h"
 
 namespace clawplan::cli {
 namespace {
@@ -43,7 +43,6 @@ void DeclareFlags(FlagParser& f) {
 int Fail(const Status& status, bool input_error) {
   return PrintError("analyze", status.message(), ExitCodeFor(status, input_error));
 }
-
 
 // --fan-out: the pipeline here, the contact search in tiles over the servers.
 int RunFanOut(const FlagParser& flags, const std::string& file, const AnalysisConfig& config,
@@ -73,8 +72,8 @@ int RunFanOut(const FlagParser& flags, const std::string& file, const AnalysisCo
       client::FanOutAnalysis(**client, std::move(patch), config.analysis, fan_out, &summary);
   if (!report.ok()) {
     const Status& s = report.status();
-    const bool input_error = s.code() == StatusCode::kInvalidArgument &&
-                             s.message().find("points") != std::string::npos;
+    const bool input_error =
+        s.code() == StatusCode::kInvalidArgument && s.message().find("points") != std::string::npos;
     return PrintError("analyze", ServerError(connection, s), ExitCodeFor(s, input_error));
   }
   if (!flags.Has("quiet")) {
@@ -135,10 +134,10 @@ int RunRemoteAnalyze(const std::vector<std::string>& args) {
   if (!patch.ok()) return Fail(patch.status(), true);
   const AnalysisOptions& options = config->analysis;
   if (!options.resample && options.max_points > 0 && patch->size() > options.max_points) {
-    return Fail(ResourceExhausted(file + ": " + std::to_string(patch->size()) +
-                                  " points, more than --max-points " +
-                                  std::to_string(options.max_points)),
-                false);
+    return Fail(
+        ResourceExhausted(file + ": " + std::to_string(patch->size()) +
+                          " points, more than --max-points " + std::to_string(options.max_points)),
+        false);
   }
 
   const grasp::v1::ResultDetail detail = DetailForOutputs(flags);
@@ -164,7 +163,8 @@ int RunRemoteAnalyze(const std::vector<std::string>& args) {
       while (!done.load()) {
         std::this_thread::sleep_for(std::chrono::milliseconds(250));
         if (done.load()) break;
-        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const double s =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         std::fprintf(stderr, "\r  waiting for the server: %.1f s", s);
       }
       std::fputs("\r                                      \r", stderr);
@@ -176,8 +176,8 @@ int RunRemoteAnalyze(const std::vector<std::string>& args) {
   if (!response.ok()) {
     const Status& s = response.status();
     // As --local: a cloud too small after cropping is a fact about the input.
-    const bool input_error = s.code() == StatusCode::kInvalidArgument &&
-                             s.message().find("points") != std::string::npos;
+    const bool input_error =
+        s.code() == StatusCode::kInvalidArgument && s.message().find("points") != std::string::npos;
     return PrintError("analyze", ServerError(*connection, s), ExitCodeFor(s, input_error));
   }
 

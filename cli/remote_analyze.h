@@ -18,7 +18,6 @@ int RunRemoteAnalyze(const std::vector<std::string>& args);
 
 std::string RemoteAnalyzeHelp();
 
-
 // The summary `analyze` prints, from a response (text_output for people).
 void PrintResponseSummary(const std::string& file, const std::string& units,
                           const grasp::v1::AnalyzeResponse& response);

@@ -8,14 +8,14 @@
 #include <mutex>
 #include <thread>
 
+#include "api/request_codec.h"
+#include "clawplan/client/planner_client.h"
+#include "clawplan/synth/synthetic_wall.h"
 #include "cli/analysis_flags.h"
 #include "cli/exit_codes.h"
-#include "flags/flag_values.h"
-#include "api/request_codec.h"
 #include "cli/remote_analyze.h"
 #include "cli/remote_common.h"
-#include "clawplan/synth/synthetic_wall.h"
-#include "clawplan/client/planner_client.h"
+#include "flags/flag_values.h"
 
 namespace clawplan::cli {
 namespace {
@@ -42,7 +42,8 @@ void DeclareFlags(FlagParser& f) {
 std::string Help() {
   FlagParser f;
   DeclareFlags(f);
-  return "usage: grasp_client bench --server HOST:PORT [--clients N] [--requests M | --duration-s S]\n"
+  return "usage: grasp_client bench --server HOST:PORT [--clients N] [--requests M | --duration-s "
+         "S]\n"
          "                          [--points P]\n"
          "Load test: N client threads x M Analyze requests of a generated rough wall of about\n"
          "P points (4 µm grid). Prints throughput, latency percentiles and answers per status.\n"
@@ -69,7 +70,8 @@ struct Outcome {
 int RunBenchCommand(const std::vector<std::string>& args) {
   FlagParser flags;
   DeclareFlags(flags);
-  if (Status s = flags.Parse(args); !s.ok()) return PrintError("bench", s.message(), ExitCodeFor(s));
+  if (Status s = flags.Parse(args); !s.ok())
+    return PrintError("bench", s.message(), ExitCodeFor(s));
   if (flags.Has("help")) {
     std::fputs(Help().c_str(), stdout);
     return kExitOk;
@@ -88,10 +90,10 @@ int RunBenchCommand(const std::vector<std::string>& args) {
     std::size_t* value;
     std::size_t min, max;
   };
-  for (const CountFlag& c : {CountFlag{"clients", &clients, 1, 1024},
-                             CountFlag{"requests", &requests, 1, 10'000'000},
-                             CountFlag{"points", &points, 4, 100'000'000},
-                             CountFlag{"seed", &seed, 0, std::size_t{1} << 62}}) {
+  for (const CountFlag& c :
+       {CountFlag{"clients", &clients, 1, 1024}, CountFlag{"requests", &requests, 1, 10'000'000},
+        CountFlag{"points", &points, 4, 100'000'000},
+        CountFlag{"seed", &seed, 0, std::size_t{1} << 62}}) {
     if (auto v = flags.Get(c.name)) {
       Result<std::size_t> n = ParseCountFlag(c.name, *v, c.min, c.max);
       if (!n.ok()) return PrintError("bench", n.status().message(), kExitUsage);
@@ -120,19 +122,22 @@ int RunBenchCommand(const std::vector<std::string>& args) {
       wall, config->analysis, grasp::v1::ResultDetail(), flags.Has("float"));
 
   // One connection to fail early (and name the server's configuration).
-  Result<std::unique_ptr<client::PlannerClient>> probe = client::PlannerClient::Connect(*connection);
-  if (!probe.ok()) return PrintError("bench", probe.status().message(), ExitCodeFor(probe.status()));
+  Result<std::unique_ptr<client::PlannerClient>> probe =
+      client::PlannerClient::Connect(*connection);
+  if (!probe.ok())
+    return PrintError("bench", probe.status().message(), ExitCodeFor(probe.status()));
   Result<grasp::v1::ServerInfo> info = (*probe)->GetServerInfo();
   if (!info.ok()) {
     return PrintError("bench", ServerError(*connection, info.status()), ExitCodeFor(info.status()));
   }
-  const std::string how_many = duration_s > 0
-                                   ? "requests for " + std::to_string(std::llround(duration_s)) + " s"
-                                   : std::to_string(requests) + " requests";
-  std::printf("bench: %zu clients x %s, %zu points each (%zu x %zu rough wall), "
-              "server %s (%u workers, queue %u)\n",
-              clients, how_many.c_str(), wall.size(), wall_options.nx, wall_options.ny,
-              connection->address.c_str(), info->worker_threads(), info->queue_capacity());
+  const std::string how_many =
+      duration_s > 0 ? "requests for " + std::to_string(std::llround(duration_s)) + " s"
+                     : std::to_string(requests) + " requests";
+  std::printf(
+      "bench: %zu clients x %s, %zu points each (%zu x %zu rough wall), "
+      "server %s (%u workers, queue %u)\n",
+      clients, how_many.c_str(), wall.size(), wall_options.nx, wall_options.ny,
+      connection->address.c_str(), info->worker_threads(), info->queue_capacity());
   std::fflush(stdout);
 
   std::vector<std::vector<Outcome>> outcomes(clients);
@@ -140,8 +145,8 @@ int RunBenchCommand(const std::vector<std::string>& args) {
   std::vector<Status> first_errors(clients);
   std::vector<std::thread> threads;
   const Clock::time_point start = Clock::now();
-  const Clock::time_point until =
-      start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(duration_s));
+  const Clock::time_point until = start + std::chrono::duration_cast<Clock::duration>(
+                                              std::chrono::duration<double>(duration_s));
   for (std::size_t c = 0; c < clients; ++c) {
     threads.emplace_back([&, c] {
       Result<std::unique_ptr<client::PlannerClient>> client =
@@ -190,10 +195,11 @@ int RunBenchCommand(const std::vector<std::string>& args) {
   if (ok > 0) {
     double sum = 0;
     for (double v : ok_latencies) sum += v;
-    std::printf("  latency of %zu OK requests (s): p50 %.4f p95 %.4f p99 %.4f "
-                "(min %.4f, mean %.4f, max %.4f)\n",
-                ok, Percentile(ok_latencies, 50), Percentile(ok_latencies, 95),
-                Percentile(ok_latencies, 99), ok_latencies.front(), sum / ok, ok_latencies.back());
+    std::printf(
+        "  latency of %zu OK requests (s): p50 %.4f p95 %.4f p99 %.4f "
+        "(min %.4f, mean %.4f, max %.4f)\n",
+        ok, Percentile(ok_latencies, 50), Percentile(ok_latencies, 95),
+        Percentile(ok_latencies, 99), ok_latencies.front(), sum / ok, ok_latencies.back());
   }
   for (const auto& [code, n] : counts) {
     if (code == StatusCode::kOk) {
@@ -203,8 +209,8 @@ int RunBenchCommand(const std::vector<std::string>& args) {
     // How fast a refusal comes back matters as much as how many there are.
     std::vector<double>& lat = failed_latencies[code];
     std::sort(lat.begin(), lat.end());
-    std::printf("  status %s: %zu (answered in p50 %.4f s, p99 %.4f s)\n", StatusCodeName(code),
-                n, Percentile(lat, 50), Percentile(lat, 99));
+    std::printf("  status %s: %zu (answered in p50 %.4f s, p99 %.4f s)\n", StatusCodeName(code), n,
+                Percentile(lat, 50), Percentile(lat, 99));
   }
   client::ClientStats sum;
   for (const client::ClientStats& s : stats) {
@@ -219,7 +225,8 @@ int RunBenchCommand(const std::vector<std::string>& args) {
   if (ok == 0) {
     for (const Status& s : first_errors) {
       if (!s.ok()) {
-        return PrintError("bench", "no request succeeded; first error: " + ServerError(*connection, s),
+        return PrintError("bench",
+                          "no request succeeded; first error: " + ServerError(*connection, s),
                           ExitCodeFor(s));
       }
     }

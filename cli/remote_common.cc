@@ -5,8 +5,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "flags/flag_values.h"
 #include "clawplan/units.h"
+#include "flags/flag_values.h"
 
 namespace clawplan::cli {
 namespace {
@@ -34,11 +34,11 @@ void AddConnectionFlags(FlagParser& f, double default_deadline_s, int default_at
                  Seconds(default_deadline_s) + ")");
   f.AddValue("attempts", "N",
              "attempts per call, retrying UNAVAILABLE and RESOURCE_EXHAUSTED with "
-             "exponential backoff (default " + std::to_string(default_attempts) + ")");
+             "exponential backoff (default " +
+                 std::to_string(default_attempts) + ")");
 }
 
-Result<client::ClientOptions> ParseConnectionFlags(const FlagParser& f,
-                                                   double default_deadline_s,
+Result<client::ClientOptions> ParseConnectionFlags(const FlagParser& f, double default_deadline_s,
                                                    int default_attempts) {
   client::ClientOptions o;
   const std::optional<std::string> server = f.Get("server");
@@ -101,8 +101,8 @@ std::string ServerError(const client::ClientOptions& options, const Status& stat
       return OneLine("cannot reach server " + options.address + ": " + status.message());
     case StatusCode::kDeadlineExceeded:
       return OneLine("server " + options.address + ": no answer within the deadline of " +
-                     Seconds(options.deadline.count() / 1e3) + " s (--deadline-s): " +
-                     status.message());
+                     Seconds(options.deadline.count() / 1e3) +
+                     " s (--deadline-s): " + status.message());
     default:
       return OneLine("server " + options.address + ": " + status.message());
   }

@@ -6,9 +6,9 @@
 
 #include <string>
 
-#include "flags/flag_parser.h"
-#include "clawplan/status.h"
 #include "clawplan/client/client_options.h"
+#include "clawplan/status.h"
+#include "flags/flag_parser.h"
 
 namespace clawplan::cli {
 
@@ -21,8 +21,7 @@ void AddConnectionFlags(FlagParser& flags, double default_deadline_s, int defaul
 // number, --tls-cert without --tls-key; NOT_FOUND / UNAVAILABLE for a
 // --token-file that cannot be read.
 Result<client::ClientOptions> ParseConnectionFlags(const FlagParser& flags,
-                                                   double default_deadline_s,
-                                                   int default_attempts);
+                                                   double default_deadline_s, int default_attempts);
 
 // `message` with line breaks turned into spaces (errors are one line).
 std::string OneLine(std::string message);

@@ -4,9 +4,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "clawplan/client/planner_client.h"
 #include "cli/exit_codes.h"
 #include "cli/remote_common.h"
-#include "clawplan/client/planner_client.h"
 
 namespace clawplan::cli {
 namespace {
@@ -32,9 +32,8 @@ std::string Help(const char* command, bool info) {
 // Parses the flags and connects; on failure prints the error and sets
 // `exit_code`.
 std::unique_ptr<client::PlannerClient> Open(const char* command, bool info,
-                                            const std::vector<std::string>& args,
-                                            FlagParser& flags, client::ClientOptions& options,
-                                            int& exit_code) {
+                                            const std::vector<std::string>& args, FlagParser& flags,
+                                            client::ClientOptions& options, int& exit_code) {
   DeclareFlags(flags, info);
   exit_code = kExitOk;
   if (Status s = flags.Parse(args); !s.ok()) {
@@ -46,11 +45,12 @@ std::unique_ptr<client::PlannerClient> Open(const char* command, bool info,
     return nullptr;
   }
   if (!flags.positional().empty()) {
-    exit_code = PrintError(command, "unexpected argument '" + flags.positional()[0] + "'",
-                           kExitUsage);
+    exit_code =
+        PrintError(command, "unexpected argument '" + flags.positional()[0] + "'", kExitUsage);
     return nullptr;
   }
-  Result<client::ClientOptions> o = ParseConnectionFlags(flags, kDefaultDeadlineS, kDefaultAttempts);
+  Result<client::ClientOptions> o =
+      ParseConnectionFlags(flags, kDefaultDeadlineS, kDefaultAttempts);
   if (!o.ok()) {
     exit_code = PrintError(command, o.status().message(), ExitCodeFor(o.status()));
     return nullptr;
@@ -88,21 +88,20 @@ int RunInfoCommand(const std::vector<std::string>& args) {
     for (const grasp::v1::Vec3& v : d.drag_directions()) {
       directions.push_back(nlohmann::json::array({v.x(), v.y(), v.z()}));
     }
-    const nlohmann::json doc = {
-        {"server", options.address},
-        {"version", info->version()},
-        {"max_points", info->max_points()},
-        {"max_message_bytes", info->max_message_bytes()},
-        {"worker_threads", info->worker_threads()},
-        {"queue_capacity", info->queue_capacity()},
-        {"auth_required", info->auth_required()},
-        {"tls", info->tls()},
-        {"defaults",
-         {{"hook_radius_m", d.hook_radius_m()},
-          {"theta_min_deg", d.theta_min_deg()},
-          {"drag_directions", directions},
-          {"include_boundary", d.include_boundary()},
-          {"tolerance", d.tolerance()}}}};
+    const nlohmann::json doc = {{"server", options.address},
+                                {"version", info->version()},
+                                {"max_points", info->max_points()},
+                                {"max_message_bytes", info->max_message_bytes()},
+                                {"worker_threads", info->worker_threads()},
+                                {"queue_capacity", info->queue_capacity()},
+                                {"auth_required", info->auth_required()},
+                                {"tls", info->tls()},
+                                {"defaults",
+                                 {{"hook_radius_m", d.hook_radius_m()},
+                                  {"theta_min_deg", d.theta_min_deg()},
+                                  {"drag_directions", directions},
+                                  {"include_boundary", d.include_boundary()},
+                                  {"tolerance", d.tolerance()}}}};
     std::printf("%s\n", doc.dump(1).c_str());
     return kExitOk;
   }
@@ -117,10 +116,11 @@ int RunInfoCommand(const std::vector<std::string>& args) {
   for (const grasp::v1::Vec3& v : d.drag_directions()) {
     directions += (directions.empty() ? "" : " ") + Vec(v);
   }
-  std::printf("  defaults: hook radius %g um, theta_min %g deg, drag %s, include boundary %s, "
-              "tolerance %g\n",
-              d.hook_radius_m() * 1e6, d.theta_min_deg(), directions.c_str(),
-              d.include_boundary() ? "yes" : "no", d.tolerance());
+  std::printf(
+      "  defaults: hook radius %g um, theta_min %g deg, drag %s, include boundary %s, "
+      "tolerance %g\n",
+      d.hook_radius_m() * 1e6, d.theta_min_deg(), directions.c_str(),
+      d.include_boundary() ? "yes" : "no", d.tolerance());
   return kExitOk;
 }
 

@@ -7,17 +7,17 @@
 #include <map>
 #include <mutex>
 
+#include "api/request_codec.h"
+#include "clawplan/client/analyze_stream.h"
+#include "clawplan/client/planner_client.h"
+#include "clawplan/io/scan_reader.h"
 #include "cli/analysis_flags.h"
 #include "cli/exit_codes.h"
-#include "flags/flag_values.h"
-#include "api/request_codec.h"
 #include "cli/remote_analyze.h"
 #include "cli/remote_common.h"
 #include "cli/response_json.h"
 #include "cli/text_output.h"
-#include "clawplan/io/scan_reader.h"
-#include "clawplan/client/analyze_stream.h"
-#include "clawplan/client/planner_client.h"
+#include "flags/flag_values.h"
 
 namespace clawplan::cli {
 namespace {
@@ -63,7 +63,8 @@ struct Pending {
 int RunStreamCommand(const std::vector<std::string>& args) {
   FlagParser flags;
   DeclareFlags(flags);
-  if (Status s = flags.Parse(args); !s.ok()) return PrintError("stream", s.message(), ExitCodeFor(s));
+  if (Status s = flags.Parse(args); !s.ok())
+    return PrintError("stream", s.message(), ExitCodeFor(s));
   if (flags.Has("help")) {
     std::fputs(Help().c_str(), stdout);
     return kExitOk;
@@ -102,18 +103,20 @@ int RunStreamCommand(const std::vector<std::string>& args) {
   std::sort(files.begin(), files.end(),
             [](const fs::path& a, const fs::path& b) { return a.filename() < b.filename(); });
   if (files.empty()) {
-    return PrintError("stream",
-                      dir.string() + ": no scan files (.pcd .ply .xyz .txt .csv .asc)",
+    return PrintError("stream", dir.string() + ": no scan files (.pcd .ply .xyz .txt .csv .asc)",
                       kExitBadInput);
   }
   if (json_dir) {
     fs::create_directories(*json_dir, ec);
-    if (ec) return PrintError("stream", "cannot create " + *json_dir + ": " + ec.message(), kExitUnavailable);
+    if (ec)
+      return PrintError("stream", "cannot create " + *json_dir + ": " + ec.message(),
+                        kExitUnavailable);
   }
 
   Result<std::unique_ptr<client::PlannerClient>> client =
       client::PlannerClient::Connect(*connection);
-  if (!client.ok()) return PrintError("stream", client.status().message(), ExitCodeFor(client.status()));
+  if (!client.ok())
+    return PrintError("stream", client.status().message(), ExitCodeFor(client.status()));
 
   std::mutex mutex;  // guards everything below and stdout
   std::map<std::uint64_t, Pending> pending;
@@ -173,7 +176,8 @@ int RunStreamCommand(const std::vector<std::string>& args) {
 
   client::StreamOptions so = stream_options;
   Result<std::unique_ptr<client::AnalyzeStream>> stream = (*client)->OpenStream(so, on_result);
-  if (!stream.ok()) return PrintError("stream", stream.status().message(), ExitCodeFor(stream.status()));
+  if (!stream.ok())
+    return PrintError("stream", stream.status().message(), ExitCodeFor(stream.status()));
 
   grasp::v1::ResultDetail detail;
   detail.set_triangles(json_dir.has_value());
@@ -191,7 +195,8 @@ int RunStreamCommand(const std::vector<std::string>& args) {
       std::fflush(stdout);
       continue;
     }
-    grasp::v1::AnalyzeRequest request = api::EncodeAnalyzeRequest(*patch, options, detail, use_float);
+    grasp::v1::AnalyzeRequest request =
+        api::EncodeAnalyzeRequest(*patch, options, detail, use_float);
     patch = PointPatch();  // free the file's points before sending
     {
       std::lock_guard<std::mutex> lock(mutex);
@@ -216,8 +221,10 @@ int RunStreamCommand(const std::vector<std::string>& args) {
     PrintError("stream", ServerError(*connection, final_status), ExitCodeFor(final_status));
     if (first_failure_exit == kExitOk) first_failure_exit = ExitCodeFor(final_status);
   } else if (answered < sent) {
-    PrintError("stream", "server ended the stream with " + std::to_string(sent - answered) +
-                             " patches unanswered", kExitInternal);
+    PrintError(
+        "stream",
+        "server ended the stream with " + std::to_string(sent - answered) + " patches unanswered",
+        kExitInternal);
     if (first_failure_exit == kExitOk) first_failure_exit = kExitInternal;
   }
   if (!quiet) {

@@ -29,9 +29,9 @@ json DirectionJson(const grasp::v1::DirectionResult& dir, const JsonContext& con
   json triangles = json::array();
   const int num_triangles = dir.graspable_triangles_size() / 3;
   for (int t = 0; t < num_triangles; ++t) {
-    triangles.push_back(json::array({dir.graspable_triangles(3 * t),
-                                     dir.graspable_triangles(3 * t + 1),
-                                     dir.graspable_triangles(3 * t + 2)}));
+    triangles.push_back(
+        json::array({dir.graspable_triangles(3 * t), dir.graspable_triangles(3 * t + 1),
+                     dir.graspable_triangles(3 * t + 2)}));
   }
   std::vector<std::uint32_t> indices(dir.graspable_point_indices().begin(),
                                      dir.graspable_point_indices().end());
@@ -43,8 +43,8 @@ json DirectionJson(const grasp::v1::DirectionResult& dir, const JsonContext& con
   if (context.triangle_details) {
     const grasp::v1::TriangleDetails& td = dir.triangle_details();
     json details = json::array();
-    const int n = std::min({num_triangles, td.centre_m_size() / 3, td.normal_size() / 3,
-                            td.theta_deg_size()});
+    const int n = std::min(
+        {num_triangles, td.centre_m_size() / 3, td.normal_size() / 3, td.theta_deg_size()});
     for (int t = 0; t < n; ++t) {
       details.push_back({{"vertices", triangles[t]},
                          {"centre_m", Triple(td.centre_m(), t)},
@@ -77,14 +77,14 @@ json ResponseToJson(const grasp::v1::AnalyzeResponse& response, const JsonContex
                   {"units", context.input_units},
                   {"points_read", response.points_received()}};
   doc["points"] = response.points_analysed();
-  doc["parameters"] = {{"hook_radius_m", effective.hook_radius_m()},
-                       {"theta_min_deg", effective.theta_min_deg()},
-                       {"tolerance", effective.tolerance()},
-                       {"include_boundary", effective.include_boundary()},
-                       {"wall_frame", context.estimate_wall_frame},
-                       {"resample_spacing_m", context.resample_spacing_m
-                                                  ? json(*context.resample_spacing_m)
-                                                  : json(nullptr)}};
+  doc["parameters"] = {
+      {"hook_radius_m", effective.hook_radius_m()},
+      {"theta_min_deg", effective.theta_min_deg()},
+      {"tolerance", effective.tolerance()},
+      {"include_boundary", effective.include_boundary()},
+      {"wall_frame", context.estimate_wall_frame},
+      {"resample_spacing_m",
+       context.resample_spacing_m ? json(*context.resample_spacing_m) : json(nullptr)}};
   if (response.has_wall_frame()) {
     const grasp::v1::WallFrame& f = response.wall_frame();
     doc["wall_frame"] = {{"x_axis", Vec(f.x_axis())},
@@ -105,10 +105,10 @@ json ResponseToJson(const grasp::v1::AnalyzeResponse& response, const JsonContex
   } else {
     doc["resample"] = nullptr;
   }
-  doc["organized"] = response.organized_width() > 0 && response.organized_height() > 0
-                         ? json{{"width", response.organized_width()},
-                                {"height", response.organized_height()}}
-                         : json(nullptr);
+  doc["organized"] =
+      response.organized_width() > 0 && response.organized_height() > 0
+          ? json{{"width", response.organized_width()}, {"height", response.organized_height()}}
+          : json(nullptr);
   doc["contactable_triangle_count"] = response.contactable_triangle_count();
   doc["contact_count"] = response.contact_count();
   doc["boundary_contact_count"] = response.boundary_contact_count();
@@ -130,7 +130,8 @@ json ResponseToJson(const grasp::v1::AnalyzeResponse& response, const JsonContex
 
   const grasp::v1::Timings& t = response.timings();
   json grasp = json::array();
-  for (const grasp::v1::DirectionResult& dir : response.directions()) grasp.push_back(dir.grasp_s());
+  for (const grasp::v1::DirectionResult& dir : response.directions())
+    grasp.push_back(dir.grasp_s());
   doc["timing_s"] = {{"wall_frame", t.wall_frame_s()},
                      {"crop", t.crop_s()},
                      {"resample", t.resample_s()},

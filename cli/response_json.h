@@ -19,8 +19,8 @@
 namespace clawplan::cli {
 
 struct JsonContext {
-  std::string input_file;          // "input.file"
-  std::string input_units = "m";   // "input.units"
+  std::string input_file;         // "input.file"
+  std::string input_units = "m";  // "input.units"
   // "parameters.wall_frame", "parameters.resample_spacing_m" (null if unset).
   bool estimate_wall_frame = false;
   std::optional<double> resample_spacing_m;

@@ -2,11 +2,11 @@
 
 #include <cstdio>
 
+#include "clawplan/io/scan_reader.h"
+#include "clawplan/synth/synthetic_wall.h"
 #include "cli/exit_codes.h"
 #include "flags/flag_parser.h"
 #include "flags/flag_values.h"
-#include "clawplan/io/scan_reader.h"
-#include "clawplan/synth/synthetic_wall.h"
 
 namespace clawplan::cli {
 namespace {
@@ -56,9 +56,10 @@ int RunSynthCommand(const std::vector<std::string>& args) {
     return Status::Ok();
   };
   std::size_t seed = 1;
-  for (Status s : {count("nx", o.nx), count("ny", o.ny), count("seed", seed),
-                   length("spacing", o.spacing_m), length("rms", o.rms_height_m),
-                   length("correlation", o.correlation_length_m), length("jitter", o.xy_jitter_m)}) {
+  for (Status s :
+       {count("nx", o.nx), count("ny", o.ny), count("seed", seed), length("spacing", o.spacing_m),
+        length("rms", o.rms_height_m), length("correlation", o.correlation_length_m),
+        length("jitter", o.xy_jitter_m)}) {
     if (!s.ok()) return Fail(s);
   }
   o.seed = seed;

@@ -93,9 +93,8 @@ Status AnalyzeStream::Send(std::uint64_t sequence_id, grasp::v1::AnalyzeRequest&
   }
   const std::size_t length = has_float ? cloud->xyz_size() : cloud->xyz_f64_size();
   if (length % 3 != 0) {
-    return InvalidArgument(std::string(has_float ? "cloud.xyz" : "cloud.xyz_f64") +
-                           ": length " + std::to_string(length) +
-                           " is not a multiple of 3 (x, y, z per point)");
+    return InvalidArgument(std::string(has_float ? "cloud.xyz" : "cloud.xyz_f64") + ": length " +
+                           std::to_string(length) + " is not a multiple of 3 (x, y, z per point)");
   }
   google::protobuf::RepeatedField<float> xyz;
   google::protobuf::RepeatedField<double> xyz_f64;

@@ -51,8 +51,7 @@ class TileFanOut {
           failed = true;
           return;
         }
-        const grasp::v1::AnalyzeRequest request =
-            api::EncodeTileRequest(points, origin_, plan, t);
+        const grasp::v1::AnalyzeRequest request = api::EncodeTileRequest(points, origin_, plan, t);
         CallInfo info;
         Result<grasp::v1::AnalyzeResponse> response = client_.Analyze(request, &info);
         const std::string which = "tile " + std::to_string(k + 1) + " of " +
@@ -98,8 +97,8 @@ class TileFanOut {
 }  // namespace
 
 Result<AnalysisReport> FanOutAnalysis(PlannerClient& client, PointPatch patch,
-                                      const AnalysisOptions& options,
-                                      const FanOutOptions& fan_out, FanOutSummary* summary) {
+                                      const AnalysisOptions& options, const FanOutOptions& fan_out,
+                                      FanOutSummary* summary) {
   if (fan_out.tile_points < 1000) {
     return InvalidArgument("fan-out: tile_points must be >= 1000, got " +
                            std::to_string(fan_out.tile_points));

@@ -1,14 +1,5 @@
 #include "clawplan/client/planner_client.h"
 
-#include <google/protobuf/io/coded_stream.h>
-#include <google/protobuf/wire_format_lite.h>
-#include <grpcpp/channel.h>
-#include <grpcpp/create_channel.h>
-#include <grpcpp/generic/generic_stub.h>
-#include <grpcpp/security/credentials.h>
-#include <grpcpp/support/byte_buffer.h>
-#include <grpcpp/support/channel_arguments.h>
-
 #include <cerrno>
 #include <climits>
 #include <cstring>
@@ -17,6 +8,15 @@
 #include <random>
 #include <sstream>
 #include <thread>
+
+#include <google/protobuf/io/coded_stream.h>
+#include <google/protobuf/wire_format_lite.h>
+#include <grpcpp/channel.h>
+#include <grpcpp/create_channel.h>
+#include <grpcpp/generic/generic_stub.h>
+#include <grpcpp/security/credentials.h>
+#include <grpcpp/support/byte_buffer.h>
+#include <grpcpp/support/channel_arguments.h>
 
 #include "api/status_codec.h"
 #include "clawplan/client/analyze_stream.h"
@@ -124,7 +124,8 @@ Result<std::unique_ptr<PlannerClient>> PlannerClient::Connect(const ClientOption
 
   std::shared_ptr<grpc::Channel> channel =
       grpc::CreateCustomChannel(options.address, creds.value(), args);
-  if (!channel) return Status(StatusCode::kUnavailable, "cannot create a channel to " + options.address);
+  if (!channel)
+    return Status(StatusCode::kUnavailable, "cannot create a channel to " + options.address);
   return std::unique_ptr<PlannerClient>(new PlannerClient(options, std::move(channel)));
 }
 

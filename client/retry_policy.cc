@@ -41,8 +41,7 @@ Status ValidateClientOptions(const ClientOptions& o) {
   }
   if (!(o.jitter >= 0 && o.jitter <= 1)) return InvalidArgument("jitter must be in [0, 1]");
   if (o.tls_client_cert_file.empty() != o.tls_client_key_file.empty()) {
-    return InvalidArgument(
-        "tls_client_cert_file and tls_client_key_file: give both or neither");
+    return InvalidArgument("tls_client_cert_file and tls_client_key_file: give both or neither");
   }
   if (!o.load_balancing.empty() && o.load_balancing != "pick_first" &&
       o.load_balancing != "round_robin") {

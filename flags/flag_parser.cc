@@ -39,8 +39,8 @@ Status FlagParser::Parse(const std::vector<std::string>& args) {
     }
     if (!value) {
       if (i + 1 >= args.size()) {
-        return InvalidArgument("flag --" + name + " needs a value (" +
-                               spec->second.value_name + ")");
+        return InvalidArgument("flag --" + name + " needs a value (" + spec->second.value_name +
+                               ")");
       }
       value = args[++i];
     }

@@ -18,8 +18,8 @@ namespace clawplan::cli {
 class FlagParser {
  public:
   // A flag that takes a value; `repeatable` flags keep every occurrence.
-  void AddValue(const std::string& name, const std::string& value_name,
-                const std::string& help, bool repeatable = false);
+  void AddValue(const std::string& name, const std::string& value_name, const std::string& help,
+                bool repeatable = false);
   // A flag without a value (present or not).
   void AddSwitch(const std::string& name, const std::string& help);
 

@@ -44,8 +44,8 @@ Status ParseListFlag(const std::string& flag, const std::string& text, FlagValue
                      std::string_view expected, std::span<double> values) {
   const std::vector<std::string> parts = SplitCommas(text);
   if (parts.size() != values.size()) {
-    return InvalidArgument("--" + flag + ": expected " + std::string(expected) + " (got '" +
-                           text + "')");
+    return InvalidArgument("--" + flag + ": expected " + std::string(expected) + " (got '" + text +
+                           "')");
   }
   for (std::size_t k = 0; k < parts.size(); ++k) {
     Result<double> v = kind == FlagValueKind::kLength ? ParseLengthFlag(flag, parts[k])

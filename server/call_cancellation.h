@@ -9,11 +9,11 @@
 // time).
 #pragma once
 
-#include <grpcpp/server_context.h>
-
 #include <atomic>
 #include <chrono>
 #include <mutex>
+
+#include <grpcpp/server_context.h>
 
 #include "clawplan/status.h"
 

@@ -12,12 +12,12 @@
 // does frame="..." (cloud.frame.frame_id) when the client set one.
 #pragma once
 
-#include <grpcpp/support/status.h>
-
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <grpcpp/support/status.h>
 
 #include "grasp/v1/grasp.pb.h"
 

@@ -1,16 +1,16 @@
 #include "server/grasp_server.h"
 
-#include <grpcpp/ext/proto_server_reflection_plugin.h>
-#include <grpcpp/grpcpp.h>
-#include <grpcpp/health_check_service_interface.h>
-#include <spdlog/sinks/stdout_sinks.h>
-#include <spdlog/spdlog.h>
-
 #include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <memory>
 #include <thread>
+
+#include <grpcpp/ext/proto_server_reflection_plugin.h>
+#include <grpcpp/grpcpp.h>
+#include <grpcpp/health_check_service_interface.h>
+#include <spdlog/sinks/stdout_sinks.h>
+#include <spdlog/spdlog.h>
 
 #include "clawplan/number_text.h"
 #include "server/admission_control.h"
@@ -100,8 +100,9 @@ int RunGraspServer(const ServerConfig& config) {
       "serving {} version={} workers={} queue={} threads_per_request={} max_points={} "
       "tile_points={} max_message_bytes={} auth={} tls={} mutual_tls={}",
       address, ServerVersion(), config.workers, config.queue, config.threads_per_request,
-      config.max_points, config.tile_points, config.max_message_bytes, auth.required() ? "token" : "none",
-      config.tls() ? "yes" : "no", config.tls_client_ca.empty() ? "no" : "yes");
+      config.max_points, config.tile_points, config.max_message_bytes,
+      auth.required() ? "token" : "none", config.tls() ? "yes" : "no",
+      config.tls_client_ca.empty() ? "no" : "yes");
 
   // The signal watcher: first signal -> graceful Shutdown (on its own
   // thread, it blocks); a second -> stop every call now.

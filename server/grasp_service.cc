@@ -37,7 +37,8 @@ GraspService::GraspService(const ServerConfig& config, const TokenAuth* auth,
       auth_(auth),
       admission_(admission),
       stopping_(stopping),
-      analyzer_(AnalyzerSettings{config.max_points, config.threads_per_request, config.tile_points}, admission) {}
+      analyzer_(AnalyzerSettings{config.max_points, config.threads_per_request, config.tile_points},
+                admission) {}
 
 grpc::Status GraspService::Analyze(grpc::ServerContext* context,
                                    const grasp::v1::AnalyzeRequest* request,

@@ -33,10 +33,10 @@
 //  GetServerInfo  version, limits, workers, queue, defaults, auth, TLS.
 #pragma once
 
-#include <grpcpp/grpcpp.h>
-
 #include <atomic>
 #include <string>
+
+#include <grpcpp/grpcpp.h>
 
 #include "grasp/v1/grasp.grpc.pb.h"
 #include "server/admission_control.h"

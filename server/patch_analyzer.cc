@@ -1,11 +1,11 @@
 #include "server/patch_analyzer.h"
 
-#include <spdlog/spdlog.h>
-
 #include <chrono>
 #include <cstdio>
 #include <thread>
 #include <utility>
+
+#include <spdlog/spdlog.h>
 
 #include "api/request_codec.h"
 #include "api/response_codec.h"
@@ -34,8 +34,8 @@ Status PatchAnalyzer::Analyze(const grasp::v1::AnalyzeRequest& request, CallCanc
                  response->mutable_plan_summary()};
   const bool planning = request.has_plan() || request.has_claw();
   Status status = Run(
-      request, "", [&request] { return api::DecodeAnalyzePlanOption(request); }, cancel,
-      response, planning ? out : PlanOutput{}, record);
+      request, "", [&request] { return api::DecodeAnalyzePlanOption(request); }, cancel, response,
+      planning ? out : PlanOutput{}, record);
   if (!planning) response->clear_plan_summary();
   return status;
 }
@@ -133,13 +133,12 @@ Status PatchAnalyzer::Run(const grasp::v1::AnalyzeRequest& request,
     po.discriminator_tolerance = options.discriminator.tolerance;
     po.should_stop = [&cancel] { return cancel.ShouldStop(); };
     const DiscriminatorOptions& d = options.discriminator;
-    contacts_reused = d.hook_radius_m == plan_job->claw.hook_tip_radius_m &&
-                      !d.include_boundary && !d.footprint;
+    contacts_reused =
+        d.hook_radius_m == plan_job->claw.hook_tip_radius_m && !d.include_boundary && !d.footprint;
     Result<PosePlan> planned =
-        contacts_reused
-            ? PlanClawPosesWithContacts(patch.points, report->discrimination.contacts,
-                                        plan_job->claw, po)
-            : PlanClawPoses(patch.points, plan_job->claw, po);
+        contacts_reused ? PlanClawPosesWithContacts(patch.points, report->discrimination.contacts,
+                                                    plan_job->claw, po)
+                        : PlanClawPoses(patch.points, plan_job->claw, po);
     plan_s = SecondsSince(plan_start);
     if (!planned.ok()) {
       r.analysis_s = SecondsSince(start);
@@ -171,8 +170,8 @@ Status PatchAnalyzer::Run(const grasp::v1::AnalyzeRequest& request,
   if (plan) {
     char text[160];
     std::snprintf(text, sizeof text, "poses=%zu feasible=%zu contacts_reused=%s plan_s=%.6f",
-                  plan->poses.size(), plan->summary.feasible_poses,
-                  contacts_reused ? "yes" : "no", plan_s);
+                  plan->poses.size(), plan->summary.feasible_poses, contacts_reused ? "yes" : "no",
+                  plan_s);
     r.extra = text;
   }
   if (tiled.tiles_run > 0 || job->tile) {

@@ -89,8 +89,7 @@ class PatchAnalyzer {
   // decoding errors; `decode_plan` gives the plan to run (nullopt: none).
   Status Run(const grasp::v1::AnalyzeRequest& request, const std::string& analysis_prefix,
              const PlanDecoder& decode_plan, CallCancellation& cancel,
-             grasp::v1::AnalyzeResponse* response, const PlanOutput& plan_out,
-             CallRecord* record);
+             grasp::v1::AnalyzeResponse* response, const PlanOutput& plan_out, CallRecord* record);
 
   const AnalyzerSettings settings_;
   AdmissionControl* const admission_;

@@ -1,9 +1,9 @@
 // The listening port's credentials: plaintext, TLS or mutual TLS.
 #pragma once
 
-#include <grpcpp/security/server_credentials.h>
-
 #include <memory>
+
+#include <grpcpp/security/server_credentials.h>
 
 #include "clawplan/status.h"
 #include "server/server_config.h"

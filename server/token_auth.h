@@ -15,10 +15,10 @@
 // clear: combine it with --tls-cert outside loopback.
 #pragma once
 
+#include <string>
+
 #include <grpcpp/server_context.h>
 #include <grpcpp/support/status.h>
-
-#include <string>
 
 #include "clawplan/status.h"
 

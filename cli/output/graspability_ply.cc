@@ -68,14 +68,14 @@ Status WriteGraspabilityPly(const std::string& path, const PointPatch& analysed,
       "format binary_little_endian 1.0\n"
       "comment clawplan graspability export: absolute x y z in metres\n";
   if (!analysed.source.empty()) header += "comment source " + CommentText(analysed.source) + "\n";
-  header += "comment ordinary points: " + ColourWords(kOrdinaryPointColour) +
-            ", graspable_mask 0\n";
+  header +=
+      "comment ordinary points: " + ColourWords(kOrdinaryPointColour) + ", graspable_mask 0\n";
   header += "comment a point graspable for several directions has the first one's colour\n";
   for (std::size_t k = 0; k < directions.size(); ++k) {
     header += "comment direction " + std::to_string(k) + " drag " +
               FormatDirection(directions[k].direction) + ": " + ColourWords(DirectionColour(k)) +
-              ", graspable_mask bit " + std::to_string(k) + " (" + std::to_string(1u << k) +
-              "), " + std::to_string(counts[k]) + " points\n";
+              ", graspable_mask bit " + std::to_string(k) + " (" + std::to_string(1u << k) + "), " +
+              std::to_string(counts[k]) + " points\n";
   }
   header += "element vertex " + std::to_string(n) +
             "\n"

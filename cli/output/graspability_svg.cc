@@ -9,8 +9,8 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <system_error>
 #include <string_view>
+#include <system_error>
 
 namespace clawplan {
 namespace {
@@ -38,9 +38,9 @@ constexpr std::array<std::array<std::uint8_t, 3>, 11> kRamp = {{
 }};
 
 constexpr int kHeightBuckets = 64;
-constexpr double kMargin = 20;     // px around everything
-constexpr double kFramePad = 10;   // px between the frame and the points
-constexpr double kPlotTop = 64;    // px: below title and subtitle
+constexpr double kMargin = 20;    // px around everything
+constexpr double kFramePad = 10;  // px between the frame and the points
+constexpr double kPlotTop = 64;   // px: below title and subtitle
 constexpr double kMinWidth = 200, kMaxWidth = 20000;
 
 Rgb RampColour(double t) {
@@ -50,8 +50,8 @@ Rgb RampColour(double t) {
   Rgb c;
   std::uint8_t* out[3] = {&c.r, &c.g, &c.b};
   for (int k = 0; k < 3; ++k) {
-    *out[k] = static_cast<std::uint8_t>(
-        std::lround(kRamp[i][k] + f * (kRamp[i + 1][k] - kRamp[i][k])));
+    *out[k] =
+        static_cast<std::uint8_t>(std::lround(kRamp[i][k] + f * (kRamp[i + 1][k] - kRamp[i][k])));
   }
   return c;
 }
@@ -109,12 +109,23 @@ std::string XmlText(std::string_view s) {
     const auto c = static_cast<unsigned char>(s[i]);
     if (c < 0x80) {
       switch (c) {
-        case '&': out += "&amp;"; break;
-        case '<': out += "&lt;"; break;
-        case '>': out += "&gt;"; break;
-        case '"': out += "&quot;"; break;
-        case '\'': out += "&apos;"; break;
-        default: out.push_back(c < 0x20 ? ' ' : static_cast<char>(c));
+        case '&':
+          out += "&amp;";
+          break;
+        case '<':
+          out += "&lt;";
+          break;
+        case '>':
+          out += "&gt;";
+          break;
+        case '"':
+          out += "&quot;";
+          break;
+        case '\'':
+          out += "&apos;";
+          break;
+        default:
+          out.push_back(c < 0x20 ? ' ' : static_cast<char>(c));
       }
       ++i;
       continue;
@@ -251,8 +262,8 @@ Status WriteAll(const std::string& path, const std::string& bytes) {
 // The <g id="poses"> group (see the header), worst rank first so that the
 // best is drawn on top. `sx`, `sy` map point coordinates to px.
 template <typename SX, typename SY>
-std::string DrawPoses(const std::vector<DrawnPose>& poses, const SX& sx, const SY& sy,
-                      double scale, double xr, double yr) {
+std::string DrawPoses(const std::vector<DrawnPose>& poses, const SX& sx, const SY& sy, double scale,
+                      double xr, double yr) {
   std::vector<const DrawnPose*> order;
   for (const DrawnPose& p : poses) order.push_back(&p);
   std::stable_sort(order.begin(), order.end(),
@@ -299,14 +310,15 @@ std::string DrawPoses(const std::vector<DrawnPose>& poses, const SX& sx, const S
     }
     if (!catches.empty()) {
       out += "<path stroke=\"#000000\" stroke-width=\"6\" d=\"" + catches + "\"/>\n";
-      out += "<path class=\"catches\" stroke=\"#00ff00\" stroke-width=\"4\" d=\"" + catches +
-             "\"/>\n";
+      out +=
+          "<path class=\"catches\" stroke=\"#00ff00\" stroke-width=\"4\" d=\"" + catches + "\"/>\n";
     }
     const double label_r = std::max(arm * scale * 0.25, 6.0);  // px
     out += "<text class=\"pose-label\" x=\"" + Tenths(sx(cx) + label_r) + "\" y=\"" +
            Tenths(sy(cy) - label_r) +
            "\" font-size=\"12\" font-weight=\"bold\" fill=\"#000000\" stroke=\"#ffffff\" "
-           "stroke-width=\"0.6\">#" + rank + "</text>\n";
+           "stroke-width=\"0.6\">#" +
+           rank + "</text>\n";
     out += "</g>\n";
   }
   out += "</g>\n";
@@ -467,8 +479,8 @@ Result<std::string> RenderGraspabilitySvg(const PointPatch& analysed,
         body += "<stop offset=\"" + Fixed(t, 2) + "\" stop-color=\"" + Hex(RampColour(t)) + "\"/>";
       }
       body += "</linearGradient></defs>\n";
-      body += "<rect x=\"" + Tenths(bar_x) + "\" y=\"" + Tenths(y) + "\" width=\"" +
-              Tenths(bar_w) + "\" height=\"12\" fill=\"url(#zramp)\"/>\n";
+      body += "<rect x=\"" + Tenths(bar_x) + "\" y=\"" + Tenths(y) + "\" width=\"" + Tenths(bar_w) +
+              "\" height=\"12\" fill=\"url(#zramp)\"/>\n";
       body += "<text id=\"z-min\" x=\"" + Tenths(bar_x) + "\" y=\"" + Tenths(y + 26) +
               "\" font-size=\"11\">" + XmlText(Micrometres(zabs_min)) + "</text>\n";
       body += "<text id=\"z-max\" x=\"" + Tenths(bar_x + bar_w) + "\" y=\"" + Tenths(y + 26) +
@@ -476,8 +488,7 @@ Result<std::string> RenderGraspabilitySvg(const PointPatch& analysed,
               "</text>\n";
     } else {
       body += "<rect x=\"" + Tenths(bar_x) + "\" y=\"" + Tenths(y) +
-              "\" width=\"12\" height=\"12\" fill=\"" +
-              Hex(RampColour(0.5)) + "\"/>\n";
+              "\" width=\"12\" height=\"12\" fill=\"" + Hex(RampColour(0.5)) + "\"/>\n";
       body += "<text id=\"z-min\" x=\"" + Tenths(bar_x + 20) + "\" y=\"" + Tenths(y + 10) +
               "\" font-size=\"11\">" + XmlText("z = " + Micrometres(zabs_min) + " (flat)") +
               "</text>\n";

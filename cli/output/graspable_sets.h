@@ -40,9 +40,9 @@ inline constexpr std::size_t kDirectionColourCount = 8;
 // points) and none lies on the SVG height ramp's purple-blue-green-yellow.
 inline Rgb DirectionColour(std::size_t k) {
   static constexpr Rgb kPalette[kDirectionColourCount] = {
-      {228, 26, 28, "red"},      {255, 255, 255, "white"}, {0, 0, 0, "black"},
-      {255, 127, 0, "orange"},   {231, 41, 138, "magenta"}, {0, 230, 230, "cyan"},
-      {166, 86, 40, "brown"},    {247, 129, 191, "pink"},
+      {228, 26, 28, "red"},    {255, 255, 255, "white"},  {0, 0, 0, "black"},
+      {255, 127, 0, "orange"}, {231, 41, 138, "magenta"}, {0, 230, 230, "cyan"},
+      {166, 86, 40, "brown"},  {247, 129, 191, "pink"},
   };
   return kPalette[k % kDirectionColourCount];
 }
@@ -91,11 +91,10 @@ inline Status ValidateGraspableSets(const std::string& path, const PointPatch& a
     }
     for (std::size_t j = 0; j < d.point_indices.size(); ++j) {
       if (d.point_indices[j] >= n) {
-        return InvalidArgument(path + ": direction " + std::to_string(k) + " (drag " +
-                               FormatDirection(d.direction) + "): point_indices[" +
-                               std::to_string(j) + "] = " + std::to_string(d.point_indices[j]) +
-                               " is out of range (the analysed patch has " + std::to_string(n) +
-                               " points)");
+        return InvalidArgument(
+            path + ": direction " + std::to_string(k) + " (drag " + FormatDirection(d.direction) +
+            "): point_indices[" + std::to_string(j) + "] = " + std::to_string(d.point_indices[j]) +
+            " is out of range (the analysed patch has " + std::to_string(n) + " points)");
       }
     }
   }

@@ -17,9 +17,12 @@ std::string_view Trim(std::string_view s) {
 
 double MetresPer(LengthUnit unit) {
   switch (unit) {
-    case LengthUnit::kMetre: return 1.0;
-    case LengthUnit::kMillimetre: return 1e-3;
-    case LengthUnit::kMicrometre: return 1e-6;
+    case LengthUnit::kMetre:
+      return 1.0;
+    case LengthUnit::kMillimetre:
+      return 1e-3;
+    case LengthUnit::kMicrometre:
+      return 1e-6;
   }
   return 1.0;
 }
@@ -42,8 +45,7 @@ Result<LengthUnit> ParseLengthUnit(std::string_view text) {
   if (text == "m") return LengthUnit::kMetre;
   if (text == "mm") return LengthUnit::kMillimetre;
   if (text == "um" || text == "\xC2\xB5m" || text == "\xCE\xBCm") return LengthUnit::kMicrometre;
-  return InvalidArgument("unknown length unit '" + std::string(text) +
-                         "' (expected m, mm or um)");
+  return InvalidArgument("unknown length unit '" + std::string(text) + "' (expected m, mm or um)");
 }
 
 Result<double> ParseNumber(std::string_view text, std::string_view what) {
@@ -73,8 +75,8 @@ Result<double> ParseLengthMetres(std::string_view text) {
   if (suffix.empty()) return v;
   Result<LengthUnit> unit = ParseLengthUnit(suffix);
   if (!unit.ok()) {
-    return InvalidArgument("length: '" + s + "' has an unknown unit '" +
-                           std::string(suffix) + "' (expected m, mm or um)");
+    return InvalidArgument("length: '" + s + "' has an unknown unit '" + std::string(suffix) +
+                           "' (expected m, mm or um)");
   }
   return v * MetresPer(*unit);
 }

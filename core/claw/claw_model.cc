@@ -4,15 +4,18 @@
 #include <numbers>
 #include <sstream>
 
-
 namespace clawplan {
 
 const char* SecondaryClawName(SecondaryClawId id) {
   switch (id) {
-    case SecondaryClawId::kUpper: return "upper";
-    case SecondaryClawId::kLower: return "lower";
-    case SecondaryClawId::kLeft: return "left";
-    case SecondaryClawId::kRight: return "right";
+    case SecondaryClawId::kUpper:
+      return "upper";
+    case SecondaryClawId::kLower:
+      return "lower";
+    case SecondaryClawId::kLeft:
+      return "left";
+    case SecondaryClawId::kRight:
+      return "right";
   }
   return "unknown";
 }

@@ -41,8 +41,8 @@ Status CheckKeys(const std::string& prefix, const std::string& path, const Json&
     bool found = false;
     for (const char* k : known) found = found || item.key() == k;
     if (!found) {
-      return InvalidArgument(prefix + "unknown key '" + path + item.key() + "' (known: " +
-                             KnownList(known) + ")");
+      return InvalidArgument(prefix + "unknown key '" + path + item.key() +
+                             "' (known: " + KnownList(known) + ")");
     }
   }
   return Status::Ok();
@@ -78,8 +78,8 @@ Status ReadPositive(const std::string& prefix, const std::string& path, const Js
 }
 
 // An angle in degrees within [0, max_deg) or [0, max_deg], stored in radians.
-Status ReadDegrees(const std::string& prefix, const Json& object, const char* key,
-                   double max_deg, bool max_included, double* out_rad) {
+Status ReadDegrees(const std::string& prefix, const Json& object, const char* key, double max_deg,
+                   bool max_included, double* out_rad) {
   const auto it = object.find(key);
   if (it == object.end()) return Status::Ok();
   double deg = 0;
@@ -109,12 +109,11 @@ Status ReadVector2(const std::string& prefix, const std::string& path, const Jso
 Status ReadArm(const std::string& prefix, const std::string& path, const Json& arm,
                SecondaryClawModel* out) {
   if (!arm.is_object()) {
-    return InvalidArgument(prefix + path.substr(0, path.size() - 1) +
-                           ": expected an object (got " + TypeName(arm) + ")");
+    return InvalidArgument(prefix + path.substr(0, path.size() - 1) + ": expected an object (got " +
+                           TypeName(arm) + ")");
   }
-  CLAWPLAN_RETURN_IF_ERROR(CheckKeys(prefix, path, arm,
-                                     {"offset_m", "drag_direction", "hook_count",
-                                      "hook_spacing_m"}));
+  CLAWPLAN_RETURN_IF_ERROR(
+      CheckKeys(prefix, path, arm, {"offset_m", "drag_direction", "hook_count", "hook_spacing_m"}));
   CLAWPLAN_RETURN_IF_ERROR(ReadVector2(prefix, path, arm, "offset_m", &out->arm_offset_m));
   CLAWPLAN_RETURN_IF_ERROR(ReadVector2(prefix, path, arm, "drag_direction", &out->drag_direction));
   if (out->drag_direction.norm() == 0 || !std::isfinite(out->drag_direction.norm())) {
@@ -153,10 +152,10 @@ Result<ClawModel> ParseClawModelJson(std::string_view text, std::string_view nam
   if (!doc.is_object()) {
     return InvalidArgument(prefix + "expected a JSON object (got " + TypeName(doc) + ")");
   }
-  CLAWPLAN_RETURN_IF_ERROR(CheckKeys(prefix, "", doc,
-                                     {"hook_tip_radius_m", "stroke_m", "driving_force_n",
-                                      "mass_kg", "friction_coefficient", "theta_min_deg",
-                                      "grasp_force_angle_deg", "arms"}));
+  CLAWPLAN_RETURN_IF_ERROR(
+      CheckKeys(prefix, "", doc,
+                {"hook_tip_radius_m", "stroke_m", "driving_force_n", "mass_kg",
+                 "friction_coefficient", "theta_min_deg", "grasp_force_angle_deg", "arms"}));
   ClawModel m;
   CLAWPLAN_RETURN_IF_ERROR(
       ReadPositive(prefix, "", doc, "hook_tip_radius_m", true, &m.hook_tip_radius_m));
@@ -173,7 +172,8 @@ Result<ClawModel> ParseClawModelJson(std::string_view text, std::string_view nam
     if (!arms->is_object()) {
       return InvalidArgument(prefix + "arms: expected an object (got " + TypeName(*arms) + ")");
     }
-    CLAWPLAN_RETURN_IF_ERROR(CheckKeys(prefix, "arms.", *arms, {"upper", "lower", "left", "right"}));
+    CLAWPLAN_RETURN_IF_ERROR(
+        CheckKeys(prefix, "arms.", *arms, {"upper", "lower", "left", "right"}));
     for (int i = 0; i < kSecondaryClawCount; ++i) {
       const auto arm = arms->find(SecondaryClawName(i));
       if (arm == arms->end()) continue;

@@ -30,7 +30,9 @@ void Fill(HookCatch& c, const GraspableTriangle& t, double s, double l) {
 
 HookSweepIndex::HookSweepIndex(const DirectionResult& grasp, const Eigen::Vector2d& drag,
                                double bin_width_m)
-    : d_(drag.normalized()), p_(-d_.y(), d_.x()), bin_width_(bin_width_m),
+    : d_(drag.normalized()),
+      p_(-d_.y(), d_.x()),
+      bin_width_(bin_width_m),
       targets_(grasp.graspable_triangles) {
   if (targets_.empty()) return;
   std::vector<Target> all(targets_.size());
@@ -48,7 +50,8 @@ HookSweepIndex::HookSweepIndex(const DirectionResult& grasp, const Eigen::Vector
   // a double bin number beyond long long's range is undefined behaviour
   // (found by tests/fuzz/plan_grasp_request_fuzzer).
   const double max_bins = 4.0 * static_cast<double>(all.size()) + 16;
-  if (!((l_max - l_min_) / bin_width_ < max_bins - 1)) bin_width_ = (l_max - l_min_) / (max_bins - 2);
+  if (!((l_max - l_min_) / bin_width_ < max_bins - 1))
+    bin_width_ = (l_max - l_min_) / (max_bins - 2);
   const std::size_t n_bins =
       static_cast<std::size_t>(std::floor((l_max - l_min_) / bin_width_)) + 1;
   bins_.resize(n_bins);
@@ -63,8 +66,7 @@ HookSweepIndex::HookSweepIndex(const DirectionResult& grasp, const Eigen::Vector
   }
 }
 
-HookCatch HookSweepIndex::Sweep(const Eigen::Vector2d& rest, double stroke_m,
-                                double tol) const {
+HookCatch HookSweepIndex::Sweep(const Eigen::Vector2d& rest, double stroke_m, double tol) const {
   HookCatch best;
   if (bins_.empty()) return best;
   const double s0 = rest.dot(d_), l0 = rest.dot(p_);

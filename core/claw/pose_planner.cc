@@ -33,8 +33,8 @@ Status Bad(const std::string& field, const std::string& rule, double got) {
   std::ostringstream s;
   s.precision(17);
   s << got;
-  return InvalidArgument("PosePlannerOptions." + field + " must be " + rule + " (got " +
-                         s.str() + ")");
+  return InvalidArgument("PosePlannerOptions." + field + " must be " + rule + " (got " + s.str() +
+                         ")");
 }
 
 // Occupancy of the points in the wall plane, for the coverage test.
@@ -66,10 +66,9 @@ class Coverage {
     empty_sum_.assign((nx_ + 1) * (ny_ + 1), 0);
     for (std::size_t j = 0; j < ny_; ++j) {
       for (std::size_t i = 0; i < nx_; ++i) {
-        empty_sum_[(j + 1) * (nx_ + 1) + i + 1] = (occupied_[j * nx_ + i] ? 0 : 1) +
-                                                  empty_sum_[j * (nx_ + 1) + i + 1] +
-                                                  empty_sum_[(j + 1) * (nx_ + 1) + i] -
-                                                  empty_sum_[j * (nx_ + 1) + i];
+        empty_sum_[(j + 1) * (nx_ + 1) + i + 1] =
+            (occupied_[j * nx_ + i] ? 0 : 1) + empty_sum_[j * (nx_ + 1) + i + 1] +
+            empty_sum_[(j + 1) * (nx_ + 1) + i] - empty_sum_[j * (nx_ + 1) + i];
       }
     }
     ix0_ = x0_ + margin;
@@ -110,7 +109,8 @@ class Coverage {
     const std::size_t i0 = a % nx_, j0 = a / nx_, i1 = b % nx_ + 1, j1 = b / nx_ + 1;
     const std::size_t w = nx_ + 1;
     return empty_sum_[j1 * w + i1] - empty_sum_[j0 * w + i1] - empty_sum_[j1 * w + i0] +
-               empty_sum_[j0 * w + i0] == 0;
+               empty_sum_[j0 * w + i0] ==
+           0;
   }
 
   double x0() const { return x0_; }
@@ -149,9 +149,9 @@ bool Before(const Candidate& a, const Candidate& b) {
   // Larger is better for claws, hooks, reserve and margin: b's value on the
   // left (not a negation, which overflows for INT64_MIN); the tie key ascends.
   return std::make_tuple(!a.feasible, !a.full, b.claws, b.hooks, b.reserve_q, b.margin_q, a.yaw,
-                         a.row, a.col) <
-         std::make_tuple(!b.feasible, !b.full, a.claws, a.hooks, a.reserve_q, a.margin_q, b.yaw,
-                         b.row, b.col);
+                         a.row, a.col) < std::make_tuple(!b.feasible, !b.full, a.claws, a.hooks,
+                                                         a.reserve_q, a.margin_q, b.yaw, b.row,
+                                                         b.col);
 }
 
 // v in units of 1e-9, saturated: a huge stroke (1e300 m) makes a reserve
@@ -266,8 +266,7 @@ void EvaluateInto(const Plan& plan, const Coverage& coverage, const PosePlannerO
     pose.infeasible_reason = "the lower claw catches too few hooks";
   } else if (!(pose.holding.holding_force_n > required)) {
     pose.infeasible_reason = "holding force " + Num(pose.holding.holding_force_n) +
-                             " N does not exceed weight x safety factor " + Num(required) +
-                             " N";
+                             " N does not exceed weight x safety factor " + Num(required) + " N";
   } else {
     pose.feasible = true;
   }
@@ -373,8 +372,7 @@ Result<PosePlan> PlanClawPosesWithContacts(PointsView points, const ContactSet& 
 
   Plan plan(claw);
   plan.step = options.position_step_m > 0 ? options.position_step_m : claw.stroke_m / 8;
-  plan.tol = options.lateral_tolerance_m > 0 ? options.lateral_tolerance_m
-                                             : claw.hook_tip_radius_m;
+  plan.tol = options.lateral_tolerance_m > 0 ? options.lateral_tolerance_m : claw.hook_tip_radius_m;
   plan.nms = options.nms_min_distance_m > 0 ? options.nms_min_distance_m : claw.stroke_m;
   sum.position_step_m = plan.step;
   sum.lateral_tolerance_m = plan.tol;
@@ -436,9 +434,9 @@ Result<PosePlan> PlanClawPosesWithContacts(PointsView points, const ContactSet& 
       const Eigen::Vector2d dw(c * plan.drag[k].x() - s * plan.drag[k].y(),
                                s * plan.drag[k].x() + c * plan.drag[k].y());
       const auto t = Clock::now();
-      const DirectionResult g = EvaluateGrasp(contacts, points.size(),
-                                              Eigen::Vector3d(dw.x(), dw.y(), 0),
-                                              claw.theta_min_rad, options.num_threads);
+      const DirectionResult g =
+          EvaluateGrasp(contacts, points.size(), Eigen::Vector3d(dw.x(), dw.y(), 0),
+                        claw.theta_min_rad, options.num_threads);
       sum.grasp_s += Since(t);
       if (k < 2 && !g.graspable_triangles.empty()) any_graspable[k] = true;
       plan.index[y][k] = HookSweepIndex(g, dw, plan.tol);
@@ -454,8 +452,8 @@ Result<PosePlan> PlanClawPosesWithContacts(PointsView points, const ContactSet& 
   std::vector<ChunkResult> chunks(chunk_count);
   const int threads = EffectiveThreads(options.num_threads, chunk_count);
   std::vector<ClawPose> scratch(static_cast<std::size_t>(threads));
-  const bool finished = ParallelChunks(
-      chunk_count, threads, options.should_stop, [&](std::size_t chunk, int slot) {
+  const bool finished =
+      ParallelChunks(chunk_count, threads, options.should_stop, [&](std::size_t chunk, int slot) {
         const int y = static_cast<int>(chunk / plan.ny);
         const int j = static_cast<int>(chunk % plan.ny);
         ChunkResult& out = chunks[chunk];
@@ -524,8 +522,9 @@ Result<PosePlan> PlanClawPosesWithContacts(PointsView points, const ContactSet& 
   if (sum.feasible_poses == 0) {
     const std::string where = "within stroke";
     if (sum.poses_evaluated == 0) {
-      sum.reason = "no claw pose in the search range has all its hook paths inside the "
-                   "scanned area";
+      sum.reason =
+          "no claw pose in the search range has all its hook paths inside the "
+          "scanned area";
     } else if (!any_upper && !any_lower) {
       sum.reason = (!any_graspable[0] && !any_graspable[1])
                        ? "no graspable ground for the upper and lower claws (no graspable "
@@ -539,8 +538,7 @@ Result<PosePlan> PlanClawPosesWithContacts(PointsView points, const ContactSet& 
       sum.reason = "no pose where both the upper and the lower claw catch at least " +
                    std::to_string(options.min_longitudinal_hooks) + " hook(s) " + where;
     } else {
-      sum.reason = "holding force too low: best " + Num(best_holding) +
-                   " N, needed more than " +
+      sum.reason = "holding force too low: best " + Num(best_holding) + " N, needed more than " +
                    Num(claw.mass_kg * kStandardGravityMps2 * options.safety_factor) +
                    " N (weight x safety factor)";
     }

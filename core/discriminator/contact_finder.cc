@@ -26,8 +26,8 @@
 #include <Eigen/Geometry>
 
 #include "clawplan/discriminator/discriminator_3d.h"
-#include "discriminator/radius_grid.h"
 #include "discriminator/parallel_chunks.h"
+#include "discriminator/radius_grid.h"
 #include "geometry/orient2d.h"
 
 namespace clawplan {
@@ -38,14 +38,13 @@ constexpr std::size_t kChunk = 1024;  // points per unit of parallel work
 constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 
 double Seconds(std::chrono::steady_clock::time_point since) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since)
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
 // Pass-1 output for the points of one chunk, in compressed rows.
 struct ChunkAdjacency {
-  std::vector<std::uint32_t> edge_offsets;       // chunk length + 1
-  std::vector<std::uint32_t> edges;              // surviving b > a, increasing
+  std::vector<std::uint32_t> edge_offsets;  // chunk length + 1
+  std::vector<std::uint32_t> edges;         // surviving b > a, increasing
   std::size_t pairs = 0;
 };
 
@@ -102,8 +101,8 @@ class ContactFinder {
     std::vector<std::size_t> candidates(chunk_count_, 0), boundary(chunk_count_, 0);
     if (!ParallelChunks(chunk_count_, threads_, options_.should_stop,
                         [&](std::size_t chunk, int slot) {
-                          FindChunkContacts(chunk, scratch[slot], out[chunk],
-                                            candidates[chunk], boundary[chunk]);
+                          FindChunkContacts(chunk, scratch[slot], out[chunk], candidates[chunk],
+                                            boundary[chunk]);
                           ReportProgress();
                         })) {
       return Cancelled("contact search cancelled during the triangle pass");
@@ -178,8 +177,7 @@ class ContactFinder {
   void ReportProgress() {
     if (!options_.on_progress) return;
     const std::size_t done = done_chunks_.fetch_add(1) + 1;
-    const double fraction =
-        static_cast<double>(done) / static_cast<double>(2 * chunk_count_);
+    const double fraction = static_cast<double>(done) / static_cast<double>(2 * chunk_count_);
     std::lock_guard<std::mutex> lock(progress_mu_);
     if (fraction > last_progress_) {
       last_progress_ = fraction;
@@ -348,8 +346,8 @@ class ContactFinder {
   }
 
   // Precondition: scratch holds N(a) (LoadNeighbours).
-  bool BallIsEmpty(std::uint32_t a, std::uint32_t b, std::uint32_t c,
-                   const Vec& o_rel, Span nb, Scratch& scratch) const {
+  bool BallIsEmpty(std::uint32_t a, std::uint32_t b, std::uint32_t c, const Vec& o_rel, Span nb,
+                   Scratch& scratch) const {
     const std::uint32_t last = scratch.last_ball_blocker;
     if (last != kNone && last != a && last != b && last != c &&
         ((P_[last] - P_[a]) - o_rel).squaredNorm() < inside2_) {
@@ -381,9 +379,9 @@ class ContactFinder {
     return true;
   }
 
-  void TestTriangle(std::uint32_t a, std::uint32_t b, std::uint32_t c,
-                    Span neighbours, Scratch& scratch, std::vector<Contact>& out,
-                    std::size_t& candidates, std::size_t& boundary) const {
+  void TestTriangle(std::uint32_t a, std::uint32_t b, std::uint32_t c, Span neighbours,
+                    Scratch& scratch, std::vector<Contact>& out, std::size_t& candidates,
+                    std::size_t& boundary) const {
     const Vec& pa = P_[a];
     const Vec ab = P_[b] - pa, ac = P_[c] - pa;
     const Vec cross = ab.cross(ac);
@@ -392,8 +390,7 @@ class ContactFinder {
     if (!(area > 0) || area > max_area_) return;
     ++candidates;
     const Vec q_rel =
-        (ab.squaredNorm() * ac.cross(cross) + ac.squaredNorm() * cross.cross(ab)) /
-        (2 * n2);
+        (ab.squaredNorm() * ac.cross(cross) + ac.squaredNorm() * cross.cross(ab)) / (2 * n2);
     const double R = q_rel.norm();
     if (R > max_R_) return;
     const bool h_zero = R >= min_R_for_zero_h_;
@@ -499,8 +496,7 @@ Result<ContactSet> FindContacts(PointsView points, const DiscriminatorOptions& o
   for (std::size_t i = 0; i < points.size(); ++i) {
     copy[i] = points[i];
     if (!copy[i].allFinite()) {
-      return InvalidArgument("point " + std::to_string(i) +
-                             " has a non-finite coordinate");
+      return InvalidArgument("point " + std::to_string(i) + " has a non-finite coordinate");
     }
     if (!(copy[i].cwiseAbs().maxCoeff() <= kMaxMagnitudeM)) {
       return InvalidArgument("point " + std::to_string(i) +

@@ -12,8 +12,8 @@ Result<DiscriminatorResult> EvaluateAllDirections(ContactSet contacts, std::size
     if (options.should_stop && options.should_stop()) {
       return Cancelled("discrimination cancelled during the grasp test");
     }
-    result.directions.push_back(EvaluateGrasp(result.contacts, point_count, d,
-                                              options.theta_min_rad, options.num_threads));
+    result.directions.push_back(
+        EvaluateGrasp(result.contacts, point_count, d, options.theta_min_rad, options.num_threads));
   }
   result.summary.contact = result.contacts.stats;
   result.summary.contacts = result.contacts.contacts.size();
@@ -21,13 +21,11 @@ Result<DiscriminatorResult> EvaluateAllDirections(ContactSet contacts, std::size
   return result;
 }
 
-Result<DiscriminatorResult> Discriminate(PointsView points,
-                                         const DiscriminatorOptions& options) {
+Result<DiscriminatorResult> Discriminate(PointsView points, const DiscriminatorOptions& options) {
   return DiscriminateWith(FindContacts, points, options);
 }
 
-Result<DiscriminatorResult> DiscriminateWith(const FindContactsFn& find_contacts,
-                                             PointsView points,
+Result<DiscriminatorResult> DiscriminateWith(const FindContactsFn& find_contacts, PointsView points,
                                              const DiscriminatorOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   Result<ContactSet> contacts = find_contacts(points, options);
@@ -41,8 +39,8 @@ Result<DiscriminatorResult> DiscriminateWith(const FindContactsFn& find_contacts
 }
 
 std::vector<Eigen::Vector3d> ClawDragDirections() {
-  return {Eigen::Vector3d(0, -1, 0), Eigen::Vector3d(0, 1, 0),
-          Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(-1, 0, 0)};
+  return {Eigen::Vector3d(0, -1, 0), Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(1, 0, 0),
+          Eigen::Vector3d(-1, 0, 0)};
 }
 
 }  // namespace clawplan

@@ -38,8 +38,7 @@ Status ValidateDiscriminatorOptions(const DiscriminatorOptions& o) {
     }
   }
   if (o.num_threads < 0) {
-    return InvalidArgument("num_threads must be >= 0 (got " +
-                           std::to_string(o.num_threads) + ")");
+    return InvalidArgument("num_threads must be >= 0 (got " + std::to_string(o.num_threads) + ")");
   }
   return Status::Ok();
 }

@@ -29,23 +29,21 @@ DirectionResult EvaluateGrasp(const ContactSet& set, std::size_t point_count,
   bounds.push_back(contacts.size());
   const std::size_t ranges = bounds.size() - 1;
   std::vector<std::vector<GraspableTriangle>> partial(ranges);
-  ParallelChunks(ranges, EffectiveThreads(num_threads, ranges), nullptr,
-                 [&](std::size_t k, int) {
-                   std::vector<GraspableTriangle>& out = partial[k];
-                   for (std::size_t i = bounds[k]; i < bounds[k + 1]; ++i) {
-                     const Contact& c = contacts[i];
-                     const double theta =
-                         std::acos(std::clamp(c.normal.dot(minus_d), -1.0, 1.0));
-                     if (!(std::numbers::pi / 2 - theta >= theta_min_rad)) continue;
-                     if (!out.empty() && out.back().triangle == c.triangle) {
-                       if (theta < out.back().theta_rad) {
-                         out.back() = {c.triangle, c.centre, c.normal, theta};
-                       }
-                       continue;
-                     }
-                     out.push_back({c.triangle, c.centre, c.normal, theta});
-                   }
-                 });
+  ParallelChunks(ranges, EffectiveThreads(num_threads, ranges), nullptr, [&](std::size_t k, int) {
+    std::vector<GraspableTriangle>& out = partial[k];
+    for (std::size_t i = bounds[k]; i < bounds[k + 1]; ++i) {
+      const Contact& c = contacts[i];
+      const double theta = std::acos(std::clamp(c.normal.dot(minus_d), -1.0, 1.0));
+      if (!(std::numbers::pi / 2 - theta >= theta_min_rad)) continue;
+      if (!out.empty() && out.back().triangle == c.triangle) {
+        if (theta < out.back().theta_rad) {
+          out.back() = {c.triangle, c.centre, c.normal, theta};
+        }
+        continue;
+      }
+      out.push_back({c.triangle, c.centre, c.normal, theta});
+    }
+  });
   std::size_t total = 0;
   for (const auto& p : partial) total += p.size();
   result.graspable_triangles.reserve(total);
@@ -60,8 +58,7 @@ DirectionResult EvaluateGrasp(const ContactSet& set, std::size_t point_count,
   for (std::size_t i = 0; i < point_count; ++i) {
     if (marked[i]) result.graspable_points.push_back(static_cast<std::uint32_t>(i));
   }
-  result.grasp_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.grasp_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
 

@@ -15,8 +15,7 @@ namespace clawplan {
 // Number of worker threads to use for a request of `requested` (0 = all
 // hardware threads), never more than `chunks` and never less than 1.
 inline int EffectiveThreads(int requested, std::size_t chunks) {
-  int t = requested > 0 ? requested
-                        : static_cast<int>(std::thread::hardware_concurrency());
+  int t = requested > 0 ? requested : static_cast<int>(std::thread::hardware_concurrency());
   if (t < 1) t = 1;
   if (chunks < static_cast<std::size_t>(t)) t = static_cast<int>(std::max<std::size_t>(chunks, 1));
   return t;
@@ -28,8 +27,8 @@ inline int EffectiveThreads(int requested, std::size_t chunks) {
 // returns false; returns true when every chunk ran. The calling thread is
 // worker 0.
 template <typename Work>
-bool ParallelChunks(std::size_t chunk_count, int threads,
-                    const std::function<bool()>& stop, Work&& work) {
+bool ParallelChunks(std::size_t chunk_count, int threads, const std::function<bool()>& stop,
+                    Work&& work) {
   std::atomic<std::size_t> next{0};
   std::atomic<bool> stopped{false};
   auto worker = [&](int slot) {

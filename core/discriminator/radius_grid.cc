@@ -41,8 +41,7 @@ RadiusGrid::RadiusGrid(PointsView points, double min_cell_size) {
   for (std::size_t i = 0; i < n; ++i) {
     const Eigen::Vector3d p = points[i];
     const std::size_t c =
-        (static_cast<std::size_t>(CellY(p.y())) * nx_ + CellX(p.x())) * nz_ +
-        CellZ(p.z());
+        (static_cast<std::size_t>(CellY(p.y())) * nx_ + CellX(p.x())) * nz_ + CellZ(p.z());
     cell_of[i] = static_cast<std::uint32_t>(c);
     ++offsets_[c + 1];
   }

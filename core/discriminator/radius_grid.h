@@ -53,8 +53,8 @@ class RadiusGrid {
   // prism |p_xy - centre_xy| <= radius, z >= z_min.
   // A superset of the points in that prism.
   template <typename Visit>
-  void ForEachInColumnAbove(const Eigen::Vector3d& centre, double radius,
-                            double z_min, Visit&& visit) const {
+  void ForEachInColumnAbove(const Eigen::Vector3d& centre, double radius, double z_min,
+                            Visit&& visit) const {
     const int x0 = CellX(centre.x() - radius), x1 = CellX(centre.x() + radius);
     const int y0 = CellY(centre.y() - radius), y1 = CellY(centre.y() + radius);
     const int z0 = CellZ(z_min);
@@ -69,12 +69,16 @@ class RadiusGrid {
   }
 
  private:
-  int Clamp(long v, int n) const {
-    return v < 0 ? 0 : (v >= n ? n - 1 : static_cast<int>(v));
+  int Clamp(long v, int n) const { return v < 0 ? 0 : (v >= n ? n - 1 : static_cast<int>(v)); }
+  int CellX(double x) const {
+    return Clamp(static_cast<long>(std::floor((x - min_.x()) * inv_cell_)), nx_);
   }
-  int CellX(double x) const { return Clamp(static_cast<long>(std::floor((x - min_.x()) * inv_cell_)), nx_); }
-  int CellY(double y) const { return Clamp(static_cast<long>(std::floor((y - min_.y()) * inv_cell_)), ny_); }
-  int CellZ(double z) const { return Clamp(static_cast<long>(std::floor((z - min_.z()) * inv_cell_)), nz_); }
+  int CellY(double y) const {
+    return Clamp(static_cast<long>(std::floor((y - min_.y()) * inv_cell_)), ny_);
+  }
+  int CellZ(double z) const {
+    return Clamp(static_cast<long>(std::floor((z - min_.z()) * inv_cell_)), nz_);
+  }
 
   Eigen::Vector3d min_ = Eigen::Vector3d::Zero();
   double cell_ = 1;

@@ -26,16 +26,14 @@ std::string VecToString(const Eigen::Vector3d& v) {
 Status CheckDirection(const Eigen::Vector3d& v, const char* name) {
   if (!v.allFinite() || v.squaredNorm() == 0.0 || !std::isfinite(v.norm())) {
     return InvalidArgument(std::string("wall frame: ") + name +
-                           " must be a finite non-zero vector (got " +
-                           VecToString(v) + ")");
+                           " must be a finite non-zero vector (got " + VecToString(v) + ")");
   }
   return Status::Ok();
 }
 
 }  // namespace
 
-Result<WallFrame> EstimateWallFrame(const PointPatch& patch,
-                                    const WallFrameOptions& options) {
+Result<WallFrame> EstimateWallFrame(const PointPatch& patch, const WallFrameOptions& options) {
   CLAWPLAN_RETURN_IF_ERROR(CheckDirection(options.up, "up"));
   CLAWPLAN_RETURN_IF_ERROR(CheckDirection(options.outward, "outward"));
   const std::size_t n = patch.points.size();
@@ -91,10 +89,8 @@ Result<WallFrame> EstimateWallFrame(const PointPatch& patch,
     }
     across_sq /= static_cast<double>(n);
   }
-  if (!(lambda[2] > 0.0) ||
-      !(std::sqrt(across_sq) > kCollinearRatio * std::sqrt(lambda[2]))) {
-    return InvalidArgument(std::string("wall frame: the ") + std::to_string(n) +
-                           " points are " +
+  if (!(lambda[2] > 0.0) || !(std::sqrt(across_sq) > kCollinearRatio * std::sqrt(lambda[2]))) {
+    return InvalidArgument(std::string("wall frame: the ") + std::to_string(n) + " points are " +
                            (lambda[2] > 0.0 ? "collinear" : "all coincident") +
                            ", no plane is defined" +
                            (patch.source.empty() ? "" : " in " + patch.source));
@@ -148,15 +144,13 @@ Result<WallFrame> EstimateWallFrame(const PointPatch& patch,
 Status ApplyWallFrame(const WallFrame& frame, PointPatch& patch) {
   const Eigen::Matrix3d& r = frame.rotation;
   if (!r.allFinite() ||
-      !(((r * r.transpose()) - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() <=
-        1e-9) ||
+      !(((r * r.transpose()) - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() <= 1e-9) ||
       !(r.determinant() > 0.0)) {
-    return InvalidArgument(
-        "wall frame: rotation must be finite, orthonormal and right-handed");
+    return InvalidArgument("wall frame: rotation must be finite, orthonormal and right-handed");
   }
   if (!frame.origin.allFinite()) {
-    return InvalidArgument("wall frame: origin must be finite (got " +
-                           VecToString(frame.origin) + ")");
+    return InvalidArgument("wall frame: origin must be finite (got " + VecToString(frame.origin) +
+                           ")");
   }
   // One shift for all points, computed once: relative coordinates stay small.
   const Eigen::Vector3d shift = patch.origin - frame.origin;

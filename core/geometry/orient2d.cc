@@ -37,13 +37,11 @@ inline int SignOf(double v) { return (v > 0) - (v < 0); }
 
 }  // namespace
 
-int Orient2dSignExact(double ax, double ay, double bx, double by, double cx,
-                      double cy) {
+int Orient2dSignExact(double ax, double ay, double bx, double by, double cx, double cy) {
   // (bx-ax)(cy-ay) - (by-ay)(cx-ax) expands (the ax*ay terms cancel) into
   // bx*cy - bx*ay - ax*cy - by*cx + by*ax + ay*cx: six products, each
   // exactly two doubles, summed exactly.
-  const double f[6][2] = {{bx, cy}, {-bx, ay}, {-ax, cy},
-                          {-by, cx}, {by, ax}, {ay, cx}};
+  const double f[6][2] = {{bx, cy}, {-bx, ay}, {-ax, cy}, {-by, cx}, {by, ax}, {ay, cx}};
   double e[12];
   int n = 0;
   for (const auto& pair : f) {
@@ -60,8 +58,7 @@ int Orient2dSignExact(double ax, double ay, double bx, double by, double cx,
   return 0;
 }
 
-int Orient2dSign(double ax, double ay, double bx, double by, double cx,
-                 double cy) {
+int Orient2dSign(double ax, double ay, double bx, double by, double cx, double cy) {
   const double left = (bx - ax) * (cy - ay);
   const double right = (by - ay) * (cx - ax);
   const double det = left - right;

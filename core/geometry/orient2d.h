@@ -16,12 +16,10 @@ namespace clawplan {
 //
 // A floating-point filter answers almost every call; only near-degenerate
 // inputs fall back to error-free expansion arithmetic.
-int Orient2dSign(double ax, double ay, double bx, double by, double cx,
-                 double cy);
+int Orient2dSign(double ax, double ay, double bx, double by, double cx, double cy);
 
 // The same predicate computed only with exact expansion arithmetic (no
 // filter). Slower; exposed so tests can check the filter against it.
-int Orient2dSignExact(double ax, double ay, double bx, double by, double cx,
-                      double cy);
+int Orient2dSignExact(double ax, double ay, double bx, double by, double cx, double cy);
 
 }  // namespace clawplan

@@ -47,8 +47,8 @@ Status PatchBuilder::AddNonFinite(double x, double y, double z, std::size_t inde
     return Status();
   }
   return InvalidArgument(Where(line) + ": point " + std::to_string(index) +
-                         " has a non-finite coordinate (" + NumberText(x) + ", " +
-                         NumberText(y) + ", " + NumberText(z) +
+                         " has a non-finite coordinate (" + NumberText(x) + ", " + NumberText(y) +
+                         ", " + NumberText(z) +
                          "); set drop_non_finite to drop such points (PCL marks the missing "
                          "points of organized clouds with NaN)");
 }

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "io/patch_builder.h"
 #include "io/lzf.h"
+#include "io/patch_builder.h"
 
 namespace clawplan {
 namespace {

@@ -12,10 +12,10 @@
 #include <string>
 #include <system_error>
 
-#include "io/patch_builder.h"
 #include "clawplan/io/pcd_reader.h"
 #include "clawplan/io/ply_reader.h"
 #include "clawplan/io/xyz_reader.h"
+#include "io/patch_builder.h"
 
 namespace clawplan {
 namespace {

@@ -20,8 +20,8 @@ struct Interval {
 
 int Sign(double x) { return x > 0 ? 1 : (x < 0 ? -1 : 0); }
 
-CurveStretch MakeStretch(const std::vector<ProfilePoint>& q, std::size_t first,
-                         std::size_t last, bool fold, double theta_min) {
+CurveStretch MakeStretch(const std::vector<ProfilePoint>& q, std::size_t first, std::size_t last,
+                         bool fold, double theta_min) {
   CurveStretch s;
   s.first_index = first;
   s.last_index = last;
@@ -36,10 +36,10 @@ CurveStretch MakeStretch(const std::vector<ProfilePoint>& q, std::size_t first,
   if (du != 0 || dv != 0) {
     const double len = std::hypot(du, dv);
     const Eigen::Vector2d m(dv / len, -du / len);
-    s.graspable_from_above = PassesGraspTest(
-        ContactAngle2D(m, Eigen::Vector2d(0.0, -1.0)), theta_min);
-    s.graspable_from_below = PassesGraspTest(
-        ContactAngle2D(m, Eigen::Vector2d(0.0, 1.0)), theta_min);
+    s.graspable_from_above =
+        PassesGraspTest(ContactAngle2D(m, Eigen::Vector2d(0.0, -1.0)), theta_min);
+    s.graspable_from_below =
+        PassesGraspTest(ContactAngle2D(m, Eigen::Vector2d(0.0, 1.0)), theta_min);
   }
   if (fold) {
     s.type = CurveType::kB;
@@ -52,9 +52,8 @@ CurveStretch MakeStretch(const std::vector<ProfilePoint>& q, std::size_t first,
 }
 
 // Step 2: periods of a stretch [first, last] in which every dv >= 0.
-void AppendPeriods(const std::vector<ProfilePoint>& q, std::size_t first,
-                   std::size_t last, double theta_min,
-                   std::vector<CurveStretch>& out) {
+void AppendPeriods(const std::vector<ProfilePoint>& q, std::size_t first, std::size_t last,
+                   double theta_min, std::vector<CurveStretch>& out) {
   std::size_t start = first;
   int current = 0;
   for (std::size_t j = first; j < last; ++j) {
@@ -75,23 +74,25 @@ void AppendPeriods(const std::vector<ProfilePoint>& q, std::size_t first,
 
 const char* CurveTypeName(CurveType type) {
   switch (type) {
-    case CurveType::kA: return "A";
-    case CurveType::kB: return "B";
-    case CurveType::kC: return "C";
+    case CurveType::kA:
+      return "A";
+    case CurveType::kB:
+      return "B";
+    case CurveType::kC:
+      return "C";
   }
   return "?";
 }
 
 Status CurveTypingOptions::Validate() const {
   if (!(theta_min >= 0 && theta_min < kPi / 2)) {
-    return InvalidArgument("theta_min must be in [0, pi/2) radians (got " +
-                           NumberText(theta_min) + ")");
+    return InvalidArgument("theta_min must be in [0, pi/2) radians (got " + NumberText(theta_min) +
+                           ")");
   }
   return Status::Ok();
 }
 
-Result<CurveTyping> TypeCurves(const Profile& profile,
-                               const CurveTypingOptions& options) {
+Result<CurveTyping> TypeCurves(const Profile& profile, const CurveTypingOptions& options) {
   CLAWPLAN_RETURN_IF_ERROR(options.Validate());
   CLAWPLAN_RETURN_IF_ERROR(ValidateProfile(profile, "profile"));
   CurveTyping typing;
@@ -124,11 +125,9 @@ Result<CurveTyping> TypeCurves(const Profile& profile,
     folds.push_back({s, e});
     j = b;
   }
-  std::sort(folds.begin(), folds.end(),
-            [](const Interval& x, const Interval& y) {
-              return x.first < y.first ||
-                     (x.first == y.first && x.last < y.last);
-            });
+  std::sort(folds.begin(), folds.end(), [](const Interval& x, const Interval& y) {
+    return x.first < y.first || (x.first == y.first && x.last < y.last);
+  });
   std::vector<Interval> merged;
   for (const Interval& f : folds) {
     if (!merged.empty() && f.first < merged.back().last) {
@@ -144,8 +143,7 @@ Result<CurveTyping> TypeCurves(const Profile& profile,
     if (f.first > cursor) {
       AppendPeriods(q, cursor, f.first, options.theta_min, typing.stretches);
     }
-    typing.stretches.push_back(
-        MakeStretch(q, f.first, f.last, true, options.theta_min));
+    typing.stretches.push_back(MakeStretch(q, f.first, f.last, true, options.theta_min));
     cursor = f.last;
   }
   if (cursor < n - 1) {

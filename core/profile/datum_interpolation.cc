@@ -25,12 +25,10 @@ Status ValidateDatumInterpolationOptions(const DatumInterpolationOptions& o) {
                            std::to_string(o.datum_length) + ")");
   }
   if (!std::isfinite(o.tau) || o.tau < 0 || o.tau >= 1) {
-    return InvalidArgument("tau must be finite and in [0, 1) (got " +
-                           std::to_string(o.tau) + ")");
+    return InvalidArgument("tau must be finite and in [0, 1) (got " + std::to_string(o.tau) + ")");
   }
   if (o.max_points < 2) {
-    return InvalidArgument("max_points must be >= 2 (got " +
-                           std::to_string(o.max_points) + ")");
+    return InvalidArgument("max_points must be >= 2 (got " + std::to_string(o.max_points) + ")");
   }
   return Status::Ok();
 }
@@ -45,9 +43,9 @@ int HalvingsForGap(double gap, double datum_length, double tau) {
   return k;
 }
 
-Result<Profile> InterpolateToDatumLength(
-    const Profile& profile, const DatumInterpolationOptions& options,
-    std::vector<std::size_t>* original_index) {
+Result<Profile> InterpolateToDatumLength(const Profile& profile,
+                                         const DatumInterpolationOptions& options,
+                                         std::vector<std::size_t>* original_index) {
   CLAWPLAN_RETURN_IF_ERROR(ValidateProfile(profile, "profile"));
   CLAWPLAN_RETURN_IF_ERROR(ValidateDatumInterpolationOptions(options));
   const std::vector<ProfilePoint>& p = profile.points;
@@ -65,17 +63,15 @@ Result<Profile> InterpolateToDatumLength(
   for (std::size_t i = 0; i + 1 < n; ++i) {
     const double gap = std::hypot(p[i + 1].u - p[i].u, p[i + 1].v - p[i].v);
     if (!std::isfinite(gap)) {
-      return InvalidArgument("profile gap " + std::to_string(i) +
-                             " has a non-finite length");
+      return InvalidArgument("profile gap " + std::to_string(i) + " has a non-finite length");
     }
     const int k = HalvingsForGap(gap, options.datum_length, options.tau);
     // 2^k - 1 inserted points; 2^k alone must already fit.
     if (k >= 62 || (std::size_t{1} << k) - 1 > options.max_points - total) {
-      return ResourceExhausted(
-          "interpolating gap " + std::to_string(i) + " (length " +
-          std::to_string(gap) + " m) to datum length " +
-          std::to_string(options.datum_length) + " m would exceed max_points " +
-          std::to_string(options.max_points));
+      return ResourceExhausted("interpolating gap " + std::to_string(i) + " (length " +
+                               std::to_string(gap) + " m) to datum length " +
+                               std::to_string(options.datum_length) +
+                               " m would exceed max_points " + std::to_string(options.max_points));
     }
     halvings[i] = k;
     total += (std::size_t{1} << k) - 1;

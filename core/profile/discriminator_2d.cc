@@ -24,50 +24,44 @@ struct CircleQuery {
 
 Status Discriminator2DOptions::Validate() const {
   if (!std::isfinite(hook_radius) || hook_radius <= 0) {
-    return InvalidArgument("hook_radius must be finite and > 0 (got " +
-                           NumberText(hook_radius) + ")");
+    return InvalidArgument("hook_radius must be finite and > 0 (got " + NumberText(hook_radius) +
+                           ")");
   }
   if (!(theta_min >= 0 && theta_min < kPi / 2)) {
-    return InvalidArgument("theta_min must be in [0, pi/2) radians (got " +
-                           NumberText(theta_min) + ")");
+    return InvalidArgument("theta_min must be in [0, pi/2) radians (got " + NumberText(theta_min) +
+                           ")");
   }
-  if (!std::isfinite(drag_direction.x()) ||
-      !std::isfinite(drag_direction.y())) {
-    return InvalidArgument("drag_direction must be finite (got (" +
-                           NumberText(drag_direction.x()) + ", " +
-                           NumberText(drag_direction.y()) + "))");
+  if (!std::isfinite(drag_direction.x()) || !std::isfinite(drag_direction.y())) {
+    return InvalidArgument("drag_direction must be finite (got (" + NumberText(drag_direction.x()) +
+                           ", " + NumberText(drag_direction.y()) + "))");
   }
   const double d_norm = std::hypot(drag_direction.x(), drag_direction.y());
   if (!(d_norm > 0) || !std::isfinite(d_norm)) {
     return InvalidArgument("drag_direction must be non-zero (got (" +
-                           NumberText(drag_direction.x()) + ", " +
-                           NumberText(drag_direction.y()) + "))");
+                           NumberText(drag_direction.x()) + ", " + NumberText(drag_direction.y()) +
+                           "))");
   }
   if (!std::isfinite(datum_length) || datum_length < 0) {
-    return InvalidArgument("datum_length must be finite and >= 0 (got " +
-                           NumberText(datum_length) + ")");
+    return InvalidArgument("datum_length must be finite and >= 0 (got " + NumberText(datum_length) +
+                           ")");
   }
   if (!std::isfinite(tau) || tau < 0 || tau >= 1) {
-    return InvalidArgument("tau must be finite and in [0, 1) (got " +
-                           NumberText(tau) + ")");
+    return InvalidArgument("tau must be finite and in [0, 1) (got " + NumberText(tau) + ")");
   }
   if (max_points < 2) {
-    return InvalidArgument("max_points must be >= 2 (got " +
-                           std::to_string(max_points) + ")");
+    return InvalidArgument("max_points must be >= 2 (got " + std::to_string(max_points) + ")");
   }
   return Status::Ok();
 }
 
-double ContactAngle2D(const Eigen::Vector2d& normal,
-                      const Eigen::Vector2d& drag) {
+double ContactAngle2D(const Eigen::Vector2d& normal, const Eigen::Vector2d& drag) {
   const double d_norm = std::hypot(drag.x(), drag.y());
-  const double c = -(normal.x() * (drag.x() / d_norm) +
-                     normal.y() * (drag.y() / d_norm));
+  const double c = -(normal.x() * (drag.x() / d_norm) + normal.y() * (drag.y() / d_norm));
   return std::acos(std::clamp(c, -1.0, 1.0));
 }
 
-Result<Discriminator2DResult> Discriminate2D(
-    const Profile& profile, const Discriminator2DOptions& options) {
+Result<Discriminator2DResult> Discriminate2D(const Profile& profile,
+                                             const Discriminator2DOptions& options) {
   CLAWPLAN_RETURN_IF_ERROR(options.Validate());
   CLAWPLAN_RETURN_IF_ERROR(ValidateProfile(profile, "profile"));
 
@@ -77,8 +71,7 @@ Result<Discriminator2DResult> Discriminate2D(
   interp.tau = options.tau;
   interp.max_points = options.max_points;
   std::vector<std::size_t> original_index;
-  Result<Profile> interpolated =
-      InterpolateToDatumLength(profile, interp, &original_index);
+  Result<Profile> interpolated = InterpolateToDatumLength(profile, interp, &original_index);
   if (!interpolated.ok()) return interpolated.status();
 
   Discriminator2DResult result;
@@ -123,10 +116,8 @@ Result<Discriminator2DResult> Discriminate2D(
     const double tu = du / len;
     const double tv = dv / len;
     s.normal = Eigen::Vector2d(tv, -tu);
-    s.centre_first = Eigen::Vector2d(p[i].u + r * s.normal.x(),
-                                     p[i].v + r * s.normal.y());
-    s.centre_second = Eigen::Vector2d(p[i + 1].u + r * s.normal.x(),
-                                      p[i + 1].v + r * s.normal.y());
+    s.centre_first = Eigen::Vector2d(p[i].u + r * s.normal.x(), p[i].v + r * s.normal.y());
+    s.centre_second = Eigen::Vector2d(p[i + 1].u + r * s.normal.x(), p[i + 1].v + r * s.normal.y());
     s.theta = ContactAngle2D(s.normal, options.drag_direction);
     s.empty = true;  // until a point inside a circle is found
     queries.push_back({s.centre_first.x(), s.centre_first.y(), i, false});
@@ -146,9 +137,7 @@ Result<Discriminator2DResult> Discriminate2D(
   std::vector<double> sorted_v(n);
   for (std::size_t j = 0; j < n; ++j) sorted_v[j] = p[by_v[j]].v;
   std::sort(queries.begin(), queries.end(),
-            [](const CircleQuery& a, const CircleQuery& b) {
-              return a.v < b.v;
-            });
+            [](const CircleQuery& a, const CircleQuery& b) { return a.v < b.v; });
   const double window = r * (1 + 1e-6);
   std::size_t lo = 0;
   std::size_t hi = 0;
@@ -183,8 +172,7 @@ Result<Discriminator2DResult> Discriminate2D(
       continue;
     }
     s.boundary = s.centre_first.y() < foot_lo || s.centre_first.y() > foot_hi ||
-                 s.centre_second.y() < foot_lo ||
-                 s.centre_second.y() > foot_hi;
+                 s.centre_second.y() < foot_lo || s.centre_second.y() > foot_hi;
     if (s.empty && s.boundary) ++sum.num_boundary_contacts;
     s.contactable = s.empty && (!s.boundary || options.include_boundary);
     if (!s.contactable) continue;

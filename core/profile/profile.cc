@@ -14,12 +14,10 @@ Status ValidateProfile(const Profile& profile, std::string_view what) {
   for (std::size_t i = 0; i < profile.size(); ++i) {
     const ProfilePoint& p = profile.points[i];
     if (!std::isfinite(p.u)) {
-      return InvalidArgument(name + " sample " + std::to_string(i) +
-                             " has a non-finite u");
+      return InvalidArgument(name + " sample " + std::to_string(i) + " has a non-finite u");
     }
     if (!std::isfinite(p.v)) {
-      return InvalidArgument(name + " sample " + std::to_string(i) +
-                             " has a non-finite v");
+      return InvalidArgument(name + " sample " + std::to_string(i) + " has a non-finite v");
     }
   }
   return Status::Ok();

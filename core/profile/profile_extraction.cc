@@ -23,38 +23,34 @@ Status ProfileExtractionOptions::Validate() const {
     return InvalidArgument("line_point must be finite");
   }
   const double norm = std::hypot(line_direction.x(), line_direction.y());
-  if (!std::isfinite(line_direction.x()) ||
-      !std::isfinite(line_direction.y()) || !(norm > 0) ||
+  if (!std::isfinite(line_direction.x()) || !std::isfinite(line_direction.y()) || !(norm > 0) ||
       !std::isfinite(norm)) {
     return InvalidArgument("line_direction must be finite and non-zero (got (" +
-                           NumberText(line_direction.x()) + ", " +
-                           NumberText(line_direction.y()) + "))");
+                           NumberText(line_direction.x()) + ", " + NumberText(line_direction.y()) +
+                           "))");
   }
   if (!std::isfinite(half_width) || half_width < 0) {
-    return InvalidArgument("half_width must be finite and >= 0 (got " +
-                           NumberText(half_width) + ")");
+    return InvalidArgument("half_width must be finite and >= 0 (got " + NumberText(half_width) +
+                           ")");
   }
   if (!std::isfinite(bin_length) || bin_length < 0) {
-    return InvalidArgument("bin_length must be finite and >= 0 (got " +
-                           NumberText(bin_length) + ")");
+    return InvalidArgument("bin_length must be finite and >= 0 (got " + NumberText(bin_length) +
+                           ")");
   }
   if (!std::isfinite(tau) || tau < 0 || tau >= 1) {
-    return InvalidArgument("tau must be finite and in [0, 1) (got " +
-                           NumberText(tau) + ")");
+    return InvalidArgument("tau must be finite and in [0, 1) (got " + NumberText(tau) + ")");
   }
   return Status::Ok();
 }
 
-Result<Profile> ExtractProfile(const PointPatch& patch,
-                               const ProfileExtractionOptions& options,
+Result<Profile> ExtractProfile(const PointPatch& patch, const ProfileExtractionOptions& options,
                                ProfileExtractionStats* stats) {
   CLAWPLAN_RETURN_IF_ERROR(options.Validate());
   ProfileExtractionStats local_stats;
   ProfileExtractionStats& st = stats != nullptr ? *stats : local_stats;
   st = ProfileExtractionStats();
 
-  const double norm =
-      std::hypot(options.line_direction.x(), options.line_direction.y());
+  const double norm = std::hypot(options.line_direction.x(), options.line_direction.y());
   const double nx = options.line_direction.x() / norm;
   const double ny = options.line_direction.y() / norm;
   const double x0 = options.line_point.x();
@@ -64,8 +60,7 @@ Result<Profile> ExtractProfile(const PointPatch& patch,
   std::vector<BandSample> band;
   for (std::size_t i = 0; i < patch.points.size(); ++i) {
     const Eigen::Vector3d& p = patch.points[i];
-    if (!std::isfinite(p.x()) || !std::isfinite(p.y()) ||
-        !std::isfinite(p.z())) {
+    if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z())) {
       ++st.num_nonfinite_skipped;
       continue;
     }
@@ -83,12 +78,11 @@ Result<Profile> ExtractProfile(const PointPatch& patch,
     band.push_back({along, p.z(), i});
   }
   st.num_in_band = band.size();
-  std::sort(band.begin(), band.end(),
-            [](const BandSample& a, const BandSample& b) {
-              if (a.v != b.v) return a.v < b.v;
-              if (a.u != b.u) return a.u < b.u;
-              return a.index < b.index;
-            });
+  std::sort(band.begin(), band.end(), [](const BandSample& a, const BandSample& b) {
+    if (a.v != b.v) return a.v < b.v;
+    if (a.u != b.u) return a.u < b.u;
+    return a.index < b.index;
+  });
 
   Profile out;
   out.source = patch.source;
@@ -102,9 +96,8 @@ Result<Profile> ExtractProfile(const PointPatch& patch,
     while (i < band.size()) {
       const double bin = std::floor(band[i].v / b);
       if (!(std::abs(bin) < kMaxBin)) {
-        return InvalidArgument("bin_length " + NumberText(b) +
-                               " m is too small for v = " + NumberText(band[i].v) +
-                               " m (bin number beyond 2^52)");
+        return InvalidArgument("bin_length " + NumberText(b) + " m is too small for v = " +
+                               NumberText(band[i].v) + " m (bin number beyond 2^52)");
       }
       // Mean relative to the bin's first sample, to keep the precision of
       // local offsets.
@@ -119,18 +112,17 @@ Result<Profile> ExtractProfile(const PointPatch& patch,
         ++count;
         ++i;
       }
-      out.points.push_back({u_ref + su / static_cast<double>(count),
-                            v_ref + sv / static_cast<double>(count)});
+      out.points.push_back(
+          {u_ref + su / static_cast<double>(count), v_ref + sv / static_cast<double>(count)});
     }
   }
   st.num_samples = out.points.size();
   if (out.points.size() < 2) {
-    return InvalidArgument(
-        "profile band of half_width " + NumberText(options.half_width) +
-        " m around the line through (" + NumberText(x0) + ", " + NumberText(y0) +
-        ") holds " + std::to_string(band.size()) + " points and gives " +
-        std::to_string(out.points.size()) + " samples (need >= 2)" +
-        (patch.source.empty() ? std::string() : " in " + patch.source));
+    return InvalidArgument("profile band of half_width " + NumberText(options.half_width) +
+                           " m around the line through (" + NumberText(x0) + ", " + NumberText(y0) +
+                           ") holds " + std::to_string(band.size()) + " points and gives " +
+                           std::to_string(out.points.size()) + " samples (need >= 2)" +
+                           (patch.source.empty() ? std::string() : " in " + patch.source));
   }
   return out;
 }

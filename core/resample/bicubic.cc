@@ -51,8 +51,7 @@ void KeysWeights(double t, double weights[4]) {
   weights[3] = -0.5 * t * t * u;
 }
 
-BicubicInterpolator::BicubicInterpolator(const PointPatch& patch,
-                                         const RegularGrid& grid)
+BicubicInterpolator::BicubicInterpolator(const PointPatch& patch, const RegularGrid& grid)
     : grid_(grid) {
   Eigen::Matrix2d to_xy;
   to_xy.col(0) = grid.col_step;
@@ -68,18 +67,16 @@ BicubicInterpolator::BicubicInterpolator(const PointPatch& patch,
   const bool three_cols = w >= 3, three_rows = h >= 3;
   for (std::size_t r = 0; r < h; ++r) {
     for (std::size_t c = 0; c < w; ++c) at(c + 1, r + 1) = patch.points[r * w + c].z();
-    at(0, r + 1) = Extrapolate(at(1, r + 1), at(2, r + 1),
-                               three_cols ? at(3, r + 1) : 0.0, three_cols);
+    at(0, r + 1) =
+        Extrapolate(at(1, r + 1), at(2, r + 1), three_cols ? at(3, r + 1) : 0.0, three_cols);
     at(w + 1, r + 1) = Extrapolate(at(w, r + 1), at(w - 1, r + 1),
                                    three_cols ? at(w - 2, r + 1) : 0.0, three_cols);
   }
   // Rows beyond the edges over the full padded width (corners included), so
   // the extrapolation is the tensor product of the 1-D rule.
   for (std::size_t c = 0; c < padded_width_; ++c) {
-    at(c, 0) = Extrapolate(at(c, 1), at(c, 2), three_rows ? at(c, 3) : 0.0,
-                           three_rows);
-    at(c, h + 1) = Extrapolate(at(c, h), at(c, h - 1),
-                               three_rows ? at(c, h - 2) : 0.0, three_rows);
+    at(c, 0) = Extrapolate(at(c, 1), at(c, 2), three_rows ? at(c, 3) : 0.0, three_rows);
+    at(c, h + 1) = Extrapolate(at(c, h), at(c, h - 1), three_rows ? at(c, h - 2) : 0.0, three_rows);
   }
 }
 
@@ -87,8 +84,7 @@ bool BicubicInterpolator::Evaluate(double x, double y, double* z) const {
   const Eigen::Vector2d uv = to_index_ * (Eigen::Vector2d(x, y) - grid_.origin);
   std::ptrdiff_t c0, r0;
   double tc, tr;
-  if (!Locate(uv.x(), grid_.width, &c0, &tc) ||
-      !Locate(uv.y(), grid_.height, &r0, &tr)) {
+  if (!Locate(uv.x(), grid_.width, &c0, &tc) || !Locate(uv.y(), grid_.height, &r0, &tr)) {
     return false;
   }
   double wc[4], wr[4];

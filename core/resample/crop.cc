@@ -15,25 +15,21 @@ Status ValidateRect(const Rect& rect, std::string_view what) {
   const struct {
     const char* name;
     double value;
-  } fields[] = {{"x_min", rect.x_min},
-                {"x_max", rect.x_max},
-                {"y_min", rect.y_min},
-                {"y_max", rect.y_max}};
+  } fields[] = {
+      {"x_min", rect.x_min}, {"x_max", rect.x_max}, {"y_min", rect.y_min}, {"y_max", rect.y_max}};
   for (const auto& f : fields) {
     if (!std::isfinite(f.value)) {
-      return InvalidArgument(p + "." + f.name + " must be finite (got " +
-                             NumberText(f.value) + ")");
+      return InvalidArgument(p + "." + f.name + " must be finite (got " + NumberText(f.value) +
+                             ")");
     }
   }
   if (rect.x_min > rect.x_max) {
-    return InvalidArgument(p + ".x_min must be <= " + p + ".x_max (got " +
-                           NumberText(rect.x_min) + " > " + NumberText(rect.x_max) +
-                           "): the rectangle is empty");
+    return InvalidArgument(p + ".x_min must be <= " + p + ".x_max (got " + NumberText(rect.x_min) +
+                           " > " + NumberText(rect.x_max) + "): the rectangle is empty");
   }
   if (rect.y_min > rect.y_max) {
-    return InvalidArgument(p + ".y_min must be <= " + p + ".y_max (got " +
-                           NumberText(rect.y_min) + " > " + NumberText(rect.y_max) +
-                           "): the rectangle is empty");
+    return InvalidArgument(p + ".y_min must be <= " + p + ".y_max (got " + NumberText(rect.y_min) +
+                           " > " + NumberText(rect.y_max) + "): the rectangle is empty");
   }
   return Status::Ok();
 }
@@ -77,8 +73,8 @@ Result<PointPatch> CropToRect(const PointPatch& patch, const Rect& rect) {
   for (std::size_t i = 0; i < patch.points.size(); ++i) {
     const Eigen::Vector3d& p = patch.points[i];
     if (!p.allFinite()) {
-      return InvalidArgument("crop: point " + std::to_string(i) +
-                             " has a non-finite coordinate" + in);
+      return InvalidArgument("crop: point " + std::to_string(i) + " has a non-finite coordinate" +
+                             in);
     }
     if (!rect.Contains(p.x(), p.y())) continue;
     out.points.push_back(p);
@@ -92,8 +88,7 @@ Result<PointPatch> CropToRect(const PointPatch& patch, const Rect& rect) {
   }
   if (out.points.empty()) {
     return InvalidArgument("crop: the rectangle " + RectToString(rect) +
-                           " contains no point of the patch" + in +
-                           " (its x, y bounds are " +
+                           " contains no point of the patch" + in + " (its x, y bounds are " +
                            RectToString(XYBounds(patch)) + ")");
   }
   if (organized) {

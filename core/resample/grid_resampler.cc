@@ -43,9 +43,12 @@ void FillGrid(const Interp& interp, const ResampleReport& grid, PointPatch* out,
 
 const char* ResampleMethodName(ResampleMethod method) {
   switch (method) {
-    case ResampleMethod::kAuto: return "auto";
-    case ResampleMethod::kBicubic: return "bicubic";
-    case ResampleMethod::kScattered: return "scattered";
+    case ResampleMethod::kAuto:
+      return "auto";
+    case ResampleMethod::kBicubic:
+      return "bicubic";
+    case ResampleMethod::kScattered:
+      return "scattered";
   }
   return "unknown";
 }
@@ -84,8 +87,8 @@ Result<PointPatch> Resample(const PointPatch& input, const ResampleOptions& opti
     domain.y_max = std::min(bounds.y_max, c.y_max);
     if (domain.x_min > domain.x_max || domain.y_min > domain.y_max) {
       return InvalidArgument("resample: the crop rectangle " + RectToString(c) +
-                             " does not overlap the input's x, y bounds " +
-                             RectToString(bounds) + in);
+                             " does not overlap the input's x, y bounds " + RectToString(bounds) +
+                             in);
     }
   }
   const double s = options.spacing_m;
@@ -101,8 +104,8 @@ Result<PointPatch> Resample(const PointPatch& input, const ResampleOptions& opti
     };
     return ResourceExhausted("resample: spacing_m " + NumberText(s) + " over " +
                              NumberText(domain.width()) + " x " + NumberText(domain.height()) +
-                             " m gives " + count_str(w_nodes) + " x " + count_str(h_nodes) +
-                             " = " + count_str(count) + " points, more than max_points " +
+                             " m gives " + count_str(w_nodes) + " x " + count_str(h_nodes) + " = " +
+                             count_str(count) + " points, more than max_points " +
                              std::to_string(options.max_points) + in);
   }
 
@@ -132,16 +135,15 @@ Result<PointPatch> Resample(const PointPatch& input, const ResampleOptions& opti
     FillGrid(interp, rep, &out, &rep.holes);
   } else {
     rep.method = ResampleMethod::kScattered;
-    Result<ScatteredInterpolator> interp =
-        ScatteredInterpolator::Create(input, options.scattered);
+    Result<ScatteredInterpolator> interp = ScatteredInterpolator::Create(input, options.scattered);
     if (!interp.ok()) return interp.status();
     rep.max_gap_m = interp->max_gap_m();
     rep.input_spacing_m = interp->typical_spacing_m();
     FillGrid(*interp, rep, &out, &rep.holes);
   }
   if (out.points.empty()) {
-    return InvalidArgument("resample: every node of the " + std::to_string(rep.grid_width) +
-                           " x " + std::to_string(rep.grid_height) +
+    return InvalidArgument("resample: every node of the " + std::to_string(rep.grid_width) + " x " +
+                           std::to_string(rep.grid_height) +
                            " grid is a hole (farther than max_gap_m " + NumberText(rep.max_gap_m) +
                            " from the data)" + in);
   }

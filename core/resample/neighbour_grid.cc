@@ -6,8 +6,7 @@
 
 namespace clawplan {
 
-NeighbourGrid::NeighbourGrid(const std::vector<Eigen::Vector3d>& points,
-                             double points_per_cell) {
+NeighbourGrid::NeighbourGrid(const std::vector<Eigen::Vector3d>& points, double points_per_cell) {
   const std::size_t n = points.size();
   if (n == 0) {
     start_.assign(2, 0);
@@ -42,10 +41,10 @@ NeighbourGrid::NeighbourGrid(const std::vector<Eigen::Vector3d>& points,
   ny_ = cells_along(h);
 
   auto cell_of = [&](const Eigen::Vector3d& p) {
-    const std::ptrdiff_t i =
-        std::clamp<std::ptrdiff_t>(static_cast<std::ptrdiff_t>((p.x() - x0_) * inv_cell_), 0, nx_ - 1);
-    const std::ptrdiff_t j =
-        std::clamp<std::ptrdiff_t>(static_cast<std::ptrdiff_t>((p.y() - y0_) * inv_cell_), 0, ny_ - 1);
+    const std::ptrdiff_t i = std::clamp<std::ptrdiff_t>(
+        static_cast<std::ptrdiff_t>((p.x() - x0_) * inv_cell_), 0, nx_ - 1);
+    const std::ptrdiff_t j = std::clamp<std::ptrdiff_t>(
+        static_cast<std::ptrdiff_t>((p.y() - y0_) * inv_cell_), 0, ny_ - 1);
     return static_cast<std::size_t>(j * nx_ + i);
   };
   // Counting sort by cell.
@@ -65,8 +64,8 @@ NeighbourGrid::NeighbourGrid(const std::vector<Eigen::Vector3d>& points,
   }
 }
 
-std::size_t NeighbourGrid::Nearest(double x, double y, std::size_t k,
-                                   double max_nearest, Neighbour* out) const {
+std::size_t NeighbourGrid::Nearest(double x, double y, std::size_t k, double max_nearest,
+                                   Neighbour* out) const {
   const std::size_t n = size();
   if (n == 0 || k == 0) return 0;
   k = std::min(k, n);

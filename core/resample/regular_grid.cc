@@ -15,14 +15,13 @@ std::optional<RegularGrid> Reject(std::string* why_not, std::string reason) {
 
 }  // namespace
 
-std::optional<RegularGrid> DetectRegularGrid(const PointPatch& patch,
-                                             double relative_tolerance,
+std::optional<RegularGrid> DetectRegularGrid(const PointPatch& patch, double relative_tolerance,
                                              std::string* why_not) {
   if (!patch.organized()) return Reject(why_not, "the patch is not organized");
   const std::size_t w = patch.width, h = patch.height;
   if (w < 2 || h < 2) {
-    return Reject(why_not, "the grid is " + std::to_string(w) + " x " +
-                               std::to_string(h) + ", at least 2 x 2 is needed");
+    return Reject(why_not, "the grid is " + std::to_string(w) + " x " + std::to_string(h) +
+                               ", at least 2 x 2 is needed");
   }
   const std::size_t n = patch.points.size();
   // Least-squares fit of xy = origin + col * a + row * b. On a complete grid
@@ -72,8 +71,7 @@ std::optional<RegularGrid> DetectRegularGrid(const PointPatch& patch,
   for (std::size_t row = 0; row < h; ++row) {
     for (std::size_t col = 0; col < w; ++col) {
       const std::size_t i = row * w + col;
-      const Eigen::Vector2d nominal = grid.origin +
-                                      static_cast<double>(col) * grid.col_step +
+      const Eigen::Vector2d nominal = grid.origin + static_cast<double>(col) * grid.col_step +
                                       static_cast<double>(row) * grid.row_step;
       const double dev = (patch.points[i].head<2>() - nominal).norm();
       if (!(dev <= tol)) {

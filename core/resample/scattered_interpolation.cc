@@ -58,7 +58,7 @@ double SolveLdltFirst(const double a[kBasis][kBasis], const double rhs[kBasis], 
     c[i] = v;
   }
   for (int i = 0; i < n; ++i) c[i] /= a[i][i];  // D
-  for (int i = n - 1; i >= 0; --i) {  // L^T x = y
+  for (int i = n - 1; i >= 0; --i) {            // L^T x = y
     double v = c[i];
     for (int k = i + 1; k < n; ++k) v -= a[k][i] * c[k];
     c[i] = v;
@@ -73,8 +73,8 @@ ScatteredInterpolator::ScatteredInterpolator(const PointPatch& patch,
     : grid_(patch.points, std::max(2.0, static_cast<double>(options.neighbours + 1) / 8.0)),
       k_(options.neighbours) {}
 
-Result<ScatteredInterpolator> ScatteredInterpolator::Create(
-    const PointPatch& patch, const ScatteredOptions& options) {
+Result<ScatteredInterpolator> ScatteredInterpolator::Create(const PointPatch& patch,
+                                                            const ScatteredOptions& options) {
   const std::string in = patch.source.empty() ? "" : " in " + patch.source;
   if (patch.empty()) return InvalidArgument("scattered interpolation: the patch is empty" + in);
   if (options.neighbours < kMinNeighbours || options.neighbours > kMaxNeighbours) {
@@ -108,8 +108,8 @@ Result<ScatteredInterpolator> ScatteredInterpolator::Create(
     const std::size_t i = s * n / samples;
     const Eigen::Vector3d& p = patch.points[i];
     // A few extra neighbours step over exact duplicates of p.
-    const std::size_t found = interp.grid_.Nearest(
-        p.x(), p.y(), 8, std::numeric_limits<double>::infinity(), nb);
+    const std::size_t found =
+        interp.grid_.Nearest(p.x(), p.y(), 8, std::numeric_limits<double>::infinity(), nb);
     for (std::size_t j = 0; j < found; ++j) {
       if (nb[j].d2 > 0.0) {
         nn.push_back(std::sqrt(nb[j].d2));
@@ -124,8 +124,8 @@ Result<ScatteredInterpolator> ScatteredInterpolator::Create(
   if (options.max_gap_m > 0.0) {
     interp.max_gap_m_ = options.max_gap_m;
   } else {
-    interp.max_gap_m_ = interp.spacing_m_ > 0.0 ? 2.0 * interp.spacing_m_
-                                                : std::numeric_limits<double>::infinity();
+    interp.max_gap_m_ =
+        interp.spacing_m_ > 0.0 ? 2.0 * interp.spacing_m_ : std::numeric_limits<double>::infinity();
   }
   return interp;
 }
@@ -144,7 +144,7 @@ bool ScatteredInterpolator::Evaluate(double x, double y, double* z) const {
     radius = 2.0 * std::sqrt(nb[found - 1].d2);
   }
   const double z_ref = nb[0].z;  // fit z - z_ref: heights far from 0 keep precision
-  if (!(radius > 0.0)) {  // every neighbour sits exactly at (x, y)
+  if (!(radius > 0.0)) {         // every neighbour sits exactly at (x, y)
     double sum = 0.0;
     for (std::size_t i = 0; i < m; ++i) sum += nb[i].z - z_ref;
     *z = z_ref + sum / static_cast<double>(m);

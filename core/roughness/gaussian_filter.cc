@@ -20,11 +20,11 @@ Status CheckCutoff(double cutoff_m) {
 
 Status CheckSampling(double spacing_m, double cutoff_m, const char* what) {
   if (spacing_m * kMinSamplesPerCutoff > cutoff_m) {
-    return InvalidArgument(
-        std::string("Gaussian filter: ") + what + " " + MicrometreText(spacing_m) +
-        " is too coarse for cut-off " + MicrometreText(cutoff_m) +
-        " (need at least 4 samples per cut-off, spacing <= " +
-        MicrometreText(cutoff_m / kMinSamplesPerCutoff) + ")");
+    return InvalidArgument(std::string("Gaussian filter: ") + what + " " +
+                           MicrometreText(spacing_m) + " is too coarse for cut-off " +
+                           MicrometreText(cutoff_m) +
+                           " (need at least 4 samples per cut-off, spacing <= " +
+                           MicrometreText(cutoff_m / kMinSamplesPerCutoff) + ")");
   }
   return Status::Ok();
 }
@@ -42,8 +42,7 @@ struct UniformKernel {
 
 UniformKernel MakeUniformKernel(double spacing_m, double cutoff_m) {
   UniformKernel k;
-  k.half = static_cast<std::size_t>(
-      std::floor(kGaussianSupportCutoffs * cutoff_m / spacing_m));
+  k.half = static_cast<std::size_t>(std::floor(kGaussianSupportCutoffs * cutoff_m / spacing_m));
   k.weights.resize(2 * k.half + 1);
   double total = 0;
   for (std::size_t i = 0; i < k.weights.size(); ++i) {
@@ -61,8 +60,7 @@ UniformKernel MakeUniformKernel(double spacing_m, double cutoff_m) {
 
 // out[j] = sum_i k(i - j) in[i] / sum_i k(i - j), i over [0, n) within the
 // kernel support. Contiguous input and output.
-void ConvolveRow(const double* in, std::size_t n, const UniformKernel& k,
-                 double* out) {
+void ConvolveRow(const double* in, std::size_t n, const UniformKernel& k, double* out) {
   const std::size_t h = k.half;
   for (std::size_t j = 0; j < n; ++j) {
     const std::size_t lo = j >= h ? j - h : 0;
@@ -88,30 +86,28 @@ double GaussianMeanLineTransmission(double wavelength_m, double cutoff_m) {
   return std::exp(-kPi * t * t);
 }
 
-Result<std::vector<double>> GaussianProfileMeanLine(
-    std::span<const double> positions_m, std::span<const double> heights_m,
-    double cutoff_m) {
+Result<std::vector<double>> GaussianProfileMeanLine(std::span<const double> positions_m,
+                                                    std::span<const double> heights_m,
+                                                    double cutoff_m) {
   const std::size_t n = positions_m.size();
   if (heights_m.size() != n) {
-    return InvalidArgument("Gaussian filter: " + std::to_string(n) +
-                           " positions but " + std::to_string(heights_m.size()) +
-                           " heights");
+    return InvalidArgument("Gaussian filter: " + std::to_string(n) + " positions but " +
+                           std::to_string(heights_m.size()) + " heights");
   }
   if (n < 2) {
-    return InvalidArgument("Gaussian filter needs at least 2 samples (got " +
-                           std::to_string(n) + ")");
+    return InvalidArgument("Gaussian filter needs at least 2 samples (got " + std::to_string(n) +
+                           ")");
   }
   CLAWPLAN_RETURN_IF_ERROR(CheckCutoff(cutoff_m));
   for (std::size_t i = 0; i < n; ++i) {
     if (!std::isfinite(positions_m[i]) || !std::isfinite(heights_m[i])) {
-      return InvalidArgument("Gaussian filter: sample " + std::to_string(i) +
-                             " is not finite");
+      return InvalidArgument("Gaussian filter: sample " + std::to_string(i) + " is not finite");
     }
     if (i > 0 && positions_m[i] < positions_m[i - 1]) {
       return InvalidArgument(
           "Gaussian filter: profile positions must be sorted non-decreasing "
-          "(sample " + std::to_string(i) + " is below sample " +
-          std::to_string(i - 1) + ")");
+          "(sample " +
+          std::to_string(i) + " is below sample " + std::to_string(i - 1) + ")");
     }
   }
   const double length = positions_m[n - 1] - positions_m[0];
@@ -162,9 +158,10 @@ Result<std::vector<double>> GaussianProfileMeanLine(
   return out;
 }
 
-Result<std::vector<double>> GaussianArealMeanSurface(
-    std::span<const double> heights_m, std::size_t width, std::size_t height,
-    double spacing_x_m, double spacing_y_m, double cutoff_m) {
+Result<std::vector<double>> GaussianArealMeanSurface(std::span<const double> heights_m,
+                                                     std::size_t width, std::size_t height,
+                                                     double spacing_x_m, double spacing_y_m,
+                                                     double cutoff_m) {
   if (width < 2 || height < 2) {
     return InvalidArgument("areal Gaussian filter needs at least 2 columns and 2 rows (got " +
                            std::to_string(width) + " x " + std::to_string(height) + ")");
@@ -185,9 +182,9 @@ Result<std::vector<double>> GaussianArealMeanSurface(
   CLAWPLAN_RETURN_IF_ERROR(CheckSampling(spacing_y_m, cutoff_m, "row spacing"));
   for (std::size_t i = 0; i < heights_m.size(); ++i) {
     if (!std::isfinite(heights_m[i])) {
-      return InvalidArgument("areal Gaussian filter: height " + std::to_string(i) +
-                             " (row " + std::to_string(i / width) + ", column " +
-                             std::to_string(i % width) + ") is not finite");
+      return InvalidArgument("areal Gaussian filter: height " + std::to_string(i) + " (row " +
+                             std::to_string(i / width) + ", column " + std::to_string(i % width) +
+                             ") is not finite");
     }
   }
 

@@ -12,16 +12,14 @@ namespace clawplan {
 namespace {
 
 std::string PointLabel(std::size_t i, const Eigen::Vector3d& p) {
-  return "point " + std::to_string(i) + " (" + NumberText(p.x()) + ", " + NumberText(p.y()) +
-         ", " + NumberText(p.z()) + ")";
+  return "point " + std::to_string(i) + " (" + NumberText(p.x()) + ", " + NumberText(p.y()) + ", " +
+         NumberText(p.z()) + ")";
 }
 
 Status CheckFinite(PointsView points) {
   for (std::size_t i = 0; i < points.size(); ++i) {
-    if (!std::isfinite(points.x(i)) || !std::isfinite(points.y(i)) ||
-        !std::isfinite(points.z(i))) {
-      return InvalidArgument(PointLabel(i, points[i]) +
-                             " has a non-finite coordinate");
+    if (!std::isfinite(points.x(i)) || !std::isfinite(points.y(i)) || !std::isfinite(points.z(i))) {
+      return InvalidArgument(PointLabel(i, points[i]) + " has a non-finite coordinate");
     }
   }
   return Status::Ok();
@@ -56,28 +54,24 @@ Result<HeightLine> FitHeightLine(std::span<const double> positions_m,
                                  std::span<const double> heights_m) {
   const std::size_t n = positions_m.size();
   if (heights_m.size() != n) {
-    return InvalidArgument("line fit: " + std::to_string(n) +
-                           " positions but " + std::to_string(heights_m.size()) +
-                           " heights");
+    return InvalidArgument("line fit: " + std::to_string(n) + " positions but " +
+                           std::to_string(heights_m.size()) + " heights");
   }
   if (n < 2) {
-    return InvalidArgument("line fit needs at least 2 samples (got " +
-                           std::to_string(n) + ")");
+    return InvalidArgument("line fit needs at least 2 samples (got " + std::to_string(n) + ")");
   }
   double u_min = positions_m[0], u_max = positions_m[0];
   for (std::size_t i = 0; i < n; ++i) {
     if (!std::isfinite(positions_m[i]) || !std::isfinite(heights_m[i])) {
-      return InvalidArgument("line fit: sample " + std::to_string(i) +
-                             " is not finite");
+      return InvalidArgument("line fit: sample " + std::to_string(i) + " is not finite");
     }
     u_min = std::min(u_min, positions_m[i]);
     u_max = std::max(u_max, positions_m[i]);
   }
   const double magnitude = std::max(std::fabs(u_min), std::fabs(u_max));
   if (!(u_max - u_min > 1e-12 * magnitude)) {
-    return InvalidArgument(
-        "line fit: all " + std::to_string(n) +
-        " positions are equal (to 1e-12 relative); no height line exists");
+    return InvalidArgument("line fit: all " + std::to_string(n) +
+                           " positions are equal (to 1e-12 relative); no height line exists");
   }
   const double inv_n = 1.0 / static_cast<double>(n);
   double cu = positions_m[0], cz = heights_m[0];
@@ -112,8 +106,8 @@ Result<HeightLine> FitHeightLine(std::span<const double> positions_m,
 Result<HeightPlane> FitHeightPlane(PointsView points) {
   const std::size_t n = points.size();
   if (n < 3) {
-    return InvalidArgument("height plane fit needs at least 3 points (got " +
-                           std::to_string(n) + ")");
+    return InvalidArgument("height plane fit needs at least 3 points (got " + std::to_string(n) +
+                           ")");
   }
   CLAWPLAN_RETURN_IF_ERROR(CheckFinite(points));
   HeightPlane plane;
@@ -135,12 +129,11 @@ Result<HeightPlane> FitHeightPlane(PointsView points) {
   const double det = m.sxx * m.syy - m.sxy * m.sxy;
   const double lambda_min = lambda_max > 0 ? det / lambda_max : 0.0;
   if (!(lambda_max > 0) || !(lambda_min > kDegenerateVarianceRatio * lambda_max)) {
-    return InvalidArgument(
-        "height plane fit: the x,y of the " + std::to_string(n) +
-        " points are collinear or coincident (xy variance ratio " +
-        NumberText(lambda_max > 0 ? lambda_min / lambda_max : 0.0) +
-        " <= 1e-12); heights over a line define no plane (use FitPlane for "
-        "a vertical strip)");
+    return InvalidArgument("height plane fit: the x,y of the " + std::to_string(n) +
+                           " points are collinear or coincident (xy variance ratio " +
+                           NumberText(lambda_max > 0 ? lambda_min / lambda_max : 0.0) +
+                           " <= 1e-12); heights over a line define no plane (use FitPlane for "
+                           "a vertical strip)");
   }
   const double inv_n = 1.0 / static_cast<double>(n);
   // Fit, then refine once on the residuals of the first fit.
@@ -163,8 +156,7 @@ Result<HeightPlane> FitHeightPlane(PointsView points) {
 Result<PlaneFit> FitPlane(PointsView points) {
   const std::size_t n = points.size();
   if (n < 3) {
-    return InvalidArgument("plane fit needs at least 3 points (got " +
-                           std::to_string(n) + ")");
+    return InvalidArgument("plane fit needs at least 3 points (got " + std::to_string(n) + ")");
   }
   CLAWPLAN_RETURN_IF_ERROR(CheckFinite(points));
   PlaneFit fit;
@@ -181,19 +173,16 @@ Result<PlaneFit> FitPlane(PointsView points) {
   }
   const Eigen::Vector3d ev = solver.eigenvalues().cwiseMax(0.0);  // ascending
   if (!(ev[2] > 0)) {
-    return InvalidArgument("plane fit: all " + std::to_string(n) +
-                           " points coincide");
+    return InvalidArgument("plane fit: all " + std::to_string(n) + " points coincide");
   }
   if (!(ev[1] > kDegenerateVarianceRatio * ev[2])) {
-    return InvalidArgument("plane fit: the " + std::to_string(n) +
-                           " points are collinear (variance ratio " +
-                           std::to_string(ev[1] / ev[2]) +
-                           " <= 1e-12); a line lies in many planes");
+    return InvalidArgument(
+        "plane fit: the " + std::to_string(n) + " points are collinear (variance ratio " +
+        std::to_string(ev[1] / ev[2]) + " <= 1e-12); a line lies in many planes");
   }
   Eigen::Vector3d normal = solver.eigenvectors().col(0).normalized();
   const bool flip = normal.z() < 0 ||
-                    (normal.z() == 0 && (normal.y() < 0 ||
-                                         (normal.y() == 0 && normal.x() < 0)));
+                    (normal.z() == 0 && (normal.y() < 0 || (normal.y() == 0 && normal.x() < 0)));
   if (flip) normal = -normal;
   fit.normal = normal;
   fit.eigenvalues = ev;

@@ -25,7 +25,10 @@ std::string FormatMicrometres(double metres, const char* format = "%.1f") {
 }
 
 std::string SignalName(double cutoff_m) {
-  return std::string("roughness (Gaussian \xCE\xBB" "c=") + MicrometreText(cutoff_m) + ")";
+  return std::string(
+             "roughness (Gaussian \xCE\xBB"
+             "c=") +
+         MicrometreText(cutoff_m) + ")";
 }
 
 Status CheckOptions(const RoughnessOptions& options) {
@@ -76,8 +79,8 @@ Status GridSpacing(const PointPatch& patch, double* spacing_x, double* spacing_y
   sy /= static_cast<double>((h - 1) * w);
   auto irregular = [&](double s, double mean, std::size_t r, std::size_t c, const char* dir) {
     return InvalidArgument(
-        std::string("areal Gaussian filter needs a regular grid: the ") + dir +
-        " step at row " + std::to_string(r) + ", column " + std::to_string(c) + " is " +
+        std::string("areal Gaussian filter needs a regular grid: the ") + dir + " step at row " +
+        std::to_string(r) + ", column " + std::to_string(c) + " is " +
         FormatMicrometres(s, "%.4g") + " against a mean of " + FormatMicrometres(mean, "%.4g") +
         " (allowed: within a factor 2); resample the patch onto a regular grid first");
   };
@@ -139,8 +142,8 @@ Result<RoughnessReport> ComputeProfileRoughness(std::span<const double> position
                            std::to_string(heights_m.size()) + " heights");
   }
   if (n < 3) {
-    return InvalidArgument("profile roughness needs at least 3 samples (got " +
-                           std::to_string(n) + ")");
+    return InvalidArgument("profile roughness needs at least 3 samples (got " + std::to_string(n) +
+                           ")");
   }
   for (std::size_t i = 0; i < n; ++i) {
     if (!std::isfinite(positions_m[i]) || !std::isfinite(heights_m[i])) {
@@ -194,8 +197,10 @@ Result<RoughnessReport> ComputeArealRoughness(const PointPatch& patch,
   }
   if (options.gaussian_cutoff_m > 0 && !patch.organized()) {
     return InvalidArgument(
-        "areal roughness" + where + ": the Gaussian filter needs an organized (gridded) "
-        "patch, but this one has " + std::to_string(n) +
+        "areal roughness" + where +
+        ": the Gaussian filter needs an organized (gridded) "
+        "patch, but this one has " +
+        std::to_string(n) +
         " scattered points; resample it onto a grid first or set gaussian_cutoff_m = 0");
   }
   for (std::size_t i = 0; i < n; ++i) {
@@ -255,8 +260,8 @@ std::string RoughnessReport::BriefReport() const {
   char shape[96];
   std::snprintf(shape, sizeof shape, " %ssk=%.3f %sku=%.3f%s", p, q.skewness, p, q.kurtosis,
                 flat ? " (flat: sk/ku set to 0)" : "");
-  return std::string(areal ? "areal" : "profile") + " roughness, " +
-         std::to_string(num_samples) + " samples, " +
+  return std::string(areal ? "areal" : "profile") + " roughness, " + std::to_string(num_samples) +
+         " samples, " +
          (plane_removed ? (areal ? "plane removed" : "line removed") : "mean removed") + ", " +
          signal + ": " + p + "a=" + FormatMicrometres(q.mean_abs_m, "%.4g") + " " + p +
          "q=" + FormatMicrometres(q.rms_m, "%.4g") + " " + p +
@@ -265,8 +270,7 @@ std::string RoughnessReport::BriefReport() const {
          "z=" + FormatMicrometres(q.max_height_m, "%.4g") + shape;
 }
 
-AttachmentPrescreen PrescreenAttachment(const RoughnessParameters& parameters,
-                                        RoughnessKind kind,
+AttachmentPrescreen PrescreenAttachment(const RoughnessParameters& parameters, RoughnessKind kind,
                                         const PrescreenThresholds& thresholds) {
   AttachmentPrescreen v;
   // Written so that NaN compares false.
@@ -280,8 +284,7 @@ AttachmentPrescreen PrescreenAttachment(const RoughnessParameters& parameters,
                              (v.mean_abs_exceeds ? " > " : " <= ") +
                              FormatMicrometres(thresholds.mean_abs_m);
   const std::string text_q = q + FormatMicrometres(parameters.rms_m) +
-                             (v.rms_exceeds ? " > " : " <= ") +
-                             FormatMicrometres(thresholds.rms_m);
+                             (v.rms_exceeds ? " > " : " <= ") + FormatMicrometres(thresholds.rms_m);
   std::string verdict;
   if (v.rougher_than_test_wall) {
     verdict = "rougher than the paper's test wall, where the claw attached";

@@ -56,10 +56,10 @@ double PortableExpNonPositive(double x) {
 
 // sin(2 pi t) and cos(2 pi t) for finite t.
 void PortableSinCos2Pi(double t, double* sin_out, double* cos_out) {
-  double r = t - std::floor(t);                  // [0, 1]
-  const double q = std::floor(4.0 * r + 0.5);    // quadrant 0..4
-  const double f = r - 0.25 * q;                 // [-1/8, 1/8]
-  const double phi = kTwoPi * f;                 // [-pi/4, pi/4]
+  double r = t - std::floor(t);                // [0, 1]
+  const double q = std::floor(4.0 * r + 0.5);  // quadrant 0..4
+  const double f = r - 0.25 * q;               // [-1/8, 1/8]
+  const double phi = kTwoPi * f;               // [-pi/4, pi/4]
   const double p2 = phi * phi;
   // Taylor series: sin to phi^17, cos to phi^18.
   double s = 1.0, c = 1.0;
@@ -71,17 +71,27 @@ void PortableSinCos2Pi(double t, double* sin_out, double* cos_out) {
     c = 1.0 - c * p2 / static_cast<double>(i * (i - 1));
   }
   switch (static_cast<int>(q) & 3) {
-    case 0: *sin_out = s; *cos_out = c; break;
-    case 1: *sin_out = c; *cos_out = -s; break;
-    case 2: *sin_out = -s; *cos_out = -c; break;
-    default: *sin_out = -c; *cos_out = s; break;
+    case 0:
+      *sin_out = s;
+      *cos_out = c;
+      break;
+    case 1:
+      *sin_out = c;
+      *cos_out = -s;
+      break;
+    case 2:
+      *sin_out = -s;
+      *cos_out = -c;
+      break;
+    default:
+      *sin_out = -c;
+      *cos_out = s;
+      break;
   }
 }
 
 // Uniform in [0, 1) with 53 random bits.
-double Uniform01(std::mt19937_64& rng) {
-  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
-}
+double Uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
 // Standard normal pairs by Box-Muller on the portable functions.
 class NormalSource {
@@ -125,8 +135,7 @@ Status CheckGrid(std::size_t nx, std::size_t ny, double spacing_m, std::size_t m
                            " points");
   }
   if (!std::isfinite(spacing_m) || !(spacing_m > 0)) {
-    return InvalidArgument("spacing_m must be finite and > 0 (got " +
-                           NumberText(spacing_m) + ")");
+    return InvalidArgument("spacing_m must be finite and > 0 (got " + NumberText(spacing_m) + ")");
   }
   return Status::Ok();
 }
@@ -301,8 +310,8 @@ PointPatch MakePlaneWall(const PlaneWallOptions& o) {
 }
 
 PointPatch MakeSineWall(const SineWallOptions& o) {
-  if (!std::isfinite(o.wavelength_m) || !(o.wavelength_m > 0) ||
-      !std::isfinite(o.amplitude_m) || !std::isfinite(o.phase_rad)) {
+  if (!std::isfinite(o.wavelength_m) || !(o.wavelength_m > 0) || !std::isfinite(o.amplitude_m) ||
+      !std::isfinite(o.phase_rad)) {
     return InvalidPatch(InvalidArgument(
         "SineWallOptions: wavelength_m must be finite and > 0, amplitude_m and phase_rad "
         "finite"));
@@ -358,16 +367,17 @@ PointPatch MakeLedgeWall(const LedgeWallOptions& o) {
   };
   for (double y : below) add_row(y, o.step_height_m);
   for (std::size_t k = 0; k <= intervals; ++k) {
-    const double z = intervals == 0
-                         ? 0.0
-                         : o.step_height_m * (1.0 - static_cast<double>(k) /
-                                                        static_cast<double>(intervals));
+    const double z =
+        intervals == 0
+            ? 0.0
+            : o.step_height_m * (1.0 - static_cast<double>(k) / static_cast<double>(intervals));
     add_row(o.step_y_m, z);
   }
   for (double y : above) add_row(y, 0.0);
   patch.source = "synthetic: ledge " + std::to_string(o.nx) + "x" + std::to_string(o.ny) +
-                 ", step " + MicrometreText(o.step_height_m) + " at y=" +
-                 MicrometreText(o.step_y_m) + ", " + std::to_string(intervals + 1) + " face rows";
+                 ", step " + MicrometreText(o.step_height_m) +
+                 " at y=" + MicrometreText(o.step_y_m) + ", " + std::to_string(intervals + 1) +
+                 " face rows";
   return patch;
 }
 
@@ -390,9 +400,9 @@ Status DuplicatePoints(PointPatch& patch, std::span<const std::size_t> indices) 
   const std::size_t n = patch.points.size();
   for (std::size_t k = 0; k < indices.size(); ++k) {
     if (indices[k] >= n) {
-      return InvalidArgument("DuplicatePoints: index " + std::to_string(indices[k]) +
-                             " (entry " + std::to_string(k) + ") is out of range for " +
-                             std::to_string(n) + " points");
+      return InvalidArgument("DuplicatePoints: index " + std::to_string(indices[k]) + " (entry " +
+                             std::to_string(k) + ") is out of range for " + std::to_string(n) +
+                             " points");
     }
   }
   patch.points.reserve(n + indices.size());

@@ -45,23 +45,21 @@ TileLayout TileLayout::FromCounts(PointsView points, int nx, int ny, double halo
   return t;
 }
 
-TileLayout TileLayout::FromSize(PointsView points, double tile_w, double tile_h,
-                                double halo) {
+TileLayout TileLayout::FromSize(PointsView points, double tile_w, double tile_h, double halo) {
   const FootprintRect b = BoundingBox(points);
   auto count = [](double extent, double w) {
     if (!(w > 0) || !(extent > 0)) return 1;
     const double n = std::ceil(extent / w);
     return static_cast<int>(std::clamp(n, 1.0, 4096.0));
   };
-  return FromCounts(points, count(b.x_max - b.x_min, tile_w),
-                    count(b.y_max - b.y_min, tile_h), halo);
+  return FromCounts(points, count(b.x_max - b.x_min, tile_w), count(b.y_max - b.y_min, tile_h),
+                    halo);
 }
 
-TileLayout TileLayout::FromTargetPoints(PointsView points, std::size_t target_points,
-                                        double halo) {
+TileLayout TileLayout::FromTargetPoints(PointsView points, std::size_t target_points, double halo) {
   const FootprintRect b = BoundingBox(points);
-  const double tiles =
-      std::ceil(static_cast<double>(points.size()) / static_cast<double>(std::max<std::size_t>(1, target_points)));
+  const double tiles = std::ceil(static_cast<double>(points.size()) /
+                                 static_cast<double>(std::max<std::size_t>(1, target_points)));
   const double w = b.x_max - b.x_min, h = b.y_max - b.y_min;
   double nx = 1, ny = 1;
   if (tiles > 1) {
@@ -107,13 +105,12 @@ std::vector<TilePoints> AssignTilePoints(PointsView points, const TileLayout& la
     const double x = points.x(i), y = points.y(i);
     const int ix = owner[i] % layout.nx, iy = owner[i] / layout.nx;
     for (int ty = std::max(0, iy - reach_y); ty <= std::min(layout.ny - 1, iy + reach_y); ++ty) {
-      for (int tx = std::max(0, ix - reach_x); tx <= std::min(layout.nx - 1, ix + reach_x);
-           ++tx) {
+      for (int tx = std::max(0, ix - reach_x); tx <= std::min(layout.nx - 1, ix + reach_x); ++tx) {
         const int t = tx + layout.nx * ty;
         const FootprintRect& c = core[t];
         const bool is_core = t == owner[i];
-        if (is_core || (x >= c.x_min - h && x <= c.x_max + h && y >= c.y_min - h &&
-                        y <= c.y_max + h)) {
+        if (is_core ||
+            (x >= c.x_min - h && x <= c.x_max + h && y >= c.y_min - h && y <= c.y_max + h)) {
           tiles[t].global.push_back(static_cast<std::uint32_t>(i));
           tiles[t].core.push_back(is_core);
         }

@@ -54,7 +54,7 @@ Result<TilePlan> PlanTiles(PointsView points, const DiscriminatorOptions& option
   }
   const double r = options.hook_radius_m, tau = options.tolerance;
   const double halo = tiling.halo_override_m >= 0 ? tiling.halo_override_m
-                                                   : ExactHalo(r, tau, tiling.halo_margin_m);
+                                                  : ExactHalo(r, tau, tiling.halo_margin_m);
   TilePlan plan;
   if (tiling.target_tile_points > 0) {
     plan.layout = TileLayout::FromTargetPoints(points, tiling.target_tile_points, halo);
@@ -87,8 +87,8 @@ Result<ContactSet> FindOwnedContacts(PointsView points, const std::vector<bool>&
   const FootprintRect box = *options.footprint;
   const double margin = options.hook_radius_m * (1 - options.tolerance);  // IsBoundary, verbatim
   auto is_boundary = [&](const Eigen::Vector3d& c) {
-    return c.x() < box.x_min + margin || c.x() > box.x_max - margin ||
-           c.y() < box.y_min + margin || c.y() > box.y_max - margin;
+    return c.x() < box.x_min + margin || c.x() > box.x_max - margin || c.y() < box.y_min + margin ||
+           c.y() > box.y_max - margin;
   };
   ContactSet kept;
   kept.stats = all->stats;
@@ -222,8 +222,7 @@ Result<ContactSet> FindContactsTiled(PointsView points, const DiscriminatorOptio
 
 Result<DiscriminatorResult> DiscriminateTiled(PointsView points,
                                               const DiscriminatorOptions& options,
-                                              const TilingOptions& tiling,
-                                              TiledStats* stats) {
+                                              const TilingOptions& tiling, TiledStats* stats) {
   return DiscriminateWith(
       [&](PointsView p, const DiscriminatorOptions& o) {
         return FindContactsTiled(p, o, tiling, stats);

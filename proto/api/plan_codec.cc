@@ -21,19 +21,27 @@ bool Positive(double v) { return std::isfinite(v) && v > 0; }
 
 const grasp::v1::ClawArm& Arm(const grasp::v1::ClawModel& c, int i) {
   switch (i) {
-    case 0: return c.upper();
-    case 1: return c.lower();
-    case 2: return c.left();
-    default: return c.right();
+    case 0:
+      return c.upper();
+    case 1:
+      return c.lower();
+    case 2:
+      return c.left();
+    default:
+      return c.right();
   }
 }
 
 grasp::v1::ClawArm* MutableArm(grasp::v1::ClawModel& c, int i) {
   switch (i) {
-    case 0: return c.mutable_upper();
-    case 1: return c.mutable_lower();
-    case 2: return c.mutable_left();
-    default: return c.mutable_right();
+    case 0:
+      return c.mutable_upper();
+    case 1:
+      return c.mutable_lower();
+    case 2:
+      return c.mutable_left();
+    default:
+      return c.mutable_right();
   }
 }
 
@@ -75,7 +83,8 @@ Status CheckPositive(bool has, double v, const std::string& field) {
 
 // A range rule on an optional wire number: the field is named on failure.
 Status CheckFinite(double v, const std::string& field) {
-  if (!std::isfinite(v)) return InvalidArgument(field + " must be finite (got " + NumberText(v) + ")");
+  if (!std::isfinite(v))
+    return InvalidArgument(field + " must be finite (got " + NumberText(v) + ")");
   return Status::Ok();
 }
 
@@ -90,10 +99,9 @@ void SetVec3(const Eigen::Vector3d& v, grasp::v1::Vec3* out) {
 PosePlannerOptions PlanJob::RelativeTo(const Eigen::Vector3d& origin) const {
   PosePlannerOptions o = options;
   if (centre_range) {
-    o.position_range = PositionRange{centre_range->x_min - origin.x(),
-                                     centre_range->x_max - origin.x(),
-                                     centre_range->y_min - origin.y(),
-                                     centre_range->y_max - origin.y()};
+    o.position_range =
+        PositionRange{centre_range->x_min - origin.x(), centre_range->x_max - origin.x(),
+                      centre_range->y_min - origin.y(), centre_range->y_max - origin.y()};
   }
   return o;
 }
@@ -140,9 +148,8 @@ Result<ClawModel> DecodeClawModel(const grasp::v1::ClawModel& c, const std::stri
   return m;
 }
 
-Result<PlanJob> DecodePlanJob(const grasp::v1::ClawModel& claw,
-                              const grasp::v1::PoseSearch& s, const std::string& claw_field,
-                              const std::string& search_field) {
+Result<PlanJob> DecodePlanJob(const grasp::v1::ClawModel& claw, const grasp::v1::PoseSearch& s,
+                              const std::string& claw_field, const std::string& search_field) {
   PlanJob job;
   Result<ClawModel> model = DecodeClawModel(claw, claw_field);
   if (!model.ok()) return model.status();
@@ -160,20 +167,24 @@ Result<PlanJob> DecodePlanJob(const grasp::v1::ClawModel& claw,
     for (double v : {r.x_min_m(), r.x_max_m(), r.y_min_m(), r.y_max_m()}) {
       CLAWPLAN_RETURN_IF_ERROR(CheckFinite(v, p + "centre_range"));
     }
-    if (r.x_min_m() > r.x_max_m()) return Bad(p + "centre_range.x_min_m", "<= x_max_m", r.x_min_m());
-    if (r.y_min_m() > r.y_max_m()) return Bad(p + "centre_range.y_min_m", "<= y_max_m", r.y_min_m());
+    if (r.x_min_m() > r.x_max_m())
+      return Bad(p + "centre_range.x_min_m", "<= x_max_m", r.x_min_m());
+    if (r.y_min_m() > r.y_max_m())
+      return Bad(p + "centre_range.y_min_m", "<= y_max_m", r.y_min_m());
     job.centre_range = PositionRange{r.x_min_m(), r.x_max_m(), r.y_min_m(), r.y_max_m()};
   }
   const double yaw_min = s.has_yaw_min_deg() ? s.yaw_min_deg() : 0.0;
   const double yaw_max = s.has_yaw_max_deg() ? s.yaw_max_deg() : yaw_min;
-  if (!(yaw_min >= -180 && yaw_min <= 180)) return Bad(p + "yaw_min_deg", "in [-180, 180]", yaw_min);
+  if (!(yaw_min >= -180 && yaw_min <= 180))
+    return Bad(p + "yaw_min_deg", "in [-180, 180]", yaw_min);
   if (!(yaw_max >= yaw_min && yaw_max <= 180)) {
     return Bad(p + "yaw_max_deg", "in [yaw_min_deg, 180]", yaw_max);
   }
   o.yaw_min_rad = std::clamp(DegToRad(yaw_min), -std::numbers::pi, std::numbers::pi);
   o.yaw_max_rad = std::clamp(DegToRad(yaw_max), o.yaw_min_rad, std::numbers::pi);
   if (s.has_yaw_step_deg()) {
-    if (!Positive(s.yaw_step_deg())) return Bad(p + "yaw_step_deg", "finite and > 0", s.yaw_step_deg());
+    if (!Positive(s.yaw_step_deg()))
+      return Bad(p + "yaw_step_deg", "finite and > 0", s.yaw_step_deg());
     o.yaw_step_rad = DegToRad(s.yaw_step_deg());
   }
   if (s.has_top_k()) {
@@ -277,8 +288,7 @@ grasp::v1::PoseSearch EncodePoseSearch(const PosePlannerOptions& o) {
   return s;
 }
 
-void EncodePosePlan(const PosePlan& plan, const Eigen::Vector3d& origin,
-                    bool contacts_reused,
+void EncodePosePlan(const PosePlan& plan, const Eigen::Vector3d& origin, bool contacts_reused,
                     google::protobuf::RepeatedPtrField<grasp::v1::ClawPose>* poses,
                     std::string* reason, grasp::v1::PlanSummary* summary) {
   if (poses != nullptr) {

@@ -43,16 +43,14 @@ struct PlanJob {
 // "search.top_k must be >= 1 (got 0)".
 Result<ClawModel> DecodeClawModel(const grasp::v1::ClawModel& claw,
                                   const std::string& field = "claw");
-Result<PlanJob> DecodePlanJob(const grasp::v1::ClawModel& claw,
-                              const grasp::v1::PoseSearch& search,
+Result<PlanJob> DecodePlanJob(const grasp::v1::ClawModel& claw, const grasp::v1::PoseSearch& search,
                               const std::string& claw_field = "claw",
                               const std::string& search_field = "search");
 
 // The plan option of an AnalyzeRequest: nullopt when request.plan is unset
 // (INVALID_ARGUMENT when request.claw is set without it); errors name
 // "plan.*" / "claw.*".
-Result<std::optional<PlanJob>> DecodeAnalyzePlanOption(
-    const grasp::v1::AnalyzeRequest& request);
+Result<std::optional<PlanJob>> DecodeAnalyzePlanOption(const grasp::v1::AnalyzeRequest& request);
 
 // The wire forms of the core's claw and options, every field set (the
 // inverse of the decoders above, up to rad/deg rounding; RadToDegRoundTrip
@@ -64,8 +62,7 @@ grasp::v1::PoseSearch EncodePoseSearch(const PosePlannerOptions& options);
 
 // `plan` (computed on points relative to `origin`) into `poses`, `reason`
 // and `summary` (each may be null). `contacts_reused` goes into the summary.
-void EncodePosePlan(const PosePlan& plan, const Eigen::Vector3d& origin,
-                    bool contacts_reused,
+void EncodePosePlan(const PosePlan& plan, const Eigen::Vector3d& origin, bool contacts_reused,
                     google::protobuf::RepeatedPtrField<grasp::v1::ClawPose>* poses,
                     std::string* reason, grasp::v1::PlanSummary* summary);
 

@@ -23,8 +23,8 @@ void ToProto(const Eigen::Vector3d& v, grasp::v1::Vec3* out) {
 }
 
 Status CheckRect(const grasp::v1::Rect& r, const std::string& field) {
-  if (!std::isfinite(r.x_min_m()) || !std::isfinite(r.x_max_m()) ||
-      !std::isfinite(r.y_min_m()) || !std::isfinite(r.y_max_m())) {
+  if (!std::isfinite(r.x_min_m()) || !std::isfinite(r.x_max_m()) || !std::isfinite(r.y_min_m()) ||
+      !std::isfinite(r.y_max_m())) {
     return InvalidArgument(field + ": bounds must be finite");
   }
   if (!(r.x_min_m() < r.x_max_m()) || !(r.y_min_m() < r.y_max_m())) {
@@ -139,18 +139,17 @@ Status DecodeDiscriminator(const grasp::v1::DiscriminatorParams& p, Discriminato
 // change the cloud or need the whole scan is refused.
 Status DecodeTile(const AnalyzeRequest& request, AnalysisJob& job) {
   const char* clash = request.has_wall_frame() && request.wall_frame().estimate() ? "wall_frame"
-                      : request.has_crop()                                         ? "crop"
-                      : request.has_resample()                                     ? "resample"
-                      : request.has_plan()                                         ? "plan"
-                      : request.has_claw()                                         ? "claw"
-                                                                                   : nullptr;
+                      : request.has_crop()                                        ? "crop"
+                      : request.has_resample()                                    ? "resample"
+                      : request.has_plan()                                        ? "plan"
+                      : request.has_claw()                                        ? "claw"
+                                                                                  : nullptr;
   if (clash != nullptr) {
     return InvalidArgument(std::string("tile: cannot be combined with ") + clash +
                            " (prepare the whole cloud before splitting it into tiles)");
   }
   if (!request.discriminator().has_footprint()) {
-    return InvalidArgument(
-        "tile: needs discriminator.footprint, the footprint of the whole scan");
+    return InvalidArgument("tile: needs discriminator.footprint, the footprint of the whole scan");
   }
   Result<std::vector<bool>> owned = DecodeTileSpec(request.tile(), job.patch.size());
   if (!owned.ok()) return owned.status();
@@ -210,9 +209,15 @@ Result<AnalysisJob> DecodeAnalyzeRequest(const AnalyzeRequest& request,
     resample.max_points = limits.max_points;
     switch (r.method()) {
       case grasp::v1::RESAMPLE_METHOD_UNSPECIFIED:
-      case grasp::v1::RESAMPLE_METHOD_AUTO: resample.method = ResampleMethod::kAuto; break;
-      case grasp::v1::RESAMPLE_METHOD_BICUBIC: resample.method = ResampleMethod::kBicubic; break;
-      case grasp::v1::RESAMPLE_METHOD_SCATTERED: resample.method = ResampleMethod::kScattered; break;
+      case grasp::v1::RESAMPLE_METHOD_AUTO:
+        resample.method = ResampleMethod::kAuto;
+        break;
+      case grasp::v1::RESAMPLE_METHOD_BICUBIC:
+        resample.method = ResampleMethod::kBicubic;
+        break;
+      case grasp::v1::RESAMPLE_METHOD_SCATTERED:
+        resample.method = ResampleMethod::kScattered;
+        break;
       default:
         return InvalidArgument("resample.method: unknown value " + std::to_string(r.method()));
     }
@@ -232,8 +237,7 @@ Result<AnalysisJob> DecodeAnalyzeRequest(const AnalyzeRequest& request,
   return job;
 }
 
-grasp::v1::AnalyzeRequest EncodeAnalyzeRequest(const PointPatch& patch,
-                                               const AnalysisOptions& o,
+grasp::v1::AnalyzeRequest EncodeAnalyzeRequest(const PointPatch& patch, const AnalysisOptions& o,
                                                const grasp::v1::ResultDetail& detail,
                                                bool use_float) {
   AnalyzeRequest request;

@@ -14,8 +14,7 @@ void ToProto(const Eigen::Vector3d& v, grasp::v1::Vec3* out) {
 }  // namespace
 
 void EncodeAnalyzeResponse(const AnalysisReport& report, const AnalysisOptions& options,
-                           const grasp::v1::ResultDetail& detail,
-                           grasp::v1::AnalyzeResponse* out) {
+                           const grasp::v1::ResultDetail& detail, grasp::v1::AnalyzeResponse* out) {
   const PointPatch& cloud = report.analysed;
   const DiscriminatorResult& result = report.discrimination;
   out->set_points_received(report.input_points);
@@ -40,7 +39,8 @@ void EncodeAnalyzeResponse(const AnalysisReport& report, const AnalysisOptions& 
     d->mutable_graspable_point_indices()->Add(dir.graspable_points.begin(),
                                               dir.graspable_points.end());
     if (detail.point_coordinates()) {
-      d->mutable_graspable_point_xyz_m()->Reserve(static_cast<int>(3 * dir.graspable_points.size()));
+      d->mutable_graspable_point_xyz_m()->Reserve(
+          static_cast<int>(3 * dir.graspable_points.size()));
       for (std::uint32_t i : dir.graspable_points) {
         const Eigen::Vector3d p = cloud.origin + cloud.points[i];
         d->add_graspable_point_xyz_m(p.x());
@@ -49,7 +49,8 @@ void EncodeAnalyzeResponse(const AnalysisReport& report, const AnalysisOptions& 
       }
     }
     if (detail.triangles() || detail.triangle_details()) {
-      d->mutable_graspable_triangles()->Reserve(static_cast<int>(3 * dir.graspable_triangles.size()));
+      d->mutable_graspable_triangles()->Reserve(
+          static_cast<int>(3 * dir.graspable_triangles.size()));
       for (const GraspableTriangle& t : dir.graspable_triangles) {
         d->add_graspable_triangles(t.triangle[0]);
         d->add_graspable_triangles(t.triangle[1]);

@@ -13,7 +13,6 @@ namespace clawplan::api {
 // Fills `out` from `report`; `detail` says which optional parts to add.
 // `options` are the options the analysis ran with (echoed as `effective`).
 void EncodeAnalyzeResponse(const AnalysisReport& report, const AnalysisOptions& options,
-                           const grasp::v1::ResultDetail& detail,
-                           grasp::v1::AnalyzeResponse* out);
+                           const grasp::v1::ResultDetail& detail, grasp::v1::AnalyzeResponse* out);
 
 }  // namespace clawplan::api

@@ -29,14 +29,13 @@ grasp::v1::AnalyzeRequest EncodeTileRequest(PointsView points, const Eigen::Vect
   return request;
 }
 
-Result<std::vector<bool>> DecodeTileSpec(const grasp::v1::TileSpec& tile,
-                                         std::size_t point_count) {
+Result<std::vector<bool>> DecodeTileSpec(const grasp::v1::TileSpec& tile, std::size_t point_count) {
   const std::string& mask = tile.core_mask();
   const std::size_t want = (point_count + 7) / 8;
   if (mask.size() != want) {
     return InvalidArgument("tile.core_mask: " + std::to_string(mask.size()) + " bytes for " +
-                           std::to_string(point_count) + " points (need " +
-                           std::to_string(want) + ", one bit per point)");
+                           std::to_string(point_count) + " points (need " + std::to_string(want) +
+                           ", one bit per point)");
   }
   std::vector<bool> owned(point_count);
   std::size_t cores = 0;
@@ -78,8 +77,7 @@ void EncodeTileContacts(const ContactSet& contacts, grasp::v1::TileContacts* out
   out->set_triangles_s(contacts.stats.triangles_s);
 }
 
-Result<ContactSet> DecodeTileContacts(const grasp::v1::TileContacts& in,
-                                      std::size_t point_count) {
+Result<ContactSet> DecodeTileContacts(const grasp::v1::TileContacts& in, std::size_t point_count) {
   const int length = in.triangles_size();
   if (length % 3 != 0 || in.centre_m_size() != length || in.normal_size() != length) {
     return DataLoss("tile_contacts: " + std::to_string(in.triangles_size()) + " indices, " +

@@ -32,8 +32,7 @@ grasp::v1::AnalyzeRequest EncodeTileRequest(PointsView points, const Eigen::Vect
 // The ownership flags of `request.tile` for a cloud of `point_count`
 // points. INVALID_ARGUMENT naming "tile.core_mask" for a wrong length,
 // set bits past the last point or no core point at all.
-Result<std::vector<bool>> DecodeTileSpec(const grasp::v1::TileSpec& tile,
-                                         std::size_t point_count);
+Result<std::vector<bool>> DecodeTileSpec(const grasp::v1::TileSpec& tile, std::size_t point_count);
 
 // The kept contacts of one tile, as FindOwnedContacts returned them.
 void EncodeTileContacts(const ContactSet& contacts, grasp::v1::TileContacts* out);
@@ -42,7 +41,6 @@ void EncodeTileContacts(const ContactSet& contacts, grasp::v1::TileContacts* out
 // is trusted: array lengths (3 per contact), indices a < b < c <
 // point_count, sorted by triangle, finite values, counts consistent.
 // DATA_LOSS naming the field when the answer is malformed.
-Result<ContactSet> DecodeTileContacts(const grasp::v1::TileContacts& in,
-                                      std::size_t point_count);
+Result<ContactSet> DecodeTileContacts(const grasp::v1::TileContacts& in, std::size_t point_count);
 
 }  // namespace clawplan::api

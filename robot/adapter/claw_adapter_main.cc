@@ -18,20 +18,20 @@
 
 #include <nlohmann/json.hpp>
 
+#include "api/plan_codec.h"
+#include "api/request_codec.h"
+#include "clawplan/claw/claw_model_json.h"
+#include "clawplan/client/analyze_stream.h"
+#include "clawplan/client/planner_client.h"
+#include "clawplan/discriminator/discriminator_3d.h"
+#include "clawplan/io/scan_reader.h"
+#include "clawplan/units.h"
 #include "robot/adapter/driver_cylinder_io.h"
 #include "robot/adapter/motion_protocol.h"
 #include "robot/adapter/plan_streamer.h"
 #include "robot/adapter/scan_source.h"
-#include "api/plan_codec.h"
-#include "api/request_codec.h"
-#include "robot/driver/modbus_claw_driver.h"
 #include "robot/controller/claw_controller.h"
-#include "clawplan/claw/claw_model_json.h"
-#include "clawplan/discriminator/discriminator_3d.h"
-#include "clawplan/io/scan_reader.h"
-#include "clawplan/units.h"
-#include "clawplan/client/analyze_stream.h"
-#include "clawplan/client/planner_client.h"
+#include "robot/driver/modbus_claw_driver.h"
 
 namespace {
 
@@ -88,7 +88,7 @@ struct Flags {
   double rate_hz = 1.0;
   double tick_ms = 20;
   double top = 1;
-  double position_step_m = 0;  // 0: server default
+  double position_step_m = 0;    // 0: server default
   double min_separation_m = -1;  // < 0: server default
   double modbus_unit = 1;
   double modbus_timeout_ms = 200;
@@ -107,19 +107,32 @@ int main(int argc, char** argv) {
     if (i + 1 >= argc) return UsageError(a + ": missing value or unknown flag");
     const std::string v = argv[++i];
     bool ok = true;
-    if (a == "--server") f.server = v;
-    else if (a == "--modbus") f.modbus = v;
-    else if (a == "--scans") f.scans = v;
-    else if (a == "--claw") f.claw = v;
-    else if (a == "--units") f.units = v;
-    else if (a == "--rate") ok = ParseNumber(v, &f.rate_hz);
-    else if (a == "--tick-ms") ok = ParseNumber(v, &f.tick_ms) && f.tick_ms >= 1 && f.tick_ms <= 1000;
-    else if (a == "--top") ok = ParseNumber(v, &f.top) && f.top >= 1 && f.top <= 100;
-    else if (a == "--position-step") ok = ParseNumber(v, &f.position_step_m) && f.position_step_m > 0;
-    else if (a == "--min-separation") ok = ParseNumber(v, &f.min_separation_m) && f.min_separation_m >= 0;
-    else if (a == "--modbus-unit") ok = ParseNumber(v, &f.modbus_unit);
-    else if (a == "--modbus-timeout-ms") ok = ParseNumber(v, &f.modbus_timeout_ms) && f.modbus_timeout_ms >= 1;
-    else return UsageError("unknown flag " + a);
+    if (a == "--server")
+      f.server = v;
+    else if (a == "--modbus")
+      f.modbus = v;
+    else if (a == "--scans")
+      f.scans = v;
+    else if (a == "--claw")
+      f.claw = v;
+    else if (a == "--units")
+      f.units = v;
+    else if (a == "--rate")
+      ok = ParseNumber(v, &f.rate_hz);
+    else if (a == "--tick-ms")
+      ok = ParseNumber(v, &f.tick_ms) && f.tick_ms >= 1 && f.tick_ms <= 1000;
+    else if (a == "--top")
+      ok = ParseNumber(v, &f.top) && f.top >= 1 && f.top <= 100;
+    else if (a == "--position-step")
+      ok = ParseNumber(v, &f.position_step_m) && f.position_step_m > 0;
+    else if (a == "--min-separation")
+      ok = ParseNumber(v, &f.min_separation_m) && f.min_separation_m >= 0;
+    else if (a == "--modbus-unit")
+      ok = ParseNumber(v, &f.modbus_unit);
+    else if (a == "--modbus-timeout-ms")
+      ok = ParseNumber(v, &f.modbus_timeout_ms) && f.modbus_timeout_ms >= 1;
+    else
+      return UsageError("unknown flag " + a);
     if (!ok) return UsageError(a + ": bad value \"" + v + "\"");
   }
   if (f.server.empty()) return UsageError("--server is required");
@@ -144,7 +157,8 @@ int main(int argc, char** argv) {
     claw_wire = api::EncodeClawModel(*claw);
   }
 
-  Result<std::unique_ptr<adapter::ScanSource>> source_or = adapter::ScanSource::Create(f.scans, f.rate_hz);
+  Result<std::unique_ptr<adapter::ScanSource>> source_or =
+      adapter::ScanSource::Create(f.scans, f.rate_hz);
   if (!source_or.ok()) {
     std::fprintf(stderr, "claw_adapter: %s\n", source_or.status().ToString().c_str());
     return source_or.status().code() == StatusCode::kNotFound ? 3 : 2;
@@ -189,13 +203,17 @@ int main(int argc, char** argv) {
     Emit(adapter::PlanEventJson(r, file));
   };
   callbacks.on_link = [](bool up, const std::string& detail, int attempt) {
-    json j{{"event", "link"}, {"link", "planner"}, {"up", up}, {"attempt", attempt},
+    json j{{"event", "link"},
+           {"link", "planner"},
+           {"up", up},
+           {"attempt", attempt},
            {"t_ms", adapter::NowUnixMs()}};
     j[up ? "detail" : "error"] = detail;
     Emit(j);
   };
-  auto* streamer = new adapter::PlanStreamer([popt] { return client::PlannerClient::Connect(popt); },
-                                             client::StreamOptions{}, std::move(callbacks));
+  auto* streamer =
+      new adapter::PlanStreamer([popt] { return client::PlannerClient::Connect(popt); },
+                                client::StreamOptions{}, std::move(callbacks));
   streamer->Start();  // lives until exit (see PlanStreamer::Stop)
 
   Emit(json{{"event", "started"},
@@ -215,8 +233,10 @@ int main(int argc, char** argv) {
     while (std::optional<std::string> path = source->Next()) {
       Result<PointPatch> patch = ReadScan(*path, read);
       if (!patch.ok()) {
-        Emit(json{{"event", "scan_error"}, {"file", *path},
-                  {"error", patch.status().ToString()}, {"t_ms", adapter::NowUnixMs()}});
+        Emit(json{{"event", "scan_error"},
+                  {"file", *path},
+                  {"error", patch.status().ToString()},
+                  {"t_ms", adapter::NowUnixMs()}});
         continue;
       }
       grasp::v1::AnalyzeRequest request =
@@ -226,8 +246,11 @@ int main(int argc, char** argv) {
       if (f.min_separation_m >= 0) request.mutable_plan()->set_min_separation_m(f.min_separation_m);
       if (claw_wire) *request.mutable_claw() = *claw_wire;
       ++sequence;
-      Emit(json{{"event", "scan"}, {"sequence_id", sequence}, {"file", *path},
-                {"points", patch->size()}, {"t_ms", adapter::NowUnixMs()}});
+      Emit(json{{"event", "scan"},
+                {"sequence_id", sequence},
+                {"file", *path},
+                {"points", patch->size()},
+                {"t_ms", adapter::NowUnixMs()}});
       streamer->Enqueue(sequence, std::move(request), *path);
     }
   });
@@ -250,7 +273,8 @@ int main(int argc, char** argv) {
       } else if (source->from_stdin()) {
         source->Push(line);
       } else {
-        Emit(json{{"event", "error"}, {"error", "not a JSON command: " + line},
+        Emit(json{{"event", "error"},
+                  {"error", "not a JSON command: " + line},
                   {"t_ms", adapter::NowUnixMs()}});
       }
     }
@@ -272,18 +296,26 @@ int main(int argc, char** argv) {
       const auto now = claw_control::ControlClock::now();
       Result<adapter::MotionCommand> cmd = adapter::ParseCommand(line);
       if (!cmd.ok()) {
-        Emit(json{{"event", "error"}, {"error", cmd.status().message()}, {"line", line},
+        Emit(json{{"event", "error"},
+                  {"error", cmd.status().message()},
+                  {"line", line},
                   {"t_ms", adapter::NowUnixMs()}});
         continue;
       }
       Status s;
       switch (cmd->kind) {
-        case adapter::CommandKind::kGrasp: s = controller.Grasp(now); break;
+        case adapter::CommandKind::kGrasp:
+          s = controller.Grasp(now);
+          break;
         case adapter::CommandKind::kRelease:
           s = controller.Release(now, cmd->other_claws_holding);
           break;
-        case adapter::CommandKind::kEmergencyStop: s = controller.EmergencyStop(now); break;
-        case adapter::CommandKind::kReset: s = controller.ResetFault(now); break;
+        case adapter::CommandKind::kEmergencyStop:
+          s = controller.EmergencyStop(now);
+          break;
+        case adapter::CommandKind::kReset:
+          s = controller.ResetFault(now);
+          break;
         case adapter::CommandKind::kStatus: {
           json pressures = json::array();
           for (int c = 0; c < claw_control::kCylinderCount; ++c) {
@@ -300,7 +332,9 @@ int main(int argc, char** argv) {
           continue;
         }
       }
-      json j{{"event", "command_result"}, {"command", cmd->name}, {"ok", s.ok()},
+      json j{{"event", "command_result"},
+             {"command", cmd->name},
+             {"ok", s.ok()},
              {"state", claw_control::ClawStateName(controller.state())},
              {"t_ms", adapter::NowUnixMs()}};
       if (!s.ok()) j["error"] = s.ToString();

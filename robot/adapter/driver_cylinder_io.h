@@ -19,8 +19,8 @@
 #include <functional>
 #include <string>
 
-#include "robot/driver/claw_driver.h"
 #include "robot/controller/cylinder_io.h"
+#include "robot/driver/claw_driver.h"
 
 namespace clawplan::adapter {
 

@@ -7,9 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "robot/controller/control_event_log.h"
 #include "clawplan/status.h"
 #include "grasp/v1/grasp.pb.h"
+#include "robot/controller/control_event_log.h"
 
 namespace clawplan::adapter {
 

@@ -16,7 +16,9 @@ PlanStreamer::PlanStreamer(ConnectFn connect, client::StreamOptions stream_optio
 
 PlanStreamer::~PlanStreamer() { Stop(); }
 
-void PlanStreamer::Start() { thread_ = std::thread([this] { Run(); }); }
+void PlanStreamer::Start() {
+  thread_ = std::thread([this] { Run(); });
+}
 
 void PlanStreamer::Stop() {
   {
@@ -60,13 +62,17 @@ void PlanStreamer::Run() {
     std::unique_ptr<client::AnalyzeStream> stream;
     if (!client_) {
       Result<std::unique_ptr<client::PlannerClient>> c = connect_();
-      if (c.ok()) client_ = std::move(c).value();
-      else down_reason_ = c.status().ToString();
+      if (c.ok())
+        client_ = std::move(c).value();
+      else
+        down_reason_ = c.status().ToString();
     }
     if (client_) {
       Result<std::unique_ptr<client::AnalyzeStream>> opened = client_->OpenStream(stream_options_);
-      if (opened.ok()) stream = std::move(opened).value();
-      else down_reason_ = opened.status().ToString();
+      if (opened.ok())
+        stream = std::move(opened).value();
+      else
+        down_reason_ = opened.status().ToString();
     }
     if (stream) {
       // Reader: results in order; any end of the stream breaks it.

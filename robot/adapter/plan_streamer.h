@@ -24,9 +24,9 @@
 #include <string>
 #include <thread>
 
-#include "grasp/v1/grasp.pb.h"
 #include "clawplan/client/analyze_stream.h"
 #include "clawplan/client/planner_client.h"
+#include "grasp/v1/grasp.pb.h"
 
 namespace clawplan::adapter {
 

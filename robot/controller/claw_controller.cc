@@ -15,9 +15,7 @@ std::string Kpa(double v) {
 }
 
 std::string Ms(ControlClock::duration d) {
-  return std::to_string(
-             std::chrono::duration_cast<std::chrono::milliseconds>(d).count()) +
-         " ms";
+  return std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(d).count()) + " ms";
 }
 
 std::string Cyl(int i) { return "cylinder " + std::to_string(i); }
@@ -32,8 +30,7 @@ Result<std::unique_ptr<ClawController>> ClawController::Create(
   return std::unique_ptr<ClawController>(new ClawController(io, options));
 }
 
-ClawController::ClawController(CylinderIo* io,
-                               const ClawControllerOptions& options)
+ClawController::ClawController(CylinderIo* io, const ClawControllerOptions& options)
     : io_(io), options_(options), log_(options.max_log_events) {}
 
 std::optional<double> ClawController::pressure_kpa(int cylinder) const {
@@ -56,8 +53,7 @@ std::optional<bool> ClawController::vent_open(int cylinder) const {
 Status ClawController::Grasp(TimePoint now) {
   if (state_ != ClawState::kIdle) {
     return Refuse(now, InvalidArgument(std::string("Grasp refused in state ") +
-                                       ClawStateName(state_) +
-                                       ": only from idle"));
+                                       ClawStateName(state_) + ": only from idle"));
   }
   Log(now, ControlEventKind::kCommand, -1, "Grasp");
   for (Cylinder& c : cyl_) {
@@ -83,9 +79,8 @@ Status ClawController::Release(TimePoint now, bool other_claws_holding) {
     case ClawState::kFault:
       break;
     default:
-      return Refuse(now,
-                    InvalidArgument(std::string("Release refused in state ") +
-                                    ClawStateName(state_)));
+      return Refuse(
+          now, InvalidArgument(std::string("Release refused in state ") + ClawStateName(state_)));
   }
   if (!other_claws_holding) {
     return Refuse(now, Status(StatusCode::kPermissionDenied,
@@ -95,8 +90,7 @@ Status ClawController::Release(TimePoint now, bool other_claws_holding) {
   Log(now, ControlEventKind::kCommand, -1, "Release");
   if (fault_.kind != FaultKind::kNone) {
     Log(now, ControlEventKind::kFaultCleared, fault_.cylinder,
-        std::string("fault ") + FaultKindName(fault_.kind) +
-            " cleared by Release");
+        std::string("fault ") + FaultKindName(fault_.kind) + " cleared by Release");
     fault_ = ClawFault{};
   }
   for (Cylinder& c : cyl_) {
@@ -127,8 +121,7 @@ Status ClawController::ResetFault(TimePoint now) {
       Log(now, ControlEventKind::kCommand, -1, "ResetFault");
       if (fault_.kind != FaultKind::kNone) {
         Log(now, ControlEventKind::kFaultCleared, fault_.cylinder,
-            std::string("fault ") + FaultKindName(fault_.kind) +
-                " cleared by ResetFault");
+            std::string("fault ") + FaultKindName(fault_.kind) + " cleared by ResetFault");
       }
       fault_ = ClawFault{};
       for (Cylinder& c : cyl_) {
@@ -142,17 +135,15 @@ Status ClawController::ResetFault(TimePoint now) {
     case ClawState::kHoldingDegraded: {
       Log(now, ControlEventKind::kCommand, -1, "ResetFault");
       Log(now, ControlEventKind::kFaultCleared, fault_.cylinder,
-          std::string("fault ") + FaultKindName(fault_.kind) +
-              " cleared by ResetFault");
+          std::string("fault ") + FaultKindName(fault_.kind) + " cleared by ResetFault");
       fault_ = ClawFault{};
       for (Cylinder& c : cyl_) c.low_since.reset();  // grace starts again
       SetState(now, ClawState::kHolding, "ResetFault");
       return Status::Ok();
     }
     default:
-      return Refuse(now,
-                    InvalidArgument(std::string("ResetFault refused in state ") +
-                                    ClawStateName(state_) + ": no fault"));
+      return Refuse(now, InvalidArgument(std::string("ResetFault refused in state ") +
+                                         ClawStateName(state_) + ": no fault"));
   }
 }
 
@@ -200,8 +191,7 @@ void ClawController::ReadPressures(TimePoint now) {
       c.last_valid = *r;
     } else {
       if (c.consecutive_read_failures == 0) {
-        Log(now, ControlEventKind::kReadFailed, i,
-            Cyl(i) + ": pressure read failed: " + error);
+        Log(now, ControlEventKind::kReadFailed, i, Cyl(i) + ": pressure read failed: " + error);
       }
       ++c.consecutive_read_failures;
       c.pressure.reset();
@@ -219,15 +209,13 @@ void ClawController::EnsureSetpoint(TimePoint now) {
           "set-point " + Kpa(options_.setpoint_kpa) + " after " +
               std::to_string(setpoint_failures_) + " failed");
     } else {
-      Log(now, ControlEventKind::kValve, -1,
-          "set-point " + Kpa(options_.setpoint_kpa));
+      Log(now, ControlEventKind::kValve, -1, "set-point " + Kpa(options_.setpoint_kpa));
     }
     setpoint_failures_ = 0;
     return;
   }
   if (setpoint_failures_++ == 0) {
-    Log(now, ControlEventKind::kIoCommandFailed, -1,
-        "set-point command failed: " + st.ToString());
+    Log(now, ControlEventKind::kIoCommandFailed, -1, "set-point command failed: " + st.ToString());
   }
 }
 
@@ -264,8 +252,7 @@ void ClawController::TickPressurising(TimePoint now) {
       const double rise = *c.pressure - c.start_pressure;
       if (rise < options_.stuck_min_rise_kpa) {
         RaiseFault(now, ClawState::kFault, FaultKind::kValveStuck, i,
-                   Cyl(i) + ": valve stuck: pressure rose " + Kpa(rise) +
-                       " in " + Ms(elapsed) +
+                   Cyl(i) + ": valve stuck: pressure rose " + Kpa(rise) + " in " + Ms(elapsed) +
                        " with the inflate valve open (inflate stuck closed "
                        "or vent stuck open)");
         return;
@@ -277,8 +264,7 @@ void ClawController::TickPressurising(TimePoint now) {
       const Cylinder& c = cyl_[i];
       if (c.reached) continue;
       std::string why =
-          c.pressure ? "at " + Kpa(*c.pressure)
-                     : std::string("pressure reads failing");
+          c.pressure ? "at " + Kpa(*c.pressure) : std::string("pressure reads failing");
       if (!c.inflate) why += ", inflate valve command failing";
       RaiseFault(now, ClawState::kFault, FaultKind::kPressuriseTimeout, i,
                  Cyl(i) + ": did not reach " + Kpa(reach) + " within " +
@@ -320,8 +306,7 @@ void ClawController::TickHolding(TimePoint now) {
       if (c.low_since && now - *c.low_since >= options_.low_pressure_grace) {
         RaiseFault(now, ClawState::kHoldingDegraded, FaultKind::kPressureLow, i,
                    Cyl(i) + ": pressure " + Kpa(*c.last_valid) + " below " +
-                       Kpa(options_.min_hold_kpa) + " for " +
-                       Ms(now - *c.low_since) +
+                       Kpa(options_.min_hold_kpa) + " for " + Ms(now - *c.low_since) +
                        " (leak beyond the pump's capacity?); still holding, "
                        "not venting");
         break;
@@ -380,14 +365,11 @@ void ClawController::TickReleasing(TimePoint now) {
   }
   if (now - phase_start_ >= options_.release_timeout) {
     const Cylinder& c = cyl_[first_not_done];
-    std::string why = c.pressure ? "at " + Kpa(*c.pressure)
-                                 : std::string("pressure reads failing");
+    std::string why = c.pressure ? "at " + Kpa(*c.pressure) : std::string("pressure reads failing");
     if (!c.vent) why += ", vent valve command failing";
-    RaiseFault(now, ClawState::kFault, FaultKind::kReleaseTimeout,
-               first_not_done,
-               Cyl(first_not_done) + ": did not vent to " +
-                   Kpa(options_.released_kpa) + " within " +
-                   Ms(options_.release_timeout) + " (" + why +
+    RaiseFault(now, ClawState::kFault, FaultKind::kReleaseTimeout, first_not_done,
+               Cyl(first_not_done) + ": did not vent to " + Kpa(options_.released_kpa) +
+                   " within " + Ms(options_.release_timeout) + " (" + why +
                    "; vent valve stuck closed?)");
     return;
   }
@@ -415,14 +397,12 @@ Status ClawController::SendValve(TimePoint now, int i, bool vent, bool on) {
   confirmed.reset();
   if (failures++ == 0) {
     Log(now, ControlEventKind::kIoCommandFailed, i,
-        Cyl(i) + ": " + name + (on ? " on" : " off") +
-            " failed: " + st.ToString());
+        Cyl(i) + ": " + name + (on ? " on" : " off") + " failed: " + st.ToString());
   }
   return st;
 }
 
-Status ClawController::ApplyValves(
-    TimePoint now, const std::array<bool, kCylinderCount>& skip) {
+Status ClawController::ApplyValves(TimePoint now, const std::array<bool, kCylinderCount>& skip) {
   Status first;
   auto keep = [&first](Status st) {
     if (first.ok() && !st.ok()) first = std::move(st);
@@ -448,8 +428,7 @@ Status ClawController::ApplyValves(TimePoint now) {
   return ApplyValves(now, std::array<bool, kCylinderCount>{});
 }
 
-void ClawController::SetState(TimePoint now, ClawState to,
-                              const std::string& why) {
+void ClawController::SetState(TimePoint now, ClawState to, const std::string& why) {
   if (to == state_) return;
   ControlEvent e;
   e.time = now;
@@ -458,14 +437,13 @@ void ClawController::SetState(TimePoint now, ClawState to,
   e.to = to;
   e.fault = fault_.kind;
   e.cylinder = fault_.cylinder;
-  e.message = std::string(ClawStateName(state_)) + " -> " +
-              ClawStateName(to) + ": " + why;
+  e.message = std::string(ClawStateName(state_)) + " -> " + ClawStateName(to) + ": " + why;
   state_ = to;
   log_.Append(std::move(e));
 }
 
-void ClawController::RaiseFault(TimePoint now, ClawState to, FaultKind kind,
-                                int cylinder, std::string message) {
+void ClawController::RaiseFault(TimePoint now, ClawState to, FaultKind kind, int cylinder,
+                                std::string message) {
   fault_ = ClawFault{kind, cylinder, message};
   ControlEvent e;
   e.time = now;
@@ -488,8 +466,7 @@ void ClawController::RaiseFault(TimePoint now, ClawState to, FaultKind kind,
   // cylinders it can read and leaves the others alone.
 }
 
-void ClawController::Log(TimePoint now, ControlEventKind kind, int cylinder,
-                         std::string message) {
+void ClawController::Log(TimePoint now, ControlEventKind kind, int cylinder, std::string message) {
   ControlEvent e;
   e.time = now;
   e.kind = kind;

@@ -71,11 +71,11 @@
 #include <optional>
 #include <string>
 
+#include "clawplan/status.h"
 #include "robot/controller/claw_controller_options.h"
 #include "robot/controller/claw_state.h"
 #include "robot/controller/control_event_log.h"
 #include "robot/controller/cylinder_io.h"
-#include "clawplan/status.h"
 
 namespace clawplan::claw_control {
 
@@ -92,8 +92,8 @@ class ClawController {
 
   // `io` must outlive the controller. INVALID_ARGUMENT for bad options or
   // a null io. Creating sends nothing: the valves are assumed closed.
-  static Result<std::unique_ptr<ClawController>> Create(
-      CylinderIo* io, const ClawControllerOptions& options);
+  static Result<std::unique_ptr<ClawController>> Create(CylinderIo* io,
+                                                        const ClawControllerOptions& options);
 
   // idle -> pressurising: sets the set-point, closes the vents, opens the
   // inflate valves. A failed command is logged and retried on every Tick;
@@ -133,17 +133,17 @@ class ClawController {
 
  private:
   struct Cylinder {
-    std::optional<double> pressure;      // this tick's valid read
-    std::optional<double> last_valid;    // last valid read
+    std::optional<double> pressure;    // this tick's valid read
+    std::optional<double> last_valid;  // last valid read
     int consecutive_read_failures = 0;
     bool want_inflate = false;
     bool want_vent = false;
     std::optional<bool> inflate = false;  // confirmed valve state
     std::optional<bool> vent = false;
-    int inflate_failures = 0;             // consecutive failed commands
+    int inflate_failures = 0;  // consecutive failed commands
     int vent_failures = 0;
-    bool reached = false;                // pressurising: reached set-point
-    double start_pressure = 0.0;         // pressurising: first valid read
+    bool reached = false;         // pressurising: reached set-point
+    double start_pressure = 0.0;  // pressurising: first valid read
     bool have_start_pressure = false;
     std::optional<TimePoint> low_since;  // holding: below min_hold since
   };
@@ -167,10 +167,8 @@ class ClawController {
   void Regulate(TimePoint now);
 
   void SetState(TimePoint now, ClawState to, const std::string& why);
-  void RaiseFault(TimePoint now, ClawState to, FaultKind kind, int cylinder,
-                  std::string message);
-  void Log(TimePoint now, ControlEventKind kind, int cylinder,
-           std::string message);
+  void RaiseFault(TimePoint now, ClawState to, FaultKind kind, int cylinder, std::string message);
+  void Log(TimePoint now, ControlEventKind kind, int cylinder, std::string message);
   Status Refuse(TimePoint now, Status status);
 
   CylinderIo* io_;

@@ -12,8 +12,7 @@ bool Positive(double v) { return std::isfinite(v) && v > 0.0; }
 
 Status ValidateClawControllerOptions(const ClawControllerOptions& o) {
   if (!Positive(o.setpoint_kpa)) {
-    return InvalidArgument("setpoint_kpa must be > 0 (got " +
-                           std::to_string(o.setpoint_kpa) + ")");
+    return InvalidArgument("setpoint_kpa must be > 0 (got " + std::to_string(o.setpoint_kpa) + ")");
   }
   if (!Positive(o.tolerance_kpa) || o.tolerance_kpa >= o.setpoint_kpa) {
     return InvalidArgument("tolerance_kpa must be in (0, setpoint_kpa) (got " +
@@ -21,15 +20,12 @@ Status ValidateClawControllerOptions(const ClawControllerOptions& o) {
   }
   if (!Positive(o.hysteresis_kpa) || o.hysteresis_kpa <= o.tolerance_kpa ||
       o.hysteresis_kpa >= o.setpoint_kpa) {
-    return InvalidArgument(
-        "hysteresis_kpa must be in (tolerance_kpa, setpoint_kpa) (got " +
-        std::to_string(o.hysteresis_kpa) + ")");
+    return InvalidArgument("hysteresis_kpa must be in (tolerance_kpa, setpoint_kpa) (got " +
+                           std::to_string(o.hysteresis_kpa) + ")");
   }
-  if (!Positive(o.min_hold_kpa) ||
-      o.min_hold_kpa >= o.setpoint_kpa - o.hysteresis_kpa) {
-    return InvalidArgument(
-        "min_hold_kpa must be in (0, setpoint_kpa - hysteresis_kpa) (got " +
-        std::to_string(o.min_hold_kpa) + ")");
+  if (!Positive(o.min_hold_kpa) || o.min_hold_kpa >= o.setpoint_kpa - o.hysteresis_kpa) {
+    return InvalidArgument("min_hold_kpa must be in (0, setpoint_kpa - hysteresis_kpa) (got " +
+                           std::to_string(o.min_hold_kpa) + ")");
   }
   if (!(o.released_kpa >= 0.0) || !std::isfinite(o.released_kpa) ||
       o.released_kpa >= o.min_hold_kpa) {
@@ -54,8 +50,7 @@ Status ValidateClawControllerOptions(const ClawControllerOptions& o) {
   }
   if (o.read_failures_before_degraded < 1) {
     return InvalidArgument("read_failures_before_degraded must be >= 1 (got " +
-                           std::to_string(o.read_failures_before_degraded) +
-                           ")");
+                           std::to_string(o.read_failures_before_degraded) + ")");
   }
   if (o.max_log_events < 2) {
     return InvalidArgument("max_log_events must be >= 2");

@@ -44,8 +44,8 @@ struct ControlEvent {
   ClawState from = ClawState::kIdle;  // state before (== to unless a change)
   ClawState to = ClawState::kIdle;    // state after
   FaultKind fault = FaultKind::kNone;
-  int cylinder = -1;                  // -1: not about one cylinder
-  std::string message;                // "Grasp", "cylinder 2: ..."
+  int cylinder = -1;    // -1: not about one cylinder
+  std::string message;  // "Grasp", "cylinder 2: ..."
 };
 
 class ControlEventLog {

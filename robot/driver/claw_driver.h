@@ -21,8 +21,8 @@
 #include <array>
 #include <cstdint>
 
-#include "robot/driver/cylinder.h"
 #include "clawplan/status.h"
+#include "robot/driver/cylinder.h"
 
 namespace clawplan::claw {
 

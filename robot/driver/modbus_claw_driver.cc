@@ -1,9 +1,9 @@
 #include "robot/driver/modbus_claw_driver.h"
 
-#include <modbus/modbus.h>
-
 #include <cerrno>
 #include <cstring>
+
+#include <modbus/modbus.h>
 
 #include "robot/driver/modbus_reply.h"
 #include "robot/driver/register_map.h"
@@ -99,8 +99,7 @@ Status ModbusClawDriver::ConnectLocked() {
                     "connect to " + Peer() + ": no answer within " +
                         std::to_string(options_.response_timeout.count()) + " ms");
     }
-    return Status(StatusCode::kUnavailable,
-                  "connect to " + Peer() + ": " + modbus_strerror(e));
+    return Status(StatusCode::kUnavailable, "connect to " + Peer() + ": " + modbus_strerror(e));
   }
   connected_ = true;
   return Status::Ok();
@@ -134,12 +133,12 @@ Status ModbusClawDriver::FailureLocked(const std::string& what, int e) {
   // Anything else leaves the byte stream in an unknown state: reconnect.
   DisconnectLocked();
   if (e == ETIMEDOUT) {
-    return Status(StatusCode::kDeadlineExceeded,
-                  where + "no reply within " +
-                      std::to_string(options_.response_timeout.count()) + " ms");
+    return Status(
+        StatusCode::kDeadlineExceeded,
+        where + "no reply within " + std::to_string(options_.response_timeout.count()) + " ms");
   }
-  if (e == EMBBADCRC || e == EMBBADDATA || e == EMBBADEXC || e == EMBUNKEXC ||
-      e == EMBMDATA || e == EMBBADSLAVE) {
+  if (e == EMBBADCRC || e == EMBBADDATA || e == EMBBADEXC || e == EMBUNKEXC || e == EMBMDATA ||
+      e == EMBBADSLAVE) {
     return DataLoss(where + "malformed reply: " + text);
   }
   return Status(StatusCode::kUnavailable, where + text);
@@ -192,8 +191,7 @@ Status ModbusClawDriver::SetPressureSetpoint(Cylinder cylinder, double kpa) {
   if (!raw.ok()) return raw.status();
   const int address = registers::SetpointRegister(cylinder);
   const std::string what = "holding register " + std::to_string(address) + " (" +
-                           CylinderName(cylinder) + " set-point, raw " + std::to_string(*raw) +
-                           ")";
+                           CylinderName(cylinder) + " set-point, raw " + std::to_string(*raw) + ")";
   std::lock_guard<std::mutex> lock(mu_);
   CLAWPLAN_RETURN_IF_ERROR(ConnectLocked());
   errno = 0;

@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <string>
 
-#include "robot/driver/claw_driver.h"
 #include "clawplan/status.h"
+#include "robot/driver/claw_driver.h"
 
 namespace clawplan::claw::modbus_reply {
 

@@ -20,13 +20,13 @@ std::uint16_t ClampRound(double value, double per_count, std::uint16_t max_raw) 
 }  // namespace
 
 std::string DescribePressureRegister(Cylinder c) {
-  return "input register " + std::to_string(PressureRegister(c)) + " (" +
-         CylinderName(c) + " pressure)";
+  return "input register " + std::to_string(PressureRegister(c)) + " (" + CylinderName(c) +
+         " pressure)";
 }
 
 std::string DescribePositionRegister(Cylinder c) {
-  return "input register " + std::to_string(PositionRegister(c)) + " (" +
-         CylinderName(c) + " position)";
+  return "input register " + std::to_string(PositionRegister(c)) + " (" + CylinderName(c) +
+         " position)";
 }
 
 Result<double> DecodePressure(Cylinder c, std::uint16_t raw) {
@@ -67,8 +67,8 @@ Result<ClawStatus> DecodeStatus(std::uint16_t raw) {
 Result<std::uint16_t> EncodeSetpoint(Cylinder c, double kpa) {
   if (!std::isfinite(kpa) || kpa < 0.0 || kpa > kMaxSetpointKpa) {
     return InvalidArgument(std::string(CylinderName(c)) + " pressure set-point must be in [0, " +
-                           std::to_string(static_cast<int>(kMaxSetpointKpa)) +
-                           "] kPa (got " + std::to_string(kpa) + ")");
+                           std::to_string(static_cast<int>(kMaxSetpointKpa)) + "] kPa (got " +
+                           std::to_string(kpa) + ")");
   }
   return ClampRound(kpa, kPressureKpaPerCount, kSetpointMaxRaw);
 }

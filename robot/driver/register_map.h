@@ -16,9 +16,9 @@
 #include <cstdint>
 #include <string>
 
+#include "clawplan/status.h"
 #include "robot/driver/claw_driver.h"
 #include "robot/driver/cylinder.h"
-#include "clawplan/status.h"
 
 namespace clawplan::claw::registers {
 
@@ -36,10 +36,10 @@ inline constexpr int kStatusRegister = 2 * kCylinderCount;
 // Scaling: engineering value = raw * scale.
 inline constexpr double kPressureKpaPerCount = 0.1;
 inline constexpr double kPositionMmPerCount = 0.01;
-inline constexpr std::uint16_t kPressureMaxRaw = 10000;   // 1000.0 kPa
+inline constexpr std::uint16_t kPressureMaxRaw = 10000;  // 1000.0 kPa
 inline constexpr std::uint16_t kPressureInvalidRaw = 0xFFFF;
-inline constexpr std::uint16_t kPositionMaxRaw = 1750;    // 17.50 mm
-inline constexpr std::uint16_t kSetpointMaxRaw = 7000;    // 700.0 kPa
+inline constexpr std::uint16_t kPositionMaxRaw = 1750;  // 17.50 mm
+inline constexpr std::uint16_t kSetpointMaxRaw = 7000;  // 700.0 kPa
 
 // Status word bits. Bits 0..3: pressure sensor of cylinder 0..3 invalid.
 // Bit 8: pump ready. Every other bit is reserved and must read 0.

@@ -1,7 +1,6 @@
 #include "robot/sim/plant_modbus_server.h"
 
 #include <arpa/inet.h>
-#include <modbus/modbus.h>
 #include <netinet/in.h>
 #include <sys/select.h>
 #include <sys/socket.h>
@@ -12,6 +11,8 @@
 #include <cerrno>
 #include <cstring>
 #include <vector>
+
+#include <modbus/modbus.h>
 
 #include "robot/driver/register_map.h"
 
@@ -34,8 +35,7 @@ Result<std::unique_ptr<PlantModbusServer>> PlantModbusServer::Start(
   }
   modbus_set_slave(server->ctx_, options.unit_id);
   modbus_set_indication_timeout(server->ctx_, 1, 0);
-  server->mapping_ = modbus_mapping_new(registers::kCoilCount, 0,
-                                        registers::kHoldingRegisterCount,
+  server->mapping_ = modbus_mapping_new(registers::kCoilCount, 0, registers::kHoldingRegisterCount,
                                         registers::kInputRegisterCount);
   if (server->mapping_ == nullptr) {
     return Internal(std::string("modbus_mapping_new: ") + modbus_strerror(errno));
@@ -46,8 +46,7 @@ Result<std::unique_ptr<PlantModbusServer>> PlantModbusServer::Start(
   }
   server->listen_fd_ = modbus_tcp_listen(server->ctx_, 8);
   if (server->listen_fd_ == -1) {
-    return Status(StatusCode::kUnavailable,
-                  "listen on " + where + ": " + modbus_strerror(errno));
+    return Status(StatusCode::kUnavailable, "listen on " + where + ": " + modbus_strerror(errno));
   }
   sockaddr_in addr{};
   socklen_t len = sizeof addr;
@@ -97,7 +96,8 @@ void PlantModbusServer::RefreshInputsLocked() {
   std::uint16_t* in = mapping_->tab_input_registers;
   for (Cylinder c : kAllCylinders) {
     const CylinderReading r = plant_->Read(c);
-    in[registers::PressureRegister(c)] = registers::EncodePressure(r.pressure_kpa, r.pressure_valid);
+    in[registers::PressureRegister(c)] =
+        registers::EncodePressure(r.pressure_kpa, r.pressure_valid);
     in[registers::PositionRegister(c)] = registers::EncodePosition(r.position_mm);
   }
   in[registers::kStatusRegister] = registers::EncodeStatus(plant_->ReadStatus());
@@ -136,8 +136,7 @@ void PlantModbusServer::ApplyWriteLocked(const std::uint8_t* req, int length) {
       regs[address] = static_cast<std::uint16_t>(word);
       break;
     case MODBUS_FC_WRITE_MULTIPLE_REGISTERS:
-      if (word < 1 || address + word > static_cast<int>(regs.size()) ||
-          length < h + 6 + 2 * word) {
+      if (word < 1 || address + word > static_cast<int>(regs.size()) || length < h + 6 + 2 * word) {
         return;
       }
       for (int k = 0; k < word; ++k) {
@@ -149,8 +148,7 @@ void PlantModbusServer::ApplyWriteLocked(const std::uint8_t* req, int length) {
       return;  // reads (and FC 0x17, unused by the driver) change nothing here
   }
   for (Cylinder c : kAllCylinders) {
-    plant_->SetValves(c, bits[registers::InflateCoil(c)] != 0,
-                      bits[registers::VentCoil(c)] != 0);
+    plant_->SetValves(c, bits[registers::InflateCoil(c)] != 0, bits[registers::VentCoil(c)] != 0);
     plant_->SetSetpoint(c, registers::DecodeSetpointClamped(regs[registers::SetpointRegister(c)]));
   }
 }

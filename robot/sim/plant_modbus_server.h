@@ -22,8 +22,8 @@
 #include <string>
 #include <thread>
 
-#include "robot/sim/simulated_plant.h"
 #include "clawplan/status.h"
+#include "robot/sim/simulated_plant.h"
 
 typedef struct _modbus modbus_t;
 typedef struct _modbus_mapping_t modbus_mapping_t;

@@ -5,9 +5,7 @@
 #include "robot/driver/register_map.h"
 
 namespace clawplan::claw {
-namespace {
-
-}  // namespace
+namespace {}  // namespace
 
 Status SimulatedClawDriver::CommandValves(Cylinder cylinder, ValveCommand command) {
   CLAWPLAN_RETURN_IF_ERROR(CheckCylinder(cylinder));
@@ -36,7 +34,8 @@ Result<double> SimulatedClawDriver::ReadPressure(Cylinder cylinder) {
 
 Result<double> SimulatedClawDriver::ReadPosition(Cylinder cylinder) {
   CLAWPLAN_RETURN_IF_ERROR(CheckCylinder(cylinder));
-  return registers::DecodePosition(cylinder, registers::EncodePosition(plant_->Read(cylinder).position_mm));
+  return registers::DecodePosition(cylinder,
+                                   registers::EncodePosition(plant_->Read(cylinder).position_mm));
 }
 
 Result<ClawStatus> SimulatedClawDriver::ReadStatus() {

@@ -125,8 +125,8 @@ void SimulatedPlant::SubStepLocked(double h) {
     const double frac = std::clamp((s.pressure_kpa - options_.breakaway_kpa) / span, 0.0, 1.0);
     const double target_mm = frac * options_.stroke_mm;
     const double a = std::min(1.0, h / options_.position_time_constant_s);
-    s.position_mm = std::clamp(s.position_mm + (target_mm - s.position_mm) * a, 0.0,
-                               options_.stroke_mm);
+    s.position_mm =
+        std::clamp(s.position_mm + (target_mm - s.position_mm) * a, 0.0, options_.stroke_mm);
   }
   time_s_ += h;
 }
@@ -149,7 +149,8 @@ CylinderReading SimulatedPlant::Read(Cylinder c) const {
 ClawStatus SimulatedPlant::ReadStatus() const {
   std::lock_guard<std::mutex> lock(mu_);
   ClawStatus status;
-  for (int i = 0; i < kCylinderCount; ++i) status.pressure_sensor_invalid[i] = cylinders_[i].dropout;
+  for (int i = 0; i < kCylinderCount; ++i)
+    status.pressure_sensor_invalid[i] = cylinders_[i].dropout;
   status.pump_ready = pump_running_;
   return status;
 }

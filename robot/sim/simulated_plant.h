@@ -36,9 +36,9 @@
 #include <mutex>
 #include <thread>
 
+#include "clawplan/status.h"
 #include "robot/driver/claw_driver.h"
 #include "robot/driver/cylinder.h"
-#include "clawplan/status.h"
 
 namespace clawplan::claw {
 
@@ -46,15 +46,15 @@ struct PlantOptions {
   double supply_pressure_kpa = 600.0;
   double pump_flow_nl_per_min = 2.0;
   double nominal_pressure_kpa = 400.0;
-  double driving_force_n = 12.7;       // at nominal pressure
+  double driving_force_n = 12.7;  // at nominal pressure
   double stroke_mm = kStrokeMm;
-  double dead_volume_mm3 = 1500.0;     // tubing and valve volume per cylinder
+  double dead_volume_mm3 = 1500.0;  // tubing and valve volume per cylinder
   double fill_time_constant_s = 0.05;
   double vent_time_constant_s = 0.04;
   double position_time_constant_s = 0.03;
   double breakaway_kpa = 30.0;
   double full_stroke_kpa = 200.0;
-  double max_step_s = 0.001;           // Step() integrates in sub-steps this long
+  double max_step_s = 0.001;  // Step() integrates in sub-steps this long
 };
 
 enum class ValveFault {
@@ -84,9 +84,9 @@ class SimulatedPlant {
   static Status ValidateOptions(const PlantOptions& options);
 
   const PlantOptions& options() const { return options_; }
-  double BoreMm() const;            // from driving force and nominal pressure
+  double BoreMm() const;  // from driving force and nominal pressure
   double PistonAreaMm2() const;
-  double CylinderVolumeMm3() const; // swept + dead volume
+  double CylinderVolumeMm3() const;  // swept + dead volume
 
   // Commanded valve states (what the coils say); faults may override them.
   void SetValves(Cylinder c, bool inflate_open, bool vent_open);

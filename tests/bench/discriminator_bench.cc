@@ -114,20 +114,31 @@ void BM_BruteForce(benchmark::State& state) {
 // Fast and brute force side by side at 100, 400, 900 points.
 BENCHMARK(BM_BruteForce)->Arg(10)->Arg(20)->Arg(30)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Fast)
-    ->Args({10, 1})->Args({20, 1})->Args({30, 1})
-    ->Unit(benchmark::kMillisecond)->UseRealTime();
+    ->Args({10, 1})
+    ->Args({20, 1})
+    ->Args({30, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 // 1e4, 1e5, 1e6 points; 1 vs 2 threads.
 BENCHMARK(BM_Fast)
-    ->Args({100, 1})->Args({100, 2})
-    ->Args({316, 1})->Args({316, 2})
-    ->Args({1000, 1})->Args({1000, 2})
-    ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+    ->Args({100, 1})
+    ->Args({100, 2})
+    ->Args({316, 1})
+    ->Args({316, 2})
+    ->Args({1000, 1})
+    ->Args({1000, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
 // 1e6 points in tiles of 250,000 (the server's default) and 62,500, two at
 // a time; 1e5 in tiles of 25,000.
 BENCHMARK(BM_Tiled)
     ->Args({316, 25000, 2})
-    ->Args({1000, 250000, 2})->Args({1000, 62500, 2})
-    ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+    ->Args({1000, 250000, 2})
+    ->Args({1000, 62500, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
 
 }  // namespace
 }  // namespace clawplan

@@ -86,12 +86,23 @@ void BM_Plan(benchmark::State& state) {
   state.counters["feasible"] = static_cast<double>(feasible);
 }
 
-BENCHMARK(BM_Discriminate)->Arg(100)->Arg(316)->Arg(1000)
-    ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+BENCHMARK(BM_Discriminate)
+    ->Arg(100)
+    ->Arg(316)
+    ->Arg(1000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(2);
 BENCHMARK(BM_Plan)
-    ->Args({100, 0})->Args({100, 30})->Args({316, 0})->Args({316, 30})->Args({1000, 0})
+    ->Args({100, 0})
+    ->Args({100, 30})
+    ->Args({316, 0})
+    ->Args({316, 30})
+    ->Args({1000, 0})
     ->Args({1000, 30})
-    ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 }  // namespace
 }  // namespace clawplan

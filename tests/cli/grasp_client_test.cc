@@ -21,8 +21,8 @@ namespace clawplan {
 namespace {
 
 namespace fs = std::filesystem;
-using ::testing::HasSubstr;
 using testing::CommandRun;
+using ::testing::HasSubstr;
 using testing::ReadFile;
 
 class GraspClientTest : public ::testing::Test {
@@ -41,7 +41,8 @@ class GraspClientTest : public ::testing::Test {
     std::ostringstream s;
     s.precision(17);
     s << "Exported selected points by TYScan 2012\n";
-    for (const auto& p : wall.points) s << p.x() * 1e6 << " " << p.y() * 1e6 << " " << p.z() * 1e6 << "\n";
+    for (const auto& p : wall.points)
+      s << p.x() * 1e6 << " " << p.y() * 1e6 << " " << p.z() * 1e6 << "\n";
     return dir_.Write("wall.xyz", s.str());
   }
 
@@ -67,7 +68,8 @@ TEST_F(GraspClientTest, JsonEqualsTheLibraryAnswer) {
   ASSERT_TRUE(report.ok());
 
   EXPECT_EQ(doc["points"], 900);
-  EXPECT_EQ(doc["contactable_triangle_count"], report->discrimination.summary.contactable_triangles);
+  EXPECT_EQ(doc["contactable_triangle_count"],
+            report->discrimination.summary.contactable_triangles);
   ASSERT_EQ(doc["directions"].size(), 4u);
   for (std::size_t k = 0; k < 4; ++k) {
     const auto& dir = report->discrimination.directions[k];
@@ -76,7 +78,8 @@ TEST_F(GraspClientTest, JsonEqualsTheLibraryAnswer) {
     const auto tris = doc["directions"][k]["graspable_triangles"]
                           .get<std::vector<std::array<std::uint32_t, 3>>>();
     ASSERT_EQ(tris.size(), dir.graspable_triangles.size());
-    for (std::size_t i = 0; i < tris.size(); ++i) EXPECT_EQ(tris[i], dir.graspable_triangles[i].triangle);
+    for (std::size_t i = 0; i < tris.size(); ++i)
+      EXPECT_EQ(tris[i], dir.graspable_triangles[i].triangle);
     EXPECT_TRUE(std::is_sorted(tris.begin(), tris.end()));
   }
   EXPECT_GT(doc["directions"][0]["graspable_point_count"].get<int>(), 0);
@@ -88,8 +91,10 @@ TEST_F(GraspClientTest, JsonEqualsTheLibraryAnswer) {
 TEST_F(GraspClientTest, HookRadiusAcceptsEveryNotation) {
   const fs::path wall = RoughWallFile();
   for (const char* r : {"10um", "0.01mm", "1e-5", "10µm"}) {
-    const CommandRun run = Exec("analyze " + wall.string() + " --local --units um --no-roughness "
-                                "--json - --hook-radius " + r);
+    const CommandRun run = Exec("analyze " + wall.string() +
+                                " --local --units um --no-roughness "
+                                "--json - --hook-radius " +
+                                r);
     ASSERT_EQ(run.exit_code, 0) << r << ": " << run.err;
     const auto doc = nlohmann::json::parse(run.out);
     EXPECT_NEAR(doc["parameters"]["hook_radius_m"].get<double>(), 1e-5, 1e-18) << r;
@@ -99,9 +104,9 @@ TEST_F(GraspClientTest, HookRadiusAcceptsEveryNotation) {
 TEST_F(GraspClientTest, DumpPointsWritesTheAnalysedCloud) {
   const fs::path wall = RoughWallFile();
   const fs::path dump = dir_.File("analysed.xyz");
-  const CommandRun r = Exec("analyze " + wall.string() +
-                            " --local --units um --quiet --resample 5um --dump-points " +
-                            dump.string());
+  const CommandRun r =
+      Exec("analyze " + wall.string() +
+           " --local --units um --quiet --resample 5um --dump-points " + dump.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(r.out.empty());
   Result<PointPatch> analysed = ReadScan(dump.string());
@@ -114,8 +119,10 @@ TEST_F(GraspClientTest, DumpPointsWritesTheAnalysedCloud) {
 TEST_F(GraspClientTest, SvgAndPlyShowTheAnalysedCloud) {
   const fs::path wall = RoughWallFile();
   const fs::path svg = dir_.File("wall.svg"), ply = dir_.File("wall.ply");
-  const CommandRun r = Exec("analyze " + wall.string() + " --local --units um --quiet "
-                            "--claw-directions --svg " + svg.string() + " --ply " + ply.string());
+  const CommandRun r = Exec("analyze " + wall.string() +
+                            " --local --units um --quiet "
+                            "--claw-directions --svg " +
+                            svg.string() + " --ply " + ply.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string text = ReadFile(svg);
   EXPECT_EQ(text.rfind("<svg", 0), 0u);
@@ -249,8 +256,7 @@ constexpr char kSmallClawJson[] = R"({
 // 4 µm centred on 0 with two raised ridges of height h; the upper ridge's
 // upward-facing face at y = up, the lower ridge's downward-facing face at
 // y = down), written as XYZ in micrometres.
-std::string TwoBandWallXyz(int n, double up, double down, double width = 24e-6,
-                           double h = 28e-6) {
+std::string TwoBandWallXyz(int n, double up, double down, double width = 24e-6, double h = 28e-6) {
   constexpr double s = 4e-6;
   auto near = [](double a, double b) { return (a > b ? a - b : b - a) < 1e-3 * s; };
   std::ostringstream out;
@@ -281,8 +287,8 @@ TEST_F(GraspClientTest, PlanOnTwoBandWallFindsPosesCatchingOnBothBands) {
   const std::string wall = dir_.Write("bands.xyz", TwoBandWallXyz(72, 58e-6, -58e-6));
   const std::string claw = dir_.Write("claw.json", kSmallClawJson);
   const std::string json = dir_.File("plan.json"), svg = dir_.File("plan.svg");
-  const CommandRun r = Exec("plan " + wall + kPlanFlags + " --claw " + claw + " --json " + json +
-                            " --svg " + svg);
+  const CommandRun r =
+      Exec("plan " + wall + kPlanFlags + " --claw " + claw + " --json " + json + " --svg " + svg);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("#1 centre ("));
   EXPECT_THAT(r.out, HasSubstr("upper  3/3 hooks caught"));
@@ -332,12 +338,13 @@ TEST_F(GraspClientTest, PlanOnFlatWallSaysWhyThereIsNoPose) {
   const PointPatch flat = MakePlaneWall(o);
   std::ostringstream s;
   s.precision(17);
-  for (const auto& p : flat.points) s << p.x() * 1e6 << " " << p.y() * 1e6 << " " << p.z() * 1e6 << "\n";
+  for (const auto& p : flat.points)
+    s << p.x() * 1e6 << " " << p.y() * 1e6 << " " << p.z() * 1e6 << "\n";
   const std::string wall = dir_.Write("flat.xyz", s.str());
   const std::string claw = dir_.Write("claw.json", kSmallClawJson);
   const std::string json = dir_.File("flat.json"), svg = dir_.File("flat.svg");
-  const CommandRun r = Exec("plan " + wall + kPlanFlags + " --claw " + claw + " --json " + json +
-                            " --svg " + svg);
+  const CommandRun r =
+      Exec("plan " + wall + kPlanFlags + " --claw " + claw + " --json " + json + " --svg " + svg);
   ASSERT_EQ(r.exit_code, 0) << r.err;  // an answer, not an error
   EXPECT_THAT(r.out, HasSubstr("no feasible pose: no graspable ground"));
   const nlohmann::json doc = nlohmann::json::parse(ReadFile(json));
@@ -381,8 +388,8 @@ TEST_F(GraspClientTest, PlanPrintClawParsesBack) {
   ASSERT_EQ(again.exit_code, 0) << again.err;
   EXPECT_EQ(again.out, r.out);
 
-  const CommandRun small = Exec("plan --claw " + dir_.Write("small.json", kSmallClawJson) +
-                                " --print-claw");
+  const CommandRun small =
+      Exec("plan --claw " + dir_.Write("small.json", kSmallClawJson) + " --print-claw");
   ASSERT_EQ(small.exit_code, 0) << small.err;
   EXPECT_EQ(nlohmann::json::parse(small.out)["arms"]["left"]["hook_count"], 3);
 }

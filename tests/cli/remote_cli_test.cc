@@ -16,22 +16,22 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "cli/remote_analyze.h"
 #include "clawplan/units.h"
+#include "cli/remote_analyze.h"
+#include "client/unused_loopback_address.h"
 #include "support/command_run.h"
 #include "support/server_process.h"
 #include "support/temp_dir.h"
 #include "support/wall_requests.h"
-#include "client/unused_loopback_address.h"
 
 namespace clawplan {
 namespace {
 
 namespace fs = std::filesystem;
-using ::testing::HasSubstr;
-using ::testing::MatchesRegex;
 using nlohmann::json;
 using testing::CommandRun;
+using ::testing::HasSubstr;
+using ::testing::MatchesRegex;
 using testing::ReadFile;
 
 class RemoteCliTest : public ::testing::Test {
@@ -59,7 +59,8 @@ class RemoteCliTest : public ::testing::Test {
     std::ofstream s(path);
     s.precision(17);
     s << "# synthetic wall, micrometres\n";
-    for (const auto& p : wall.points) s << p.x() * 1e6 << " " << p.y() * 1e6 << " " << p.z() * 1e6 << "\n";
+    for (const auto& p : wall.points)
+      s << p.x() * 1e6 << " " << p.y() * 1e6 << " " << p.z() * 1e6 << "\n";
     return path;
   }
 
@@ -100,10 +101,11 @@ TEST_P(RemoteAnalyzeJsonTest, ServerJsonEqualsLocalJson) {
 
 INSTANTIATE_TEST_SUITE_P(
     Flags, RemoteAnalyzeJsonTest,
-    ::testing::Values("--claw-directions --triangle-details",
-                      "--theta-min 35 --hook-radius 12um --direction 0.2,-1,0 --include-boundary",
-                      "--wall-frame --up 0,1,0 --resample 5um --crop -60um,60um,-60um,60um",
-                      "--no-roughness --theta-min 10.6"  /* RadToDeg(DegToRad(10.6)) round trip is off by an ulp */));
+    ::testing::Values(
+        "--claw-directions --triangle-details",
+        "--theta-min 35 --hook-radius 12um --direction 0.2,-1,0 --include-boundary",
+        "--wall-frame --up 0,1,0 --resample 5um --crop -60um,60um,-60um,60um",
+        "--no-roughness --theta-min 10.6" /* RadToDeg(DegToRad(10.6)) round trip is off by an ulp */));
 
 // --fan-out over two servers (this suite's and one more): the same JSON as
 // --local apart from timings and the work counters (sums over tiles).
@@ -117,9 +119,9 @@ TEST_P(FanOutJsonTest, FanOutJsonEqualsLocalJson) {
   const CommandRun local = Exec("analyze " + wall.string() + " --local " + flags + " --json " +
                                 dir_.File("local.json") + " --quiet");
   ASSERT_EQ(local.exit_code, 0) << local.err;
-  const CommandRun fan = Exec("analyze " + wall.string() + " --server ipv4:" + address() + "," +
-                              second.address() + " --fan-out --tile-points 1000 " + flags +
-                              " --json " + dir_.File("fan.json"));
+  const CommandRun fan =
+      Exec("analyze " + wall.string() + " --server ipv4:" + address() + "," + second.address() +
+           " --fan-out --tile-points 1000 " + flags + " --json " + dir_.File("fan.json"));
   ASSERT_EQ(fan.exit_code, 0) << fan.err;
   EXPECT_THAT(fan.err, MatchesRegex("(.|\n)*fan-out: [0-9]+ tiles .* retries; ipv4:(.|\n)*"));
   json l = json::parse(ReadFile(dir_.File("local.json")));
@@ -145,7 +147,8 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST_F(RemoteCliTest, FanOutFlagsAreChecked) {
   const fs::path wall = WallFile(dir_.File("wall.xyz"), 10, 1);
-  CommandRun r = Exec("analyze " + wall.string() + " --server " + address() + " --tile-points 5000");
+  CommandRun r =
+      Exec("analyze " + wall.string() + " --server " + address() + " --tile-points 5000");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("--tile-points and --in-flight go with --fan-out"));
   r = Exec("analyze " + wall.string() + " --server " + address() + " --fan-out --tile-points 10");
@@ -171,7 +174,9 @@ TEST_F(RemoteCliTest, AnalyzeServerErrorsAreOneLineWithExitCodes) {
   CommandRun r =
       Exec("analyze " + wall.string() + " --server " + dead + " --attempts 2 --deadline-s 5");
   EXPECT_EQ(r.exit_code, 6);
-  EXPECT_THAT(r.err, MatchesRegex("grasp_client analyze: cannot reach server 127\\.0\\.0\\.1:[0-9]+: [^\n]*\n"));
+  EXPECT_THAT(
+      r.err,
+      MatchesRegex("grasp_client analyze: cannot reach server 127\\.0\\.0\\.1:[0-9]+: [^\n]*\n"));
 
   r = Exec("analyze " + dir_.File("missing.xyz") + " --server " + address());
   EXPECT_EQ(r.exit_code, 3);
@@ -231,8 +236,7 @@ TEST_F(RemoteCliTest, HealthIsNotServingWhileTheServerShutsDown) {
   ASSERT_TRUE(server.ok()) << server.error();
   EXPECT_EQ(Exec("health --server " + server.address()).exit_code, 0);
   server.SignalAndWait(SIGTERM, std::chrono::seconds(10));
-  const CommandRun r =
-      Exec("health --server " + server.address() + " --deadline-s 2 --attempts 1");
+  const CommandRun r = Exec("health --server " + server.address() + " --deadline-s 2 --attempts 1");
   EXPECT_EQ(r.exit_code, 6);
 }
 
@@ -240,8 +244,8 @@ TEST_F(RemoteCliTest, RefusedTokenExitsNotAuthorised) {
   testing::ServerProcess server(GRASP_SERVER, {"--token", "s3cret"});
   ASSERT_TRUE(server.ok()) << server.error();
   const fs::path wall = WallFile(dir_.File("wall.xyz"), 12, 3);
-  const std::string base = "analyze " + wall.string() + " --units um --quiet --server " +
-                           server.address();
+  const std::string base =
+      "analyze " + wall.string() + " --units um --quiet --server " + server.address();
   const CommandRun none = Exec(base);
   EXPECT_EQ(none.exit_code, 7) << none.err;
   const CommandRun wrong = Exec(base + " --token nope");
@@ -250,8 +254,8 @@ TEST_F(RemoteCliTest, RefusedTokenExitsNotAuthorised) {
 }
 
 TEST_F(RemoteCliTest, BenchPrintsThroughputPercentilesAndStatusCounts) {
-  const CommandRun r = Exec("bench --server " + address() +
-                            " --clients 2 --requests 3 --points 900 --no-roughness");
+  const CommandRun r =
+      Exec("bench --server " + address() + " --clients 2 --requests 3 --points 900 --no-roughness");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("2 clients x 3 requests, 900 points each (30 x 30 rough wall)"));
   EXPECT_THAT(r.out, MatchesRegex("(.|\n)*throughput [0-9.]+ requests/s(.|\n)*"));
@@ -271,7 +275,7 @@ TEST_F(RemoteCliTest, StreamSendsTheDirectorysScansInNameOrder) {
   WallFile(scans / "c_wall.xyz", 25, 1);
   WallFile(scans / "b_wall.xyz", 20, 2);
   std::ofstream(scans / "d_tiny.txt") << "0 0 0\n1 0 0\n";  // 2 points: refused by the server
-  std::ofstream(scans / "notes.md") << "not a scan\n";       // ignored
+  std::ofstream(scans / "notes.md") << "not a scan\n";      // ignored
   const CommandRun r = Exec("stream " + scans.string() + " --server " + address() +
                             " --units um --chunk-points 100 --json-dir " + dir_.File("json"));
   EXPECT_EQ(r.exit_code, 3) << r.err;  // the first failure is bad input
@@ -280,7 +284,10 @@ TEST_F(RemoteCliTest, StreamSendsTheDirectorysScansInNameOrder) {
   for (std::string line; std::getline(in, line);) lines.push_back(line);
   ASSERT_EQ(lines.size(), 5u) << r.out;
   EXPECT_THAT(lines[0], MatchesRegex("\\[1\\] a_broken\\.ply: not sent: .*a_broken\\.ply.*"));
-  EXPECT_THAT(lines[1], MatchesRegex("\\[2\\] b_wall\\.xyz: 400 points, graspable \\(\\+0,-1,\\+0\\) [0-9]+; [0-9.]+ s"));
+  EXPECT_THAT(
+      lines[1],
+      MatchesRegex(
+          "\\[2\\] b_wall\\.xyz: 400 points, graspable \\(\\+0,-1,\\+0\\) [0-9]+; [0-9.]+ s"));
   EXPECT_THAT(lines[2], MatchesRegex("\\[3\\] c_wall\\.xyz: 625 points, .*"));
   EXPECT_THAT(lines[3], MatchesRegex("\\[4\\] d_tiny\\.txt: INVALID_ARGUMENT: .*2 points.*"));
   EXPECT_THAT(lines[4], HasSubstr("stream: 4 files, 3 sent, 3 answered, 2 failed"));

@@ -3,11 +3,6 @@
 // in tiles returns exactly what one server answers for the whole scan, the
 // tiles spread over all three servers, and killing one server mid-run costs
 // retries, not exactness.
-#include "clawplan/client/fan_out_analysis.h"
-
-#include <google/protobuf/util/message_differencer.h>
-#include <gtest/gtest.h>
-
 #include <signal.h>
 
 #include <atomic>
@@ -17,8 +12,12 @@
 #include <thread>
 #include <vector>
 
+#include <google/protobuf/util/message_differencer.h>
+#include <gtest/gtest.h>
+
 #include "api/request_codec.h"
 #include "api/response_codec.h"
+#include "clawplan/client/fan_out_analysis.h"
 #include "clawplan/discriminator/discriminator_3d.h"
 #include "support/server_process.h"
 #include "support/wall_requests.h"
@@ -135,8 +134,8 @@ TEST(FanOutTest, ThreeServersRoundRobinEqualOneServerOnTheWholeScan) {
     }
     EXPECT_EQ(Count(s->Logs(), "tile=yes"), want_calls) << s->address();
   }
-  std::printf("fan-out: %d tiles, %zu points sent for %zu, %.3f s, retries %llu\n",
-              summary.tiles, summary.tile_points, f.wall.size(), summary.contacts_s,
+  std::printf("fan-out: %d tiles, %zu points sent for %zu, %.3f s, retries %llu\n", summary.tiles,
+              summary.tile_points, f.wall.size(), summary.contacts_s,
               static_cast<unsigned long long>(summary.retries));
 }
 
@@ -186,7 +185,8 @@ TEST(FanOutTest, KillingOneOfThreeServersMidRunKeepsTheResultExact) {
   EXPECT_EQ(summary.tiles_by_server.count("ipv4:" + victim.address()) == 1, true);
   std::printf("killed one of three: %d tiles, retries %llu, by server:", summary.tiles,
               static_cast<unsigned long long>(summary.retries));
-  for (const auto& [peer, tiles] : summary.tiles_by_server) std::printf(" %s=%d", peer.c_str(), tiles);
+  for (const auto& [peer, tiles] : summary.tiles_by_server)
+    std::printf(" %s=%d", peer.c_str(), tiles);
   std::printf("\n");
 }
 

@@ -1,16 +1,16 @@
 // PlannerClient::PlanGrasp against a real grasp_server on loopback: the
 // answer equals PlanClawPoses in-process, and the call retries exactly as
 // Analyze does (UNAVAILABLE up to max_attempts, INVALID_ARGUMENT never).
-#include <gtest/gtest.h>
-
 #include <chrono>
+
+#include <gtest/gtest.h>
 
 #include "api/plan_codec.h"
 #include "api/request_codec.h"
-#include "core/claw/claw_test_walls.h"
 #include "clawplan/claw/pose_planner.h"
-#include "clawplan/units.h"
 #include "clawplan/client/planner_client.h"
+#include "clawplan/units.h"
+#include "core/claw/claw_test_walls.h"
 #include "support/server_process.h"
 #include "unused_loopback_address.h"
 
@@ -118,8 +118,7 @@ TEST(PlanGraspClientTest, InvalidClawIsNotRetriedAndNamesTheField) {
   auto r = client->PlanGrasp(request);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.status().code(), StatusCode::kInvalidArgument);
-  EXPECT_NE(r.status().message().find("claw.stroke_m"), std::string::npos)
-      << r.status().message();
+  EXPECT_NE(r.status().message().find("claw.stroke_m"), std::string::npos) << r.status().message();
   EXPECT_EQ(client->stats().attempts, 1u);
   EXPECT_LT(std::chrono::duration<double>(Clock::now() - start).count(), 0.9);
 }

@@ -3,9 +3,6 @@
 // the total deadline, bearer tokens, and chunked streaming equal to Analyze.
 #include "clawplan/client/planner_client.h"
 
-#include <google/protobuf/util/message_differencer.h>
-#include <gtest/gtest.h>
-
 #include <signal.h>
 
 #include <atomic>
@@ -15,9 +12,12 @@
 #include <thread>
 #include <vector>
 
+#include <google/protobuf/util/message_differencer.h>
+#include <gtest/gtest.h>
+
 #include "api/request_codec.h"
-#include "clawplan/pipeline/analysis.h"
 #include "clawplan/client/analyze_stream.h"
+#include "clawplan/pipeline/analysis.h"
 #include "support/server_process.h"
 #include "support/temp_dir.h"
 #include "support/test_certificates.h"
@@ -150,8 +150,10 @@ TEST(PlannerClientRetryTest, FullQueueIsRetriedUntilEveryRequestSucceeds) {
         if (!client.ok()) return;
         for (int i = 0; i < kRequests; ++i) {
           auto r = (*client)->Analyze(request);
-          if (r.ok()) ++ok;
-          else if (r.status().code() == StatusCode::kResourceExhausted) ++exhausted;
+          if (r.ok())
+            ++ok;
+          else if (r.status().code() == StatusCode::kResourceExhausted)
+            ++exhausted;
         }
         std::lock_guard<std::mutex> lock(mutex);
         const ClientStats s = (*client)->stats();
@@ -173,8 +175,7 @@ TEST(PlannerClientRetryTest, FullQueueIsRetriedUntilEveryRequestSucceeds) {
   EXPECT_EQ(ok2, kThreads * kRequests);
   EXPECT_EQ(exhausted2, 0);
   EXPECT_GT(with_retries.retries_resource_exhausted, 0u);
-  EXPECT_EQ(with_retries.attempts,
-            kThreads * kRequests + with_retries.retries_resource_exhausted);
+  EXPECT_EQ(with_retries.attempts, kThreads * kRequests + with_retries.retries_resource_exhausted);
 }
 
 TEST(PlannerClientTest, BearerTokenIsSent) {
@@ -239,7 +240,8 @@ TEST(PlannerClientTest, TlsAndMutualTls) {
   if (pki.openssl_missing) GTEST_SKIP() << pki.error;
   ASSERT_TRUE(pki.error.empty()) << pki.error;
   {
-    ServerProcess server(GRASP_SERVER, {"--tls-cert", pki.server_cert, "--tls-key", pki.server_key});
+    ServerProcess server(GRASP_SERVER,
+                         {"--tls-cert", pki.server_cert, "--tls-key", pki.server_key});
     ASSERT_SERVER(server);
     ClientOptions o = OptionsFor(server.address());
     o.max_attempts = 1;
@@ -257,8 +259,8 @@ TEST(PlannerClientTest, TlsAndMutualTls) {
     EXPECT_TRUE(MustConnect(o)->CheckHealth().ok());
   }
   {
-    ServerProcess server(GRASP_SERVER, {"--tls-cert", pki.server_cert, "--tls-key",
-                                        pki.server_key, "--tls-client-ca", pki.ca_cert});
+    ServerProcess server(GRASP_SERVER, {"--tls-cert", pki.server_cert, "--tls-key", pki.server_key,
+                                        "--tls-client-ca", pki.ca_cert});
     ASSERT_SERVER(server);
     ClientOptions o = OptionsFor(server.address());
     o.max_attempts = 1;
@@ -311,8 +313,8 @@ TEST(AnalyzeStreamTest, ChunkedPatchGivesTheSameAnswerAsAnalyze) {
   std::string diff;
   MessageDifferencer differencer;
   differencer.ReportDifferencesToString(&diff);
-  EXPECT_TRUE(differencer.Compare(WithoutTimings(direct.value()),
-                                  WithoutTimings(result->response())))
+  EXPECT_TRUE(
+      differencer.Compare(WithoutTimings(direct.value()), WithoutTimings(result->response())))
       << diff;
   EXPECT_TRUE((*stream)->Finish().ok());
   auto end = (*stream)->Receive();

@@ -13,10 +13,10 @@ using std::chrono::milliseconds;
 TEST(RetryPolicyTest, OnlyUnavailableAndResourceExhaustedAreRetried) {
   EXPECT_TRUE(IsRetryable(StatusCode::kUnavailable));
   EXPECT_TRUE(IsRetryable(StatusCode::kResourceExhausted));
-  for (StatusCode c : {StatusCode::kOk, StatusCode::kCancelled, StatusCode::kInvalidArgument,
-                       StatusCode::kNotFound, StatusCode::kOutOfRange,
-                       StatusCode::kDeadlineExceeded, StatusCode::kInternal,
-                       StatusCode::kDataLoss}) {
+  for (StatusCode c :
+       {StatusCode::kOk, StatusCode::kCancelled, StatusCode::kInvalidArgument,
+        StatusCode::kNotFound, StatusCode::kOutOfRange, StatusCode::kDeadlineExceeded,
+        StatusCode::kInternal, StatusCode::kDataLoss}) {
     EXPECT_FALSE(IsRetryable(c)) << StatusCodeName(c);
   }
 }

@@ -94,7 +94,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (Cylinder c : clawplan::claw::kAllCylinders) {
       clawplan::Result<std::uint16_t> sp = reg::EncodeSetpoint(c, kpa);
       if (!sp.ok()) {
-        if (kpa <= clawplan::claw::kMaxSetpointKpa) Violated("set-point refused", sp.status().message());
+        if (kpa <= clawplan::claw::kMaxSetpointKpa)
+          Violated("set-point refused", sp.status().message());
         continue;
       }
       if (*sp > reg::kSetpointMaxRaw) Violated("set-point above max", std::to_string(*sp));

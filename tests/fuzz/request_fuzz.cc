@@ -126,8 +126,8 @@ void CheckDecodeError(const Status& status, const char* stage) {
 template <typename PlanDecoder>
 void RunRequest(const grasp::v1::AnalyzeRequest& request, const PlanDecoder& decode_plan,
                 bool planning, grasp::v1::AnalyzeResponse* response,
-                google::protobuf::RepeatedPtrField<grasp::v1::ClawPose>* poses,
-                std::string* reason, grasp::v1::PlanSummary* summary) {
+                google::protobuf::RepeatedPtrField<grasp::v1::ClawPose>* poses, std::string* reason,
+                grasp::v1::PlanSummary* summary) {
   api::RequestLimits limits;
   limits.max_points = kMaxPoints;
   Result<api::AnalysisJob> job = api::DecodeAnalyzeRequest(request, limits);
@@ -174,21 +174,19 @@ void RunRequest(const grasp::v1::AnalyzeRequest& request, const PlanDecoder& dec
     po.num_threads = 1;
     po.discriminator_tolerance = options.discriminator.tolerance;
     const DiscriminatorOptions& d = options.discriminator;
-    contacts_reused = d.hook_radius_m == plan_job->claw.hook_tip_radius_m &&
-                      !d.include_boundary && !d.footprint;
+    contacts_reused =
+        d.hook_radius_m == plan_job->claw.hook_tip_radius_m && !d.include_boundary && !d.footprint;
     ClampPlannerOptions(patch.points, plan_job->claw, po);
     // Fresh contacts at the claw's radius: the same pair budget.
-    if (!contacts_reused &&
-        CountPairsWithin(patch.points, 2 * plan_job->claw.hook_tip_radius_m,
-                         kMaxNeighbourPairs) > kMaxNeighbourPairs) {
+    if (!contacts_reused && CountPairsWithin(patch.points, 2 * plan_job->claw.hook_tip_radius_m,
+                                             kMaxNeighbourPairs) > kMaxNeighbourPairs) {
       Note("planning skipped", "over the neighbour-pair budget");
       plan_job.reset();
     } else {
       Result<PosePlan> planned =
-          contacts_reused
-              ? PlanClawPosesWithContacts(patch.points, report->discrimination.contacts,
-                                          plan_job->claw, po)
-              : PlanClawPoses(patch.points, plan_job->claw, po);
+          contacts_reused ? PlanClawPosesWithContacts(patch.points, report->discrimination.contacts,
+                                                      plan_job->claw, po)
+                          : PlanClawPoses(patch.points, plan_job->claw, po);
       if (!planned.ok()) {
         Note("plan", planned.status().message());
         const StatusCode c = planned.status().code();
@@ -204,7 +202,8 @@ void RunRequest(const grasp::v1::AnalyzeRequest& request, const PlanDecoder& dec
   }
 
   Note("analysis", std::to_string(report->analysed.size()) + " points, " +
-                       std::to_string(report->discrimination.contacts.contacts.size()) + " contacts");
+                       std::to_string(report->discrimination.contacts.contacts.size()) +
+                       " contacts");
   api::EncodeAnalyzeResponse(*report, options, job->detail, response);
   if (plan) {
     api::EncodePosePlan(*plan, report->analysed.origin, contacts_reused, poses, reason, summary);
@@ -224,9 +223,8 @@ int FuzzAnalyzeRequest(const std::uint8_t* data, std::size_t size) {
   grasp::v1::AnalyzeResponse response;
   const bool planning = request.has_plan() || request.has_claw();
   RunRequest(
-      request, [&request] { return api::DecodeAnalyzePlanOption(request); }, planning,
-      &response, response.mutable_poses(), response.mutable_no_pose_reason(),
-      response.mutable_plan_summary());
+      request, [&request] { return api::DecodeAnalyzePlanOption(request); }, planning, &response,
+      response.mutable_poses(), response.mutable_no_pose_reason(), response.mutable_plan_summary());
   return 0;
 }
 

@@ -19,13 +19,12 @@ struct Box {
 };
 
 // Spec step 3, "open" side test for a vertical triangle, over all of P.
-bool SideIsOpen(const std::vector<Vec>& P, const Vec& a, const Vec& s,
-                const Vec& o, double r, double tau) {
+bool SideIsOpen(const std::vector<Vec>& P, const Vec& a, const Vec& s, const Vec& o, double r,
+                double tau) {
   for (const Vec& p : P) {
     const double signed_distance = (p - a).dot(s);
     const double horizontal = std::hypot(p.x() - o.x(), p.y() - o.y());
-    if (signed_distance > tau * r && horizontal < r * (1 - tau) &&
-        p.z() > o.z() + tau * r) {
+    if (signed_distance > tau * r && horizontal < r * (1 - tau) && p.z() > o.z() + tau * r) {
       return false;
     }
   }
@@ -33,8 +32,8 @@ bool SideIsOpen(const std::vector<Vec>& P, const Vec& a, const Vec& s,
 }
 
 // Spec step 4: no point other than a, b, c strictly inside the ball.
-bool BallIsEmpty(const std::vector<Vec>& P, std::uint32_t ia, std::uint32_t ib,
-                 std::uint32_t ic, const Vec& o, double r, double tau) {
+bool BallIsEmpty(const std::vector<Vec>& P, std::uint32_t ia, std::uint32_t ib, std::uint32_t ic,
+                 const Vec& o, double r, double tau) {
   for (std::uint32_t k = 0; k < P.size(); ++k) {
     if (k == ia || k == ib || k == ic) continue;
     if ((P[k] - o).norm() < r * (1 - tau)) return false;
@@ -53,8 +52,8 @@ OracleResult BruteForceDiscriminate(const std::vector<Vec>& P,
 
   Box box{0, 0, 0, 0};
   if (options.footprint) {
-    box = {options.footprint->x_min, options.footprint->x_max,
-           options.footprint->y_min, options.footprint->y_max};
+    box = {options.footprint->x_min, options.footprint->x_max, options.footprint->y_min,
+           options.footprint->y_max};
   } else if (n > 0) {
     box = {P[0].x(), P[0].x(), P[0].y(), P[0].y()};
     for (const Vec& p : P) {
@@ -66,8 +65,8 @@ OracleResult BruteForceDiscriminate(const std::vector<Vec>& P,
   }
   auto is_boundary = [&](const Vec& o) {
     const double margin = r * (1 - tau);
-    return o.x() < box.x_min + margin || o.x() > box.x_max - margin ||
-           o.y() < box.y_min + margin || o.y() > box.y_max - margin;
+    return o.x() < box.x_min + margin || o.x() > box.x_max - margin || o.y() < box.y_min + margin ||
+           o.y() > box.y_max - margin;
   };
 
   const double max_side = 2 * r * (1 + tau);
@@ -79,8 +78,7 @@ OracleResult BruteForceDiscriminate(const std::vector<Vec>& P,
         const Vec& b = P[ib];
         const Vec& c = P[ic];
         // Constraint 1.
-        if ((b - a).norm() > max_side || (c - a).norm() > max_side ||
-            (c - b).norm() > max_side) {
+        if ((b - a).norm() > max_side || (c - a).norm() > max_side || (c - b).norm() > max_side) {
           continue;
         }
         // Constraint 2 (cross product; area 0 is collinear).
@@ -93,9 +91,9 @@ OracleResult BruteForceDiscriminate(const std::vector<Vec>& P,
         const Vec A = a - g, B = b - g, C = c - g;
         const Vec ab = B - A, ac = C - A;
         const Vec nrm = ab.cross(ac);
-        const Vec q = g + A + (ab.squaredNorm() * ac.cross(nrm) +
-                               ac.squaredNorm() * nrm.cross(ab)) /
-                              (2 * nrm.squaredNorm());
+        const Vec q = g + A +
+                      (ab.squaredNorm() * ac.cross(nrm) + ac.squaredNorm() * nrm.cross(ab)) /
+                          (2 * nrm.squaredNorm());
         const double R = (a - q).norm();
         if (R > r * (1 + tau)) continue;
         const bool h_zero = R >= r * (1 - tau);

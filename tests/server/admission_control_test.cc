@@ -1,12 +1,12 @@
 #include "server/admission_control.h"
 
-#include <gtest/gtest.h>
-
 #include <atomic>
 #include <chrono>
 #include <mutex>
 #include <thread>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 namespace clawplan::service {
 namespace {

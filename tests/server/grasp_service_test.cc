@@ -1,7 +1,5 @@
 // grasp_server end to end: the real binary on a loopback port
 // (ServerProcess), called through the generated stub.
-#include <google/protobuf/util/message_differencer.h>
-#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 
@@ -14,17 +12,20 @@
 #include <thread>
 #include <vector>
 
+#include <google/protobuf/util/message_differencer.h>
+#include <gtest/gtest.h>
+
 #include "api/request_codec.h"
 #include "clawplan/discriminator/discriminator_3d.h"
+#include "grpc_channels.h"
+#include "health_reflection_calls.h"
+#include "local_answer.h"
+#include "process_cpu_time.h"
 #include "support/command_run.h"
 #include "support/server_process.h"
 #include "support/temp_dir.h"
 #include "support/test_certificates.h"
 #include "support/wall_requests.h"
-#include "grpc_channels.h"
-#include "health_reflection_calls.h"
-#include "local_answer.h"
-#include "process_cpu_time.h"
 
 namespace clawplan::testing {
 namespace {
@@ -479,8 +480,7 @@ TEST(ServiceInfo, MessageLimitIsEnforced) {
   START_SERVER(server, {"--max-message-bytes", "100000"});
   auto stub = Stub(PlainChannel(server.address()));
   AnalyzeResponse response;
-  const grpc::Status status =
-      CallAnalyze(*stub, AnalyzeRequestFor(RoughWall(100, 100)), &response);
+  const grpc::Status status = CallAnalyze(*stub, AnalyzeRequestFor(RoughWall(100, 100)), &response);
   EXPECT_EQ(status.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED) << status.error_message();
 }
 

@@ -3,11 +3,11 @@
 // limits and GraspPlanner stubs on them.
 #pragma once
 
-#include <grpcpp/grpcpp.h>
-
 #include <chrono>
 #include <memory>
 #include <string>
+
+#include <grpcpp/grpcpp.h>
 
 #include "grasp/v1/grasp.grpc.pb.h"
 

@@ -1,9 +1,9 @@
 #include "health_reflection_calls.h"
 
-#include <grpcpp/generic/generic_stub.h>
-
 #include <chrono>
 #include <vector>
+
+#include <grpcpp/generic/generic_stub.h>
 
 #include "grpc_channels.h"
 

@@ -4,11 +4,11 @@
 // message are written and read by hand.
 #pragma once
 
-#include <grpcpp/grpcpp.h>
-
 #include <memory>
 #include <optional>
 #include <string>
+
+#include <grpcpp/grpcpp.h>
 
 namespace clawplan::testing {
 

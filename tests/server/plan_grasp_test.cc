@@ -2,19 +2,19 @@
 // real grasp_server on a loopback port, called through the generated stub,
 // compared with PlanClawPoses in-process on the same constructed walls
 // (tests/claw/claw_test_walls.h).
-#include <gtest/gtest.h>
-
 #include <chrono>
 #include <cmath>
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "api/plan_codec.h"
 #include "api/request_codec.h"
-#include "core/claw/claw_test_walls.h"
 #include "clawplan/claw/pose_planner.h"
 #include "clawplan/synth/synthetic_wall.h"
 #include "clawplan/units.h"
+#include "core/claw/claw_test_walls.h"
 #include "grpc_channels.h"
 #include "support/server_process.h"
 
@@ -31,7 +31,7 @@ using testing_claw::TwoBandWall;
 
 constexpr double kUp = 58e-6, kDown = -58e-6;  // the two ledge faces
 
-#define START_SERVER(var)                                                         \
+#define START_SERVER(var)                                                                     \
   ServerProcess var(CLAWPLAN_GRASP_SERVER, {"--workers", "1", "--threads-per-request", "2"}); \
   ASSERT_TRUE(var.ok()) << var.error()
 
@@ -337,8 +337,7 @@ TEST(PlanGraspTest, AnalyzeAndStreamAnalyzeWithThePlanOptionReturnPosesPerPatch)
   EXPECT_EQ(results[1].sequence_id(), 8u);
   EXPECT_EQ(results[1].status_code(), 0) << results[1].status_message();
   EXPECT_TRUE(results[1].response().poses().empty());
-  EXPECT_NE(results[1].response().no_pose_reason().find("no graspable ground"),
-            std::string::npos);
+  EXPECT_NE(results[1].response().no_pose_reason().find("no graspable ground"), std::string::npos);
   EXPECT_EQ(results[2].sequence_id(), 9u);
   EXPECT_EQ(results[2].status_code(), static_cast<int>(grpc::StatusCode::INVALID_ARGUMENT));
   EXPECT_EQ(results[2].status_message().rfind("claw.stroke_m", 0), 0u)

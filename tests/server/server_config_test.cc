@@ -1,10 +1,10 @@
 #include "server/server_config.h"
 
-#include <gtest/gtest.h>
-
 #include <map>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 namespace clawplan::service {
 namespace {

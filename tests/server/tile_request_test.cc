@@ -5,17 +5,17 @@
 //  - a request that is itself a tile (AnalyzeRequest.tile) gets its owned
 //    contacts, and every malformed tile request or tile answer is refused
 //    with a message that names the problem.
-#include <google/protobuf/util/message_differencer.h>
-#include <gtest/gtest.h>
-
 #include <string>
 #include <vector>
+
+#include <google/protobuf/util/message_differencer.h>
+#include <gtest/gtest.h>
 
 #include "api/request_codec.h"
 #include "api/tile_codec.h"
 #include "clawplan/discriminator/discriminator_3d.h"
-#include "core/discriminator/oracle_cases.h"
 #include "clawplan/units.h"
+#include "core/discriminator/oracle_cases.h"
 #include "grpc_channels.h"
 #include "local_answer.h"
 #include "support/server_process.h"
@@ -54,11 +54,9 @@ grpc::Status Analyze(grasp::v1::GraspPlanner::Stub& stub, const AnalyzeRequest& 
   return stub.Analyze(&context, request, response);
 }
 
-const CaseKind kKinds[] = {CaseKind::kGriddedRough, CaseKind::kJitteredRough,
-                           CaseKind::kFlatPlane,    CaseKind::kTiltedPlane,
-                           CaseKind::kDuplicates,   CaseKind::kCluster,
-                           CaseKind::kLedge,        CaseKind::kOverhang,
-                           CaseKind::kCrest};
+const CaseKind kKinds[] = {CaseKind::kGriddedRough, CaseKind::kJitteredRough, CaseKind::kFlatPlane,
+                           CaseKind::kTiltedPlane,  CaseKind::kDuplicates,    CaseKind::kCluster,
+                           CaseKind::kLedge,        CaseKind::kOverhang,      CaseKind::kCrest};
 
 TEST(InServerTiling, EqualsUntiledOnTheCoresRandomizedCases) {
   // Tiles of about 16 points (the smallest allowed), two at a time: every
@@ -115,12 +113,11 @@ TEST(InServerTiling, EqualsUntiledOnA40000PointWall) {
   grasp::v1::ResultDetail detail;
   detail.set_triangles(true);
   AnalyzeResponse want, got;
-  ASSERT_TRUE(Analyze(*Stub(PlainChannel(untiled.address())), AnalyzeRequestFor(wall, o, detail),
-                      &want)
-                  .ok());
   ASSERT_TRUE(
-      Analyze(*Stub(PlainChannel(tiled.address())), AnalyzeRequestFor(wall, o, detail), &got)
+      Analyze(*Stub(PlainChannel(untiled.address())), AnalyzeRequestFor(wall, o, detail), &want)
           .ok());
+  ASSERT_TRUE(
+      Analyze(*Stub(PlainChannel(tiled.address())), AnalyzeRequestFor(wall, o, detail), &got).ok());
   ASSERT_GT(want.directions(0).graspable_triangle_count(), 1000u);
   EXPECT_EQ(Diff(want, got), "");
   EXPECT_EQ(Count(tiled.Logs(), " tiles="), 1u);
@@ -181,8 +178,8 @@ TEST(TileRequest, MalformedTileRequestsAreInvalidArgumentNamingTheField) {
   const std::size_t n = tc.plan.tiles[0].global.size();
   const std::vector<Bad> cases = {
       {"short mask", [](AnalyzeRequest& r) { r.mutable_tile()->mutable_core_mask()->pop_back(); },
-       "tile.core_mask: " + std::to_string((n + 7) / 8 - 1) + " bytes for " +
-           std::to_string(n) + " points"},
+       "tile.core_mask: " + std::to_string((n + 7) / 8 - 1) + " bytes for " + std::to_string(n) +
+           " points"},
       {"no core point",
        [](AnalyzeRequest& r) {
          std::string& m = *r.mutable_tile()->mutable_core_mask();
@@ -191,17 +188,17 @@ TEST(TileRequest, MalformedTileRequestsAreInvalidArgumentNamingTheField) {
        "tile.core_mask: no core point"},
       {"bit past the end",
        [n](AnalyzeRequest& r) {
-         if (n % 8 == 0) r.mutable_tile()->mutable_core_mask()->push_back('\x01');
-         else r.mutable_tile()->mutable_core_mask()->back() |= static_cast<char>(0x80);
+         if (n % 8 == 0)
+           r.mutable_tile()->mutable_core_mask()->push_back('\x01');
+         else
+           r.mutable_tile()->mutable_core_mask()->back() |= static_cast<char>(0x80);
        },
        "is set but the cloud has"},
       {"no footprint", [](AnalyzeRequest& r) { r.mutable_discriminator()->clear_footprint(); },
        "tile: needs discriminator.footprint"},
-      {"with resample",
-       [](AnalyzeRequest& r) { r.mutable_resample()->set_spacing_m(4e-6); },
+      {"with resample", [](AnalyzeRequest& r) { r.mutable_resample()->set_spacing_m(4e-6); },
        "tile: cannot be combined with resample"},
-      {"with wall frame",
-       [](AnalyzeRequest& r) { r.mutable_wall_frame()->set_estimate(true); },
+      {"with wall frame", [](AnalyzeRequest& r) { r.mutable_wall_frame()->set_estimate(true); },
        "tile: cannot be combined with wall_frame"},
       {"with plan", [](AnalyzeRequest& r) { r.mutable_plan(); },
        "tile: cannot be combined with plan"},
@@ -228,8 +225,8 @@ TEST(TileRequest, MalformedTileRequestsAreInvalidArgumentNamingTheField) {
 // A server's answer is checked before the client merges it.
 TEST(TileRequest, MalformedTileAnswersAreDataLoss) {
   ContactSet one;
-  one.contacts.push_back(Contact{{0, 1, 2}, Eigen::Vector3d(1e-6, 0, 5e-6),
-                                 Eigen::Vector3d(0, 0, 1)});
+  one.contacts.push_back(
+      Contact{{0, 1, 2}, Eigen::Vector3d(1e-6, 0, 5e-6), Eigen::Vector3d(0, 0, 1)});
   one.contactable_triangle_count = 1;
   grasp::v1::TileContacts good;
   api::EncodeTileContacts(one, &good);
@@ -248,7 +245,9 @@ TEST(TileRequest, MalformedTileAnswersAreDataLoss) {
       {"short centre", [](grasp::v1::TileContacts& t) { t.mutable_centre_m()->RemoveLast(); }, 3,
        "need 3 of each per contact"},
       {"NaN normal",
-       [](grasp::v1::TileContacts& t) { t.set_normal(1, std::numeric_limits<double>::quiet_NaN()); },
+       [](grasp::v1::TileContacts& t) {
+         t.set_normal(1, std::numeric_limits<double>::quiet_NaN());
+       },
        3, "non-finite"},
       {"wrong count", [](grasp::v1::TileContacts& t) { t.set_contactable_triangle_count(2); }, 3,
        "contactable_triangle_count 2 but 1"},

@@ -65,8 +65,8 @@ ServerProcess::ServerProcess(const std::string& binary, const std::vector<std::s
   if (line.compare(0, prefix.size(), prefix) == 0) {
     address_ = line.substr(prefix.size());
   } else {
-    error_ = "grasp_server did not report its address (first line: '" + line +
-             "'); stderr:\n" + Logs();
+    error_ =
+        "grasp_server did not report its address (first line: '" + line + "'); stderr:\n" + Logs();
   }
 }
 

@@ -16,7 +16,7 @@
 namespace clawplan {
 
 struct PointPatch {
-  std::vector<Eigen::Vector3d> points;  // metres, relative to origin
+  std::vector<Eigen::Vector3d> points;               // metres, relative to origin
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();  // metres
   // Grid shape of an organized cloud; both 0 for an unorganized one.
   std::size_t width = 0;
@@ -26,9 +26,7 @@ struct PointPatch {
 
   std::size_t size() const { return points.size(); }
   bool empty() const { return points.empty(); }
-  bool organized() const {
-    return width > 0 && height > 0 && width * height == points.size();
-  }
+  bool organized() const { return width > 0 && height > 0 && width * height == points.size(); }
 };
 
 // Moves the patch's local origin to the centre of its bounding box, rounded

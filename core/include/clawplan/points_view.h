@@ -22,9 +22,7 @@ class PointsView {
   PointsView(const double* xyz, std::size_t count, std::size_t stride = 3)
       : xyz_(xyz), count_(count), stride_(stride) {}
   PointsView(const std::vector<Eigen::Vector3d>& points)  // NOLINT: implicit
-      : xyz_(points.empty() ? nullptr : points.data()->data()),
-        count_(points.size()),
-        stride_(3) {}
+      : xyz_(points.empty() ? nullptr : points.data()->data()), count_(points.size()), stride_(3) {}
 
   std::size_t size() const { return count_; }
   bool empty() const { return count_ == 0; }

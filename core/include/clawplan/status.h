@@ -24,10 +24,10 @@ enum class StatusCode {
   kDeadlineExceeded,   // the caller's deadline passed during the work
   kInternal,           // a broken invariant: a bug, never a user error
   kUnavailable,
-  kDataLoss,           // a truncated or corrupt file
-  kUnauthenticated,    // a service call without valid credentials
-  kPermissionDenied,   // credentials valid but not allowed
-  kUnimplemented,      // the peer does not offer that call
+  kDataLoss,          // a truncated or corrupt file
+  kUnauthenticated,   // a service call without valid credentials
+  kPermissionDenied,  // credentials valid but not allowed
+  kUnimplemented,     // the peer does not offer that call
 };
 
 // Short upper-case name of a code, e.g. "INVALID_ARGUMENT".
@@ -36,8 +36,7 @@ const char* StatusCodeName(StatusCode code);
 class [[nodiscard]] Status {
  public:
   Status() = default;  // OK
-  Status(StatusCode code, std::string message)
-      : code_(code), message_(std::move(message)) {}
+  Status(StatusCode code, std::string message) : code_(code), message_(std::move(message)) {}
 
   static Status Ok() { return Status(); }
 
@@ -56,31 +55,21 @@ class [[nodiscard]] Status {
 inline Status InvalidArgument(std::string m) {
   return Status(StatusCode::kInvalidArgument, std::move(m));
 }
-inline Status DataLoss(std::string m) {
-  return Status(StatusCode::kDataLoss, std::move(m));
-}
-inline Status NotFound(std::string m) {
-  return Status(StatusCode::kNotFound, std::move(m));
-}
-inline Status OutOfRange(std::string m) {
-  return Status(StatusCode::kOutOfRange, std::move(m));
-}
+inline Status DataLoss(std::string m) { return Status(StatusCode::kDataLoss, std::move(m)); }
+inline Status NotFound(std::string m) { return Status(StatusCode::kNotFound, std::move(m)); }
+inline Status OutOfRange(std::string m) { return Status(StatusCode::kOutOfRange, std::move(m)); }
 inline Status ResourceExhausted(std::string m) {
   return Status(StatusCode::kResourceExhausted, std::move(m));
 }
-inline Status Cancelled(std::string m) {
-  return Status(StatusCode::kCancelled, std::move(m));
-}
-inline Status Internal(std::string m) {
-  return Status(StatusCode::kInternal, std::move(m));
-}
+inline Status Cancelled(std::string m) { return Status(StatusCode::kCancelled, std::move(m)); }
+inline Status Internal(std::string m) { return Status(StatusCode::kInternal, std::move(m)); }
 
 // A value or the Status explaining why there is none. Constructing a Result
 // from an OK Status is a bug and yields an kInternal error instead.
 template <typename T>
 class [[nodiscard]] Result {
  public:
-  Result(T value) : value_(std::move(value)) {}  // NOLINT: implicit by design
+  Result(T value) : value_(std::move(value)) {}         // NOLINT: implicit by design
   Result(Status status) : status_(std::move(status)) {  // NOLINT
     if (status_.ok()) {
       status_ = Internal("Result constructed from an OK status without value");
@@ -107,8 +96,8 @@ class [[nodiscard]] Result {
 }  // namespace clawplan
 
 // Returns early from the enclosing function when `expr` is not OK.
-#define CLAWPLAN_RETURN_IF_ERROR(expr)            \
-  do {                                            \
-    ::clawplan::Status _st = (expr);              \
-    if (!_st.ok()) return _st;                    \
+#define CLAWPLAN_RETURN_IF_ERROR(expr) \
+  do {                                 \
+    ::clawplan::Status _st = (expr);   \
+    if (!_st.ok()) return _st;         \
   } while (0)

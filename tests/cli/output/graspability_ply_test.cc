@@ -62,10 +62,13 @@ PlyFile ParsePly(const std::string& bytes) {
     if (line.rfind("element vertex ", 0) == 0) count = std::stoul(line.substr(15));
     if (line.rfind("property ", 0) == 0) properties.push_back(line);
   }
-  const std::vector<std::string> expected = {
-      "property double x",  "property double y",    "property double z",
-      "property uchar red", "property uchar green", "property uchar blue",
-      "property uchar graspable_mask"};
+  const std::vector<std::string> expected = {"property double x",
+                                             "property double y",
+                                             "property double z",
+                                             "property uchar red",
+                                             "property uchar green",
+                                             "property uchar blue",
+                                             "property uchar graspable_mask"};
   if (properties != expected) {
     f.error = "unexpected properties";
     return f;

@@ -41,7 +41,7 @@ struct Element {
 };
 
 struct ParsedXml {
-  std::string error;  // empty when well-formed
+  std::string error;              // empty when well-formed
   std::vector<Element> elements;  // in document order
 
   std::vector<const Element*> Named(const std::string& name) const {
@@ -82,11 +82,16 @@ bool Decode(const std::string& raw, std::string& out) {
     const std::size_t semi = raw.find(';', i);
     if (semi == std::string::npos) return false;
     const std::string ent = raw.substr(i + 1, semi - i - 1);
-    if (ent == "amp") out += '&';
-    else if (ent == "lt") out += '<';
-    else if (ent == "gt") out += '>';
-    else if (ent == "quot") out += '"';
-    else if (ent == "apos") out += '\'';
+    if (ent == "amp")
+      out += '&';
+    else if (ent == "lt")
+      out += '<';
+    else if (ent == "gt")
+      out += '>';
+    else if (ent == "quot")
+      out += '"';
+    else if (ent == "apos")
+      out += '\'';
     else if (ent.size() > 1 && ent[0] == '#' &&
              std::all_of(ent.begin() + 1, ent.end(), [](char c) { return std::isdigit(c); }))
       out += '?';  // a character reference: fine, value irrelevant here
@@ -438,8 +443,8 @@ TEST(GraspabilitySvgTest, EscapesTitleAndSource) {
   const ParsedXml xml = ParseXml(*doc);
   ASSERT_EQ(xml.error, "");
   EXPECT_TRUE(HasText(xml, "Wall <A> & 'B'"));
-  EXPECT_TRUE(HasText(
-      xml, "we<ird>&\"name ?\xc3\xa9.xyz: 9 points analysed, top view (x right, y up)"));
+  EXPECT_TRUE(
+      HasText(xml, "we<ird>&\"name ?\xc3\xa9.xyz: 9 points analysed, top view (x right, y up)"));
   EXPECT_EQ(doc->find("\xff"), std::string::npos);
 }
 
@@ -482,8 +487,8 @@ TEST(GraspabilitySvgTest, Errors) {
   EXPECT_EQ(st.code(), StatusCode::kInvalidArgument);
   EXPECT_THAT(st.message(), HasSubstr("point 4"));
 
-  st = WriteGraspabilitySvg(
-      path, patch, {{Eigen::Vector3d(std::numeric_limits<double>::infinity(), 0, 0), {}}});
+  st = WriteGraspabilitySvg(path, patch,
+                            {{Eigen::Vector3d(std::numeric_limits<double>::infinity(), 0, 0), {}}});
   EXPECT_EQ(st.code(), StatusCode::kInvalidArgument);
 
   SvgOptions narrow;
@@ -493,8 +498,7 @@ TEST(GraspabilitySvgTest, Errors) {
   EXPECT_THAT(st.message(), HasSubstr("width_px"));
   SvgOptions no_markers;
   no_markers.max_markers_per_direction = 0;
-  EXPECT_EQ(WriteGraspabilitySvg(path, patch, {}, no_markers).code(),
-            StatusCode::kInvalidArgument);
+  EXPECT_EQ(WriteGraspabilitySvg(path, patch, {}, no_markers).code(), StatusCode::kInvalidArgument);
   EXPECT_FALSE(std::filesystem::exists(path));
 
   const std::string unreachable = tmp.File("no/such/dir/e.svg");

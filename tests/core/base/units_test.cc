@@ -17,7 +17,8 @@ TEST(Units, LengthsInEveryNotation) {
   EXPECT_THAT(ParseLengthMetres("10parsec").status().message(), HasSubstr("unknown unit"));
   EXPECT_THAT(ParseLengthMetres("").status().message(), HasSubstr("empty"));
   EXPECT_THAT(ParseLengthMetres("nan").status().message(), HasSubstr("not finite"));
-  EXPECT_THAT(ParseLengthMetres("mm").status().message(), HasSubstr("does not start with a number"));
+  EXPECT_THAT(ParseLengthMetres("mm").status().message(),
+              HasSubstr("does not start with a number"));
   EXPECT_EQ(ParseLengthUnit("furlong").status().code(), StatusCode::kInvalidArgument);
 }
 

@@ -36,8 +36,8 @@ inline ClawModel SmallClaw() {
 // dragging up) is at y = down_face. Each ridge spans `width` in y; both of
 // its faces are vertical columns of points every 4 µm at a grid row, so the
 // faces must lie on grid rows. Unorganized.
-inline PointPatch TwoBandWall(std::size_t n, double up_face, double down_face,
-                              double width = 24e-6, double h = 28e-6) {
+inline PointPatch TwoBandWall(std::size_t n, double up_face, double down_face, double width = 24e-6,
+                              double h = 28e-6) {
   constexpr double s = 4e-6;
   PointPatch p;
   p.source = "two-band wall";
@@ -46,8 +46,8 @@ inline PointPatch TwoBandWall(std::size_t n, double up_face, double down_face,
     const double y = (static_cast<double>(j) - (n - 1) / 2.0) * s;
     const bool face = near(y, up_face) || near(y, up_face - width) || near(y, down_face) ||
                       near(y, down_face + width);
-    const bool raised = (y < up_face && y > up_face - width) ||
-                        (y > down_face && y < down_face + width);
+    const bool raised =
+        (y < up_face && y > up_face - width) || (y > down_face && y < down_face + width);
     for (std::size_t i = 0; i < n; ++i) {
       const double x = (static_cast<double>(i) - (n - 1) / 2.0) * s;
       if (face) {
@@ -65,14 +65,14 @@ inline PointPatch TwoBandWall(std::size_t n, double up_face, double down_face,
 // that at yaw 0 every secondary claw of SmallClaw catches (left hooks
 // dragging +x meet the face at x = -f, facing -x). Ridges run across the
 // whole patch; faces on grid lines (odd multiples of 2 µm for even n).
-inline PointPatch FrameWall(std::size_t n, double f, double width = 24e-6,
-                            double h = 28e-6) {
+inline PointPatch FrameWall(std::size_t n, double f, double width = 24e-6, double h = 28e-6) {
   constexpr double s = 4e-6;
   PointPatch p;
   p.source = "frame wall";
   auto near = [](double a, double b) { return std::abs(a - b) < 1e-3 * s; };
-  auto face = [&](double v) { return near(v, f) || near(v, f - width) || near(v, -f) ||
-                                     near(v, -f + width); };
+  auto face = [&](double v) {
+    return near(v, f) || near(v, f - width) || near(v, -f) || near(v, -f + width);
+  };
   auto inside = [&](double v) { return (v < f && v > f - width) || (v > -f && v < -f + width); };
   for (std::size_t j = 0; j < n; ++j) {
     const double y = (static_cast<double>(j) - (n - 1) / 2.0) * s;

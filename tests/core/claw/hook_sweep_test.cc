@@ -26,7 +26,8 @@ TEST(HookSweep, CatchesFirstWithinToleranceAndStroke) {
                            Tri(9, -0.2, 6.0, 0.4),   // farther (travel 4)
                            Tri(12, 0.0, -10.0, 0)};  // beyond the stroke
   const Eigen::Vector2d rest(0, 10), d(0, -1);
-  for (const HookCatch& c : {SweepHook(g, d, rest, 8, 1), HookSweepIndex(g, d, 1).Sweep(rest, 8, 1)}) {
+  for (const HookCatch& c :
+       {SweepHook(g, d, rest, 8, 1), HookSweepIndex(g, d, 1).Sweep(rest, 8, 1)}) {
     ASSERT_TRUE(c.caught);
     EXPECT_DOUBLE_EQ(c.travel_m, 3);
     EXPECT_DOUBLE_EQ(std::abs(c.lateral_offset_m), 0.5);
@@ -55,8 +56,8 @@ TEST(HookSweep, IndexMatchesLinearScanOnRandomData) {
   for (std::uint32_t i = 0; i < 3000; ++i) {
     g.graspable_triangles.push_back(Tri(3 * i, u(rng), u(rng), 0.01 * (i % 50)));
   }
-  for (const Eigen::Vector2d& d : {Eigen::Vector2d(0, -1), Eigen::Vector2d(0.6, 0.8),
-                                  Eigen::Vector2d(-1, 0.3)}) {
+  for (const Eigen::Vector2d& d :
+       {Eigen::Vector2d(0, -1), Eigen::Vector2d(0.6, 0.8), Eigen::Vector2d(-1, 0.3)}) {
     const HookSweepIndex index(g, d, 7e-6);
     for (int k = 0; k < 500; ++k) {
       const Eigen::Vector2d rest(u(rng), u(rng));
@@ -78,11 +79,11 @@ TEST(HookSweep, IndexMatchesLinearScanOnRandomData) {
 TEST(HookSweep, FarRestPositionsAndWidelySpreadTargetsMatchTheLinearScan) {
   DirectionResult g;
   g.direction = {0, -1, 0};
-  g.graspable_triangles = {Tri(0, 0.0, 1.0, 0.1), Tri(3, 1e40, 5.0, 0.2),
-                           Tri(6, -1e35, 2.0, 0.3), Tri(9, 2e-5, 0.5, 0.4)};
+  g.graspable_triangles = {Tri(0, 0.0, 1.0, 0.1), Tri(3, 1e40, 5.0, 0.2), Tri(6, -1e35, 2.0, 0.3),
+                           Tri(9, 2e-5, 0.5, 0.4)};
   const Eigen::Vector2d d(0, -1);
   const HookSweepIndex index(g, d, 1e-5);
-  const Eigen::Vector2d rests[] = {{-2.6e33, 3}, {2.6e33, 3},  {0, 3}, {1e40, 8},
+  const Eigen::Vector2d rests[] = {{-2.6e33, 3}, {2.6e33, 3},  {0, 3},     {1e40, 8},
                                    {-1e35, 2.5}, {2e-5, 0.75}, {1e300, 0}, {-1e300, 0}};
   for (const Eigen::Vector2d& rest : rests) {
     const HookCatch want = SweepHook(g, d, rest, 4, 1e-5);

@@ -15,9 +15,9 @@
 namespace clawplan {
 namespace {
 
+using testing_claw::FrameWall;
 using testing_claw::RotateWall;
 using testing_claw::SmallClaw;
-using testing_claw::FrameWall;
 using testing_claw::TwoBandWall;
 
 constexpr double kUp = 58e-6, kDown = -58e-6;  // the two ledge faces
@@ -98,8 +98,7 @@ TEST(PosePlanner, MovingTheBandsMovesThePoseByTheSameAmount) {
   const PosePlannerOptions o = SmallOptions();
   Result<PosePlan> a = PlanClawPoses(TwoBandWall(72, kUp, kDown).points, claw, o);
   for (double shift : {12e-6, -8e-6}) {
-    Result<PosePlan> b =
-        PlanClawPoses(TwoBandWall(72, kUp + shift, kDown + shift).points, claw, o);
+    Result<PosePlan> b = PlanClawPoses(TwoBandWall(72, kUp + shift, kDown + shift).points, claw, o);
     ASSERT_TRUE(a.ok() && b.ok());
     ASSERT_FALSE(a->poses.empty());
     ASSERT_EQ(a->poses.size(), b->poses.size());
@@ -150,8 +149,7 @@ TEST(PosePlanner, ReturnInfeasibleGivesDiagnosticPoses) {
 TEST(PosePlanner, WeakDrivingForceIsInfeasibleWithHoldingReason) {
   ClawModel claw = SmallClaw();
   claw.driving_force_n = 5;  // < 0.431 kg * g * 2 = 8.45 N
-  Result<PosePlan> plan =
-      PlanClawPoses(TwoBandWall(72, kUp, kDown).points, claw, SmallOptions());
+  Result<PosePlan> plan = PlanClawPoses(TwoBandWall(72, kUp, kDown).points, claw, SmallOptions());
   ASSERT_TRUE(plan.ok());
   EXPECT_TRUE(plan->poses.empty());
   EXPECT_EQ(plan->summary.reason.rfind("holding force too low", 0), 0u) << plan->summary.reason;
@@ -381,8 +379,8 @@ TEST(PosePlanner, TimingOn300x300RoughWall) {
       "300x300 rough, %d yaws: contacts %zu, poses searched %zu covered %zu feasible %zu, "
       "returned %zu\n  FindContacts %.3f s, EvaluateGrasp x%d %.3f s, sweeps+ranking %.3f s, "
       "total %.3f s (planning/discrimination = %.2f)\n",
-      s.yaws, s.contacts, s.poses_searched, s.poses_covered, s.feasible_poses,
-      plan->poses.size(), s.contacts_s, 4 * s.yaws, s.grasp_s, s.sweep_s, s.total_s,
+      s.yaws, s.contacts, s.poses_searched, s.poses_covered, s.feasible_poses, plan->poses.size(),
+      s.contacts_s, 4 * s.yaws, s.grasp_s, s.sweep_s, s.total_s,
       (s.grasp_s + s.sweep_s) / s.contacts_s);
 }
 
@@ -401,8 +399,7 @@ TEST(PosePlanner, TinyYawStepIsRefusedBeforeListingTheYaws) {
   Result<PosePlan> plan = PlanClawPoses(TwoBandWall(24, kUp, kDown).points, SmallClaw(), o);
   ASSERT_FALSE(plan.ok());
   EXPECT_EQ(plan.status().code(), StatusCode::kResourceExhausted);
-  EXPECT_NE(plan.status().message().find("exceeds PosePlannerOptions.max_poses"),
-            std::string::npos)
+  EXPECT_NE(plan.status().message().find("exceeds PosePlannerOptions.max_poses"), std::string::npos)
       << plan.status().message();
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 30);
 }

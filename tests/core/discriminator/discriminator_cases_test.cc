@@ -164,11 +164,18 @@ TEST(DiscriminatorValidation, EveryBadOptionNamesItsField) {
       {"theta_min_rad", [](DiscriminatorOptions& o) { o.theta_min_rad = NAN; }},
       {"drag_directions", [](DiscriminatorOptions& o) { o.drag_directions = {}; }},
       {"drag_directions[1]",
-       [](DiscriminatorOptions& o) { o.drag_directions = {{0, -1, 0}, {0, 0, 0}}; }},
+       [](DiscriminatorOptions& o) {
+         o.drag_directions = {{0, -1, 0}, {0, 0, 0}};
+       }},
       {"drag_directions[0]",
-       [](DiscriminatorOptions& o) { o.drag_directions = {{INFINITY, 0, 0}}; }},
+       [](DiscriminatorOptions& o) {
+         o.drag_directions = {{INFINITY, 0, 0}};
+       }},
       {"tolerance", [](DiscriminatorOptions& o) { o.tolerance = -1; }},
-      {"footprint", [](DiscriminatorOptions& o) { o.footprint = FootprintRect{1, 0, 0, 1}; }},
+      {"footprint",
+       [](DiscriminatorOptions& o) {
+         o.footprint = FootprintRect{1, 0, 0, 1};
+       }},
       {"num_threads", [](DiscriminatorOptions& o) { o.num_threads = -2; }},
   };
   for (const Bad& b : bad) {

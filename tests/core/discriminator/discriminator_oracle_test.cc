@@ -9,8 +9,8 @@
 #include <gtest/gtest.h>
 
 #include "clawplan/discriminator/discriminator_3d.h"
-#include "core/discriminator/oracle_cases.h"
 #include "clawplan/units.h"
+#include "core/discriminator/oracle_cases.h"
 #include "oracle/brute_force_discriminator.h"
 
 namespace clawplan {
@@ -37,9 +37,8 @@ struct Params {
 
 // Compares fast and oracle on one cloud; returns the number of contactable
 // triangles so callers can check the case was not vacuous.
-std::size_t ExpectSameAsOracle(const std::vector<Eigen::Vector3d>& points,
-                               const Params& p, const std::string& label,
-                               int threads = 2) {
+std::size_t ExpectSameAsOracle(const std::vector<Eigen::Vector3d>& points, const Params& p,
+                               const std::string& label, int threads = 2) {
   DiscriminatorOptions options;
   options.hook_radius_m = p.r;
   options.theta_min_rad = DegToRad(p.theta_min_deg);
@@ -81,11 +80,9 @@ std::size_t ExpectSameAsOracle(const std::vector<Eigen::Vector3d>& points,
   return expected.contactable_triangles.size();
 }
 
-const CaseKind kKinds[] = {CaseKind::kGriddedRough, CaseKind::kJitteredRough,
-                           CaseKind::kFlatPlane,    CaseKind::kTiltedPlane,
-                           CaseKind::kDuplicates,   CaseKind::kCluster,
-                           CaseKind::kLedge,        CaseKind::kOverhang,
-                           CaseKind::kCrest};
+const CaseKind kKinds[] = {CaseKind::kGriddedRough, CaseKind::kJitteredRough, CaseKind::kFlatPlane,
+                           CaseKind::kTiltedPlane,  CaseKind::kDuplicates,    CaseKind::kCluster,
+                           CaseKind::kLedge,        CaseKind::kOverhang,      CaseKind::kCrest};
 
 // 9 kinds x 8 seeds x 4 parameter sets = 288 seeded cases.
 TEST(DiscriminatorOracle, FastEqualsBruteForceOnSeededCases) {
@@ -96,8 +93,8 @@ TEST(DiscriminatorOracle, FastEqualsBruteForceOnSeededCases) {
     for (std::uint64_t seed = 1; seed <= 8; ++seed) {
       const testing::OracleCase c = MakeOracleCase(kind, seed);
       for (const Params& p : params) {
-        const std::string label = c.name + " r=" + std::to_string(p.r) +
-                                  " theta_min=" + std::to_string(p.theta_min_deg);
+        const std::string label =
+            c.name + " r=" + std::to_string(p.r) + " theta_min=" + std::to_string(p.theta_min_deg);
         const std::size_t n = ExpectSameAsOracle(c.points, p, label);
         if (n == 0) std::printf("vacuous: %s\n", label.c_str());
         nonvacuous += n > 0;
@@ -131,9 +128,10 @@ TEST(DiscriminatorOracle, FootprintRectangleMatchesOracle) {
 // Translating by multiples of 2^-30 m keeps every coordinate exact, so
 // every decision (exact orient2d, tolerances relative to r) must repeat.
 TEST(DiscriminatorOracle, TranslationLeavesEverySetUnchanged) {
-  const double shifts[][3] = {{0.125, -0.25, 0.0625},
-                              {0.1 - std::fmod(0.1, 0x1.0p-30), 3e-3 - std::fmod(3e-3, 0x1.0p-30), 0},
-                              {-0.0371 - std::fmod(-0.0371, 0x1.0p-30), 0.5, -0.75}};
+  const double shifts[][3] = {
+      {0.125, -0.25, 0.0625},
+      {0.1 - std::fmod(0.1, 0x1.0p-30), 3e-3 - std::fmod(3e-3, 0x1.0p-30), 0},
+      {-0.0371 - std::fmod(-0.0371, 0x1.0p-30), 0.5, -0.75}};
   for (CaseKind kind : kKinds) {
     const testing::OracleCase c = MakeOracleCase(kind, 3);
     DiscriminatorOptions options;

@@ -41,9 +41,7 @@ Field RandomField(std::mt19937_64& rng, double amplitude) {
   return f;
 }
 
-Eigen::Vector3d Q(double x, double y, double z) {
-  return {Quantize(x), Quantize(y), Quantize(z)};
-}
+Eigen::Vector3d Q(double x, double y, double z) { return {Quantize(x), Quantize(y), Quantize(z)}; }
 
 }  // namespace
 
@@ -51,15 +49,24 @@ double Quantize(double v) { return std::round(v / kQuantum) * kQuantum; }
 
 const char* CaseKindName(CaseKind kind) {
   switch (kind) {
-    case CaseKind::kGriddedRough: return "gridded_rough";
-    case CaseKind::kJitteredRough: return "jittered_rough";
-    case CaseKind::kFlatPlane: return "flat_plane";
-    case CaseKind::kTiltedPlane: return "tilted_plane";
-    case CaseKind::kDuplicates: return "duplicates";
-    case CaseKind::kCluster: return "cluster";
-    case CaseKind::kLedge: return "ledge";
-    case CaseKind::kOverhang: return "overhang";
-    case CaseKind::kCrest: return "crest";
+    case CaseKind::kGriddedRough:
+      return "gridded_rough";
+    case CaseKind::kJitteredRough:
+      return "jittered_rough";
+    case CaseKind::kFlatPlane:
+      return "flat_plane";
+    case CaseKind::kTiltedPlane:
+      return "tilted_plane";
+    case CaseKind::kDuplicates:
+      return "duplicates";
+    case CaseKind::kCluster:
+      return "cluster";
+    case CaseKind::kLedge:
+      return "ledge";
+    case CaseKind::kOverhang:
+      return "overhang";
+    case CaseKind::kCrest:
+      return "crest";
   }
   return "?";
 }

@@ -42,16 +42,16 @@ TEST(PaperTrends, FewerGraspablePointsForLargerHooksAndStricterAngles) {
     sum_t40 += r10;
     sum_t50 += t50;
     if (r20 >= r10 || t50 > r10) {
-      std::printf("patch seed %d bucks a trend: r=10um %zu, r=20um %zu, theta_min=50 %zu\n",
-                  seed, r10, r20, t50);
+      std::printf("patch seed %d bucks a trend: r=10um %zu, r=20um %zu, theta_min=50 %zu\n", seed,
+                  r10, r20, t50);
     }
     // theta_min only removes contacts: never more points at 50° than 40°.
     EXPECT_LE(t50, r10) << "seed " << seed;
   }
-  std::printf("mean graspable points over %d patches: r=10um %.1f, r=20um %.1f; "
-              "theta_min=40 %.1f, theta_min=50 %.1f\n",
-              kPatches, sum_r10 / kPatches, sum_r20 / kPatches, sum_t40 / kPatches,
-              sum_t50 / kPatches);
+  std::printf(
+      "mean graspable points over %d patches: r=10um %.1f, r=20um %.1f; "
+      "theta_min=40 %.1f, theta_min=50 %.1f\n",
+      kPatches, sum_r10 / kPatches, sum_r20 / kPatches, sum_t40 / kPatches, sum_t50 / kPatches);
   EXPECT_LT(sum_r20, sum_r10);
   EXPECT_LT(sum_t50, sum_t40);
   EXPECT_GT(sum_t50, 0);  // not vacuous

@@ -86,8 +86,8 @@ TEST(WallFrame, OutwardHintChoosesTheSide) {
 TEST(WallFrame, InputAxesOnALevelScanAreKept) {
   // A scan already in wall coordinates (z = height, y up) gives the
   // identity rotation.
-  const PointPatch p = PlaneCloud({0, 0, 0}, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
-                                  20, 0.01, 1e-6, 3);
+  const PointPatch p =
+      PlaneCloud({0, 0, 0}, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), 20, 0.01, 1e-6, 3);
   Result<WallFrame> f = EstimateWallFrame(p);
   ASSERT_TRUE(f.ok());
   EXPECT_LT((f->rotation - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff(), 1e-3);
@@ -99,7 +99,7 @@ TEST(WallFrame, ApplyToNoisyPlaneLeavesTheNoiseAsHeight) {
   const double sigma = 20e-6;
   PointPatch p = PlaneCloud({0.002, 0.001, -0.004}, t.e1, t.e2, 150, 0.03, sigma, 4);
   p.origin = Eigen::Vector3d(0.25, -0.5, 1.25);  // far from the scanner's zero
-  p.width = p.height = 150;                       // organized by construction
+  p.width = p.height = 150;                      // organized by construction
   const PointPatch before = p;
 
   Result<WallFrame> f = EstimateWallFrame(p);
@@ -154,8 +154,7 @@ TEST(WallFrame, TooFewOrDegeneratePoints) {
     Result<WallFrame> f = EstimateWallFrame(p);
     ASSERT_FALSE(f.ok());
     EXPECT_EQ(f.status().code(), StatusCode::kInvalidArgument);
-    EXPECT_NE(f.status().message().find("at least 3"), std::string::npos)
-        << f.status().message();
+    EXPECT_NE(f.status().message().find("at least 3"), std::string::npos) << f.status().message();
     p.points.emplace_back(n * 1e-3, 0.0, 0.0);
   }
   // Three and more collinear points, exactly and nearly.
@@ -186,8 +185,8 @@ TEST(WallFrame, TooFewOrDegeneratePoints) {
 }
 
 TEST(WallFrame, BadHints) {
-  const PointPatch p = PlaneCloud({0, 0, 0}, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
-                                  10, 0.01, 0.0, 6);
+  const PointPatch p =
+      PlaneCloud({0, 0, 0}, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), 10, 0.01, 0.0, 6);
   auto check = [&](const WallFrameOptions& o, const std::string& needle) {
     Result<WallFrame> f = EstimateWallFrame(p, o);
     ASSERT_FALSE(f.ok()) << needle;

@@ -2,13 +2,13 @@
 // the decoder must catch, and round trips through a small test compressor.
 #include "io/lzf.h"
 
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
-
 #include <cstdint>
 #include <random>
 #include <string>
 #include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
 
 namespace clawplan {
 namespace {

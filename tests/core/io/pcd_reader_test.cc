@@ -2,9 +2,6 @@
 // malformed input the reader must reject with a precise error.
 #include "clawplan/io/pcd_reader.h"
 
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
-
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -12,6 +9,9 @@
 #include <limits>
 #include <string>
 #include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
 
 #include "clawplan/io/scan_reader.h"
 

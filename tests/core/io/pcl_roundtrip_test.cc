@@ -3,13 +3,6 @@
 // types scans come in, organized and unorganized, with and without the NaN
 // points PCL uses for missing measurements. Also checks our LZF decoder
 // against PCL's LZF encoder. The only test file that includes PCL headers.
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
-#include <pcl/io/lzf.h>
-#include <pcl/io/pcd_io.h>
-#include <pcl/point_cloud.h>
-#include <pcl/point_types.h>
-
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -19,8 +12,15 @@
 #include <string>
 #include <vector>
 
-#include "io/lzf.h"
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <pcl/io/lzf.h>
+#include <pcl/io/pcd_io.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
 #include "clawplan/io/scan_reader.h"
+#include "io/lzf.h"
 #include "support/temp_dir.h"
 
 // A point with a multi-count descriptor, a double and a 16-bit field.

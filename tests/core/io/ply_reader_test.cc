@@ -2,9 +2,6 @@
 // property type, elements around the vertex element, and malformed inputs.
 #include "clawplan/io/ply_reader.h"
 
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -12,6 +9,9 @@
 #include <string>
 #include <utility>
 #include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
 
 #include "clawplan/io/scan_reader.h"
 

@@ -3,9 +3,6 @@
 // robustness against truncated or mutated input.
 #include "clawplan/io/scan_reader.h"
 
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -14,6 +11,9 @@
 #include <random>
 #include <string>
 #include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
 
 #include "support/temp_dir.h"
 
@@ -99,8 +99,7 @@ TEST_F(ScanFileTest, DispatchesOnExtension) {
     EXPECT_EQ(r->source, path);
   }
   // A PLY file named .pcd is read as PCD and rejected clearly.
-  ExpectError(ReadScan(dir_.Write("mislabelled.pcd", ply)).status(),
-              StatusCode::kInvalidArgument,
+  ExpectError(ReadScan(dir_.Write("mislabelled.pcd", ply)).status(), StatusCode::kInvalidArgument,
               {"mislabelled.pcd:1", "unknown PCD header keyword 'ply'"});
 }
 

@@ -2,11 +2,11 @@
 // that is garbage rather than a header.
 #include "clawplan/io/xyz_reader.h"
 
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
-
 #include <limits>
 #include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
 
 #include "clawplan/io/scan_reader.h"
 

@@ -61,8 +61,7 @@ TEST(TypeCurvesTest, GentleSineIsAllA) {
   ExpectCovers(*t, p.size());
   EXPECT_FALSE(t->reversed);
   EXPECT_EQ(Types(*t), "AAAAAAA");
-  EXPECT_EQ(Cuts(*t),
-            (std::vector<std::size_t>{0, 25, 75, 125, 175, 225, 275}));
+  EXPECT_EQ(Cuts(*t), (std::vector<std::size_t>{0, 25, 75, 125, 175, 225, 275}));
   EXPECT_DOUBLE_EQ(t->stretches[1].v_min, 50 * kUm);
   EXPECT_DOUBLE_EQ(t->stretches[1].v_max, 150 * kUm);
   for (const CurveStretch& c : t->stretches) {
@@ -99,15 +98,15 @@ TEST(TypeCurvesTest, SteepSineAlternatesCAndA) {
 Profile Mushroom() {
   Profile p;
   for (int k = 0; k <= 10; ++k) p.points.push_back({0, k * 10 * kUm});  // 0-10
-  p.points.push_back({15 * kUm, 100 * kUm});  // 11
-  p.points.push_back({30 * kUm, 100 * kUm});  // 12
-  p.points.push_back({30 * kUm, 90 * kUm});   // 13
-  p.points.push_back({30 * kUm, 80 * kUm});   // 14
-  p.points.push_back({40 * kUm, 80 * kUm});   // 15
-  p.points.push_back({40 * kUm, 100 * kUm});  // 16
-  p.points.push_back({40 * kUm, 120 * kUm});  // 17
-  p.points.push_back({40 * kUm, 140 * kUm});  // 18
-  p.points.push_back({20 * kUm, 140 * kUm});  // 19
+  p.points.push_back({15 * kUm, 100 * kUm});                            // 11
+  p.points.push_back({30 * kUm, 100 * kUm});                            // 12
+  p.points.push_back({30 * kUm, 90 * kUm});                             // 13
+  p.points.push_back({30 * kUm, 80 * kUm});                             // 14
+  p.points.push_back({40 * kUm, 80 * kUm});                             // 15
+  p.points.push_back({40 * kUm, 100 * kUm});                            // 16
+  p.points.push_back({40 * kUm, 120 * kUm});                            // 17
+  p.points.push_back({40 * kUm, 140 * kUm});                            // 18
+  p.points.push_back({20 * kUm, 140 * kUm});                            // 19
   for (int k = 0; k <= 6; ++k) {
     p.points.push_back({0, (140 + 10 * k) * kUm});  // 20-26
   }
@@ -133,7 +132,7 @@ TEST(TypeCurvesTest, OverhangLoopIsB) {
 TEST(TypeCurvesTest, TwoOverlappingFoldsMerge) {
   // A zig-zag that goes back down twice within the same v range.
   Profile p;
-  p.points = {{0, 0},       {0, 50e-6},   {10e-6, 30e-6}, {20e-6, 60e-6},
+  p.points = {{0, 0},         {0, 50e-6},     {10e-6, 30e-6}, {20e-6, 60e-6},
               {30e-6, 40e-6}, {40e-6, 90e-6}, {40e-6, 150e-6}};
   const Result<CurveTyping> t = TypeCurves(p, {});
   ASSERT_TRUE(t.ok());
@@ -192,8 +191,7 @@ TEST(TypeCurvesTest, SampledSawToothKeepsItsPeriods) {
 }
 
 TEST(TypeCurvesTest, ReversedInputGivesTheSameTyping) {
-  for (const Profile& p : {Mushroom(), SawTooth(3),
-                           Sine(50 * kUm, 100 * kUm, 1 * kUm, 300)}) {
+  for (const Profile& p : {Mushroom(), SawTooth(3), Sine(50 * kUm, 100 * kUm, 1 * kUm, 300)}) {
     Profile q = p;
     std::reverse(q.points.begin(), q.points.end());
     const Result<CurveTyping> a = TypeCurves(p, {});
@@ -210,8 +208,7 @@ TEST(TypeCurvesTest, ReversedInputGivesTheSameTyping) {
 TEST(TypeCurvesTest, DuplicatesAndFlatRunsStayInTheirPeriod) {
   Profile p;
   // Up-and-out, a duplicate, a flat top, then back in.
-  p.points = {{0, 0},         {40e-6, 10e-6}, {40e-6, 10e-6},
-              {40e-6, 30e-6}, {0, 60e-6},     {0, 80e-6}};
+  p.points = {{0, 0}, {40e-6, 10e-6}, {40e-6, 10e-6}, {40e-6, 30e-6}, {0, 60e-6}, {0, 80e-6}};
   const Result<CurveTyping> t = TypeCurves(p, {});
   ASSERT_TRUE(t.ok());
   ExpectCovers(*t, p.size());

@@ -40,31 +40,28 @@ TEST(HalvingsForGapTest, SmallestK) {
 TEST(InterpolateToDatumLengthTest, PieceCountIsExactlyTwoToTheK) {
   const double l = 2.5 * kUm;
   const double thr = l * (1 + 1e-9);
-  for (double g : {0.3, 2.5, 2.6, 5.0, 7.3, 10.0, 10.1, 39.9, 40.0, 41.0,
-                   123.4, 1000.0}) {
+  for (double g : {0.3, 2.5, 2.6, 5.0, 7.3, 10.0, 10.1, 39.9, 40.0, 41.0, 123.4, 1000.0}) {
     for (double angle : {0.0, 0.7, 2.0, -1.3}) {
       const double du = g * kUm * std::sin(angle);
       const double dv = g * kUm * std::cos(angle);
       DatumInterpolationOptions o;
       o.datum_length = l;
       std::vector<std::size_t> original;
-      const Result<Profile> r = InterpolateToDatumLength(Gap(du, dv), o,
-                                                         &original);
+      const Result<Profile> r = InterpolateToDatumLength(Gap(du, dv), o, &original);
       ASSERT_TRUE(r.ok()) << r.status().ToString();
       const std::size_t pieces = r->size() - 1;
       const double gap = std::hypot(du, dv);
       int k = 0;
       while ((std::size_t{1} << k) < pieces) ++k;
-      SCOPED_TRACE("g = " + std::to_string(g) + " um, pieces " +
-                   std::to_string(pieces));
-      EXPECT_EQ(pieces, std::size_t{1} << k);          // a power of two
-      EXPECT_LE(gap / std::ldexp(1.0, k), thr);         // short enough
+      SCOPED_TRACE("g = " + std::to_string(g) + " um, pieces " + std::to_string(pieces));
+      EXPECT_EQ(pieces, std::size_t{1} << k);    // a power of two
+      EXPECT_LE(gap / std::ldexp(1.0, k), thr);  // short enough
       if (k > 0) {
         EXPECT_GT(gap / std::ldexp(1.0, k - 1), thr);  // minimal
       }
       for (std::size_t i = 0; i < pieces; ++i) {
-        const double len = std::hypot(r->points[i + 1].u - r->points[i].u,
-                                      r->points[i + 1].v - r->points[i].v);
+        const double len =
+            std::hypot(r->points[i + 1].u - r->points[i].u, r->points[i + 1].v - r->points[i].v);
         EXPECT_NEAR(len, gap / pieces, 1e-15);
       }
       EXPECT_EQ(original, (std::vector<std::size_t>{0, pieces}));
@@ -76,8 +73,7 @@ TEST(InterpolateToDatumLengthTest, PieceCountIsExactlyTwoToTheK) {
 
 TEST(InterpolateToDatumLengthTest, MixedGapsAndDuplicates) {
   Profile p;
-  p.points = {{0, 0}, {0, 10 * kUm}, {0, 10 * kUm}, {0, 11 * kUm},
-              {-30 * kUm, 11 * kUm}};
+  p.points = {{0, 0}, {0, 10 * kUm}, {0, 10 * kUm}, {0, 11 * kUm}, {-30 * kUm, 11 * kUm}};
   DatumInterpolationOptions o;
   o.datum_length = 4 * kUm;
   std::vector<std::size_t> original;
@@ -102,8 +98,8 @@ TEST(InterpolateToDatumLengthTest, ZeroDatumLengthIsIdentity) {
 // the reversed interpolation bit for bit.
 TEST(InterpolateToDatumLengthTest, ReversalCommutesExactly) {
   Profile p;
-  p.points = {{0.1234567, 0.0456789}, {0.1234567 + 37.3 * kUm,
-                                       0.0456789 + 91.1 * kUm},
+  p.points = {{0.1234567, 0.0456789},
+              {0.1234567 + 37.3 * kUm, 0.0456789 + 91.1 * kUm},
               {0.1234567 - 3.3 * kUm, 0.0456789 + 99.9 * kUm}};
   Profile q = p;
   std::reverse(q.points.begin(), q.points.end());

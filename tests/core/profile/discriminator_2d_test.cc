@@ -27,11 +27,16 @@ constexpr double kUm = 1e-6;
 enum class Kind { kRough, kStaircase, kGroove, kDuplicates, kQuantized };
 const char* KindName(Kind k) {
   switch (k) {
-    case Kind::kRough: return "rough";
-    case Kind::kStaircase: return "staircase";
-    case Kind::kGroove: return "groove";
-    case Kind::kDuplicates: return "duplicates";
-    case Kind::kQuantized: return "quantized";
+    case Kind::kRough:
+      return "rough";
+    case Kind::kStaircase:
+      return "staircase";
+    case Kind::kGroove:
+      return "groove";
+    case Kind::kDuplicates:
+      return "duplicates";
+    case Kind::kQuantized:
+      return "quantized";
   }
   return "?";
 }
@@ -62,8 +67,7 @@ std::vector<ProfilePoint> RoughProfile(std::mt19937_64& rng, int n) {
 
 // Risers (u constant, v rising) and treads (u falling or rising, v
 // constant), with optional jitter.
-std::vector<ProfilePoint> StaircaseProfile(std::mt19937_64& rng, int steps,
-                                           bool jitter) {
+std::vector<ProfilePoint> StaircaseProfile(std::mt19937_64& rng, int steps, bool jitter) {
   std::vector<ProfilePoint> p;
   double u = 0, v = 0;
   p.push_back({u, v});
@@ -124,21 +128,19 @@ Case RandomCase(std::uint64_t seed) {
       p = GrooveProfile(rng, UniformInt(rng, 2, 120));
       break;
     case Kind::kDuplicates: {
-      std::vector<ProfilePoint> base = UniformInt(rng, 0, 1)
-                                           ? RoughProfile(rng, 60)
-                                           : GrooveProfile(rng, 60);
+      std::vector<ProfilePoint> base =
+          UniformInt(rng, 0, 1) ? RoughProfile(rng, 60) : GrooveProfile(rng, 60);
       for (std::size_t i = 0; i < base.size(); ++i) {
         p.push_back(base[i]);
         const int r = UniformInt(rng, 0, 5);
-        if (r == 0) p.push_back(base[i]);  // consecutive duplicate
+        if (r == 0) p.push_back(base[i]);               // consecutive duplicate
         if (r == 1 && i > 3) p.push_back(base[i - 3]);  // revisit
       }
       break;
     }
     case Kind::kQuantized: {
       // Multiples of 2 µm: many points exactly at distance r of a centre.
-      p = UniformInt(rng, 0, 1) ? RoughProfile(rng, 80)
-                                : StaircaseProfile(rng, 5, false);
+      p = UniformInt(rng, 0, 1) ? RoughProfile(rng, 80) : StaircaseProfile(rng, 5, false);
       for (ProfilePoint& q : p) {
         q.u = std::round(q.u / (2 * kUm)) * 2 * kUm;
         q.v = std::round(q.v / (2 * kUm)) * 2 * kUm;
@@ -157,13 +159,11 @@ Case RandomCase(std::uint64_t seed) {
   c.profile.points = p;
   Discriminator2DOptions& o = c.options;
   const int rk = UniformInt(rng, 0, 2);
-  o.hook_radius = rk == 0 ? 10 * kUm : rk == 1 ? 20 * kUm
-                                               : Uniform(rng, 3, 25) * kUm;
+  o.hook_radius = rk == 0 ? 10 * kUm : rk == 1 ? 20 * kUm : Uniform(rng, 3, 25) * kUm;
   o.theta_min = Uniform(rng, 0, 1.5);
   if (UniformInt(rng, 0, 2) == 0) {
     const double a = Uniform(rng, -kPi, kPi);
-    o.drag_direction = Uniform(rng, 0.1, 5) *
-                       Eigen::Vector2d(std::sin(a), std::cos(a));
+    o.drag_direction = Uniform(rng, 0.1, 5) * Eigen::Vector2d(std::sin(a), std::cos(a));
   }
   o.datum_length = UniformInt(rng, 0, 1) ? 0 : Uniform(rng, 1.5, 6) * kUm;
   o.include_boundary = UniformInt(rng, 0, 3) == 0;
@@ -194,16 +194,15 @@ std::vector<std::size_t> GraspableSegments(const Discriminator2DResult& r) {
 
 TEST(Discriminate2DTest, MatchesLiteralOracleOnRandomProfiles) {
   constexpr int kCases = 400;
-  std::size_t total_graspable = 0, total_contactable = 0, total_boundary = 0,
-              total_nonempty = 0, total_zero = 0;
+  std::size_t total_graspable = 0, total_contactable = 0, total_boundary = 0, total_nonempty = 0,
+              total_zero = 0;
   int reversed_cases = 0;
   for (int seed = 1; seed <= kCases; ++seed) {
     const Case c = RandomCase(seed);
-    SCOPED_TRACE("seed " + std::to_string(seed) + " (" + KindName(c.kind) +
-                 ", " + std::to_string(c.profile.size()) + " points)");
+    SCOPED_TRACE("seed " + std::to_string(seed) + " (" + KindName(c.kind) + ", " +
+                 std::to_string(c.profile.size()) + " points)");
     if (c.profile.size() < 2) continue;
-    const Result<Discriminator2DResult> fast =
-        Discriminate2D(c.profile, c.options);
+    const Result<Discriminator2DResult> fast = Discriminate2D(c.profile, c.options);
     ASSERT_TRUE(fast.ok()) << fast.status().ToString();
     const testing::LiteralResult2D lit =
         testing::LiteralDiscriminate2D(c.profile.points, LiteralFrom(c.options));
@@ -255,8 +254,7 @@ TEST(Discriminate2DTest, MatchesLiteralOracleOnRandomProfiles) {
     // input_to_profile maps every input sample onto itself.
     ASSERT_EQ(fast->input_to_profile.size(), c.profile.size());
     for (std::size_t i = 0; i < c.profile.size(); ++i) {
-      EXPECT_EQ(fast->profile.points[fast->input_to_profile[i]],
-                c.profile.points[i]);
+      EXPECT_EQ(fast->profile.points[fast->input_to_profile[i]], c.profile.points[i]);
     }
   }
   // The generator must exercise every branch, or the comparison is empty.
@@ -299,8 +297,7 @@ Profile Ziggurat() {
 }
 
 bool IsTread(const Profile& p, std::size_t i) {
-  return p.points[i].v == p.points[i + 1].v &&
-         p.points[i + 1].u < p.points[i].u;
+  return p.points[i].v == p.points[i + 1].v && p.points[i + 1].u < p.points[i].u;
 }
 
 TEST(Discriminate2DTest, StaircaseTreadsAreExactlyTheGraspableSegments) {
@@ -371,8 +368,7 @@ TEST(Discriminate2DTest, InterpolatedStaircaseLosesTheConcaveCorner) {
     if (!IsTread(p, i)) continue;
     // Distance of the segment's inner end from the tread's inner corner
     // (a multiple of 40 µm; the inner end is never the outer corner).
-    const double inner_u =
-        std::floor(p.points[i + 1].u / kStep + 1e-9) * kStep;
+    const double inner_u = std::floor(p.points[i + 1].u / kStep + 1e-9) * kStep;
     const double gap = p.points[i + 1].u - inner_u;
     if (gap >= 10 * kUm - 1e-12) expected.push_back(i);
   }
@@ -384,8 +380,7 @@ TEST(Discriminate2DTest, InterpolatedStaircaseLosesTheConcaveCorner) {
 // Properties.
 
 TEST(Discriminate2DTest, SmallerThetaMinNeverLosesGraspablePoints) {
-  const std::vector<double> thetas = {0.0, 0.2, 0.5, DegToRad(40),
-                                      DegToRad(50), 1.2, 1.5};
+  const std::vector<double> thetas = {0.0, 0.2, 0.5, DegToRad(40), DegToRad(50), 1.2, 1.5};
   std::size_t strict = 0;
   for (int seed = 1; seed <= 100; ++seed) {
     Case c = RandomCase(1000 + seed);
@@ -393,13 +388,11 @@ TEST(Discriminate2DTest, SmallerThetaMinNeverLosesGraspablePoints) {
     std::vector<std::size_t> previous;
     for (std::size_t k = 0; k < thetas.size(); ++k) {
       c.options.theta_min = thetas[k];
-      const Result<Discriminator2DResult> r =
-          Discriminate2D(c.profile, c.options);
+      const Result<Discriminator2DResult> r = Discriminate2D(c.profile, c.options);
       ASSERT_TRUE(r.ok());
       const std::vector<std::size_t>& now = r->graspable_points;
       if (k > 0) {
-        EXPECT_TRUE(std::includes(previous.begin(), previous.end(),
-                                  now.begin(), now.end()))
+        EXPECT_TRUE(std::includes(previous.begin(), previous.end(), now.begin(), now.end()))
             << "seed " << seed << " theta_min " << thetas[k];
         strict += now.size() < previous.size();
       }
@@ -428,14 +421,11 @@ TEST(Discriminate2DTest, ReversedInputGivesTheSameGraspableSet) {
     // Mapped through the input indices: sample i of one is sample N-1-i of
     // the other.
     const std::size_t n = p.size();
-    std::set<std::size_t> ga(a->graspable_points.begin(),
-                             a->graspable_points.end());
-    std::set<std::size_t> gb(b->graspable_points.begin(),
-                             b->graspable_points.end());
+    std::set<std::size_t> ga(a->graspable_points.begin(), a->graspable_points.end());
+    std::set<std::size_t> gb(b->graspable_points.begin(), b->graspable_points.end());
     for (std::size_t i = 0; i < n; ++i) {
       EXPECT_EQ(a->input_to_profile[i], b->input_to_profile[n - 1 - i]);
-      EXPECT_EQ(ga.count(a->input_to_profile[i]),
-                gb.count(b->input_to_profile[n - 1 - i]));
+      EXPECT_EQ(ga.count(a->input_to_profile[i]), gb.count(b->input_to_profile[n - 1 - i]));
     }
     ++compared;
   }
@@ -493,15 +483,13 @@ TEST(Discriminate2DTest, DragUpwardCatchesDownwardFacets) {
 TEST(Discriminate2DTest, InsideOnlyBelowROneMinusTau) {
   const double r = 10 * kUm;
   for (const auto& [factor, empty] :
-       std::vector<std::pair<double, bool>>{{1 - 0.5e-9, true},
-                                            {1 - 2e-9, false},
-                                            {1.0, true}}) {
+       std::vector<std::pair<double, bool>>{{1 - 0.5e-9, true}, {1 - 2e-9, false}, {1.0, true}}) {
     Profile p;
     // Vertical segment from (0, 0) to (0, 100 µm): m = (1, 0); the centre of
     // the lower end is (r, 0)... put the probe r*factor above the upper
     // centre (r, 100 µm), and extend the profile so nothing is boundary.
-    p.points = {{0, -50 * kUm}, {0, 0}, {0, 100 * kUm},
-                {r, 100 * kUm + r * factor}, {0, 300 * kUm}};
+    p.points = {
+        {0, -50 * kUm}, {0, 0}, {0, 100 * kUm}, {r, 100 * kUm + r * factor}, {0, 300 * kUm}};
     Discriminator2DOptions o;
     o.theta_min = 0;
     const Result<Discriminator2DResult> res = Discriminate2D(p, o);
@@ -512,8 +500,7 @@ TEST(Discriminate2DTest, InsideOnlyBelowROneMinusTau) {
 
 TEST(Discriminate2DTest, DuplicatesGiveZeroLengthSegments) {
   Profile p;
-  p.points = {{0, 0}, {0, 50 * kUm}, {0, 50 * kUm}, {-30 * kUm, 50 * kUm},
-              {-30 * kUm, 120 * kUm}};
+  p.points = {{0, 0}, {0, 50 * kUm}, {0, 50 * kUm}, {-30 * kUm, 50 * kUm}, {-30 * kUm, 120 * kUm}};
   const Result<Discriminator2DResult> r = Discriminate2D(p, {});
   ASSERT_TRUE(r.ok());
   EXPECT_TRUE(r->segments[1].zero_length);
@@ -536,8 +523,7 @@ Profile TwoPoints() {
   return p;
 }
 
-void ExpectInvalid(const Discriminator2DOptions& o, const Profile& p,
-                   const std::string& field) {
+void ExpectInvalid(const Discriminator2DOptions& o, const Profile& p, const std::string& field) {
   const Result<Discriminator2DResult> r = Discriminate2D(p, o);
   ASSERT_FALSE(r.ok()) << field;
   EXPECT_EQ(r.status().code(), StatusCode::kInvalidArgument) << field;
@@ -557,9 +543,8 @@ TEST(Discriminate2DTest, RejectsInvalidOptions) {
     o.theta_min = bad;
     ExpectInvalid(o, TwoPoints(), "theta_min");
   }
-  for (const Eigen::Vector2d& bad :
-       {Eigen::Vector2d(0, 0), Eigen::Vector2d(nan, -1),
-        Eigen::Vector2d(0, -inf), Eigen::Vector2d(inf, 0)}) {
+  for (const Eigen::Vector2d& bad : {Eigen::Vector2d(0, 0), Eigen::Vector2d(nan, -1),
+                                     Eigen::Vector2d(0, -inf), Eigen::Vector2d(inf, 0)}) {
     Discriminator2DOptions o;
     o.drag_direction = bad;
     ExpectInvalid(o, TwoPoints(), "drag_direction");

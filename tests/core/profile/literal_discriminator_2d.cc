@@ -63,8 +63,7 @@ LiteralResult2D LiteralDiscriminate2D(const std::vector<ProfilePoint>& input,
     const Eigen::Vector2d t(du / len, dv / len);
     const Eigen::Vector2d m(t.y(), -t.x());
     const Eigen::Vector2d o1(P[i].u + o.r * m.x(), P[i].v + o.r * m.y());
-    const Eigen::Vector2d o2(P[i + 1].u + o.r * m.x(),
-                             P[i + 1].v + o.r * m.y());
+    const Eigen::Vector2d o2(P[i + 1].u + o.r * m.x(), P[i + 1].v + o.r * m.y());
     s.empty = true;
     for (const ProfilePoint& q : P) {
       for (const Eigen::Vector2d& c : {o1, o2}) {
@@ -74,8 +73,7 @@ LiteralResult2D LiteralDiscriminate2D(const std::vector<ProfilePoint>& input,
       }
     }
     for (const Eigen::Vector2d& c : {o1, o2}) {
-      if (c.y() < v_min + o.r * (1 - o.tau) ||
-          c.y() > v_max - o.r * (1 - o.tau)) {
+      if (c.y() < v_min + o.r * (1 - o.tau) || c.y() > v_max - o.r * (1 - o.tau)) {
         s.boundary = true;
       }
     }

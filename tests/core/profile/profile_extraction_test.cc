@@ -131,8 +131,7 @@ TEST(ExtractProfileTest, BinsAverageAlongTheLine) {
   for (std::size_t b = 0; b < 11; ++b) {
     double su = 0, sv = 0;
     int count = 0;
-    for (std::size_t row = 2 * b; row <= std::min<std::size_t>(2 * b + 1, 20);
-         ++row) {
+    for (std::size_t row = 2 * b; row <= std::min<std::size_t>(2 * b + 1, 20); ++row) {
       for (double x : {-kSpacing, 0.0, kSpacing}) {
         const double y = static_cast<double>(row) * kSpacing;
         su += Height(x, y);
@@ -147,8 +146,8 @@ TEST(ExtractProfileTest, BinsAverageAlongTheLine) {
 
 TEST(ExtractProfileTest, SkipsNonFinitePoints) {
   PointPatch patch = Grid();
-  patch.points[5].z() = std::nan("");          // row 0, col 5 (x = 0)
-  patch.points[11 + 5].y() = INFINITY;         // row 1, col 5
+  patch.points[5].z() = std::nan("");   // row 0, col 5 (x = 0)
+  patch.points[11 + 5].y() = INFINITY;  // row 1, col 5
   ProfileExtractionStats stats;
   const Result<Profile> r = ExtractProfile(patch, {}, &stats);
   ASSERT_TRUE(r.ok());

@@ -16,16 +16,15 @@ namespace {
 using Surface = std::function<double(double, double)>;
 
 // Organized w x h patch: node (c, r) at origin + c * a + r * b, z = f(x, y).
-PointPatch MakeGrid(std::size_t w, std::size_t h, Eigen::Vector2d origin,
-                    Eigen::Vector2d a, Eigen::Vector2d b, const Surface& f) {
+PointPatch MakeGrid(std::size_t w, std::size_t h, Eigen::Vector2d origin, Eigen::Vector2d a,
+                    Eigen::Vector2d b, const Surface& f) {
   PointPatch p;
   p.width = w;
   p.height = h;
   p.source = "grid";
   for (std::size_t r = 0; r < h; ++r) {
     for (std::size_t c = 0; c < w; ++c) {
-      const Eigen::Vector2d xy =
-          origin + static_cast<double>(c) * a + static_cast<double>(r) * b;
+      const Eigen::Vector2d xy = origin + static_cast<double>(c) * a + static_cast<double>(r) * b;
       p.points.emplace_back(xy.x(), xy.y(), f(xy.x(), xy.y()));
     }
   }
@@ -149,8 +148,7 @@ TEST(Bicubic, ReproducesNodesExactly) {
   ASSERT_EQ(out->height, 33u);
   for (std::size_t r = 0; r < in.height; ++r) {
     for (std::size_t c = 0; c < in.width; ++c) {
-      ASSERT_EQ(out->points[(2 * r) * out->width + 2 * c].z(),
-                in.points[r * in.width + c].z())
+      ASSERT_EQ(out->points[(2 * r) * out->width + 2 * c].z(), in.points[r * in.width + c].z())
           << c << "," << r;
     }
   }
@@ -159,8 +157,8 @@ TEST(Bicubic, ReproducesNodesExactly) {
 // Resamples `in` at `spacing` with bicubic and compares with f at every
 // output node; returns max |error| over nodes at least `margin` from the
 // input's x, y bounds.
-double MaxBicubicError(const PointPatch& in, double spacing, const Surface& f,
-                       double margin, std::size_t* compared) {
+double MaxBicubicError(const PointPatch& in, double spacing, const Surface& f, double margin,
+                       std::size_t* compared) {
   ResampleOptions opt;
   opt.spacing_m = spacing;
   opt.method = ResampleMethod::kBicubic;
@@ -171,8 +169,8 @@ double MaxBicubicError(const PointPatch& in, double spacing, const Surface& f,
   double err = 0.0;
   *compared = 0;
   for (const auto& p : out->points) {
-    if (p.x() < b.x_min + margin || p.x() > b.x_max - margin ||
-        p.y() < b.y_min + margin || p.y() > b.y_max - margin) {
+    if (p.x() < b.x_min + margin || p.x() > b.x_max - margin || p.y() < b.y_min + margin ||
+        p.y() > b.y_max - margin) {
       continue;
     }
     err = std::max(err, std::abs(p.z() - f(p.x(), p.y())));

@@ -86,8 +86,7 @@ TEST(CropToRect, Errors) {
 
   r = CropToRect(in, Rect{2.0, 1.0, 0.0, 1.0});
   EXPECT_EQ(r.status().code(), StatusCode::kInvalidArgument);
-  EXPECT_NE(r.status().message().find("crop.x_min"), std::string::npos)
-      << r.status().message();
+  EXPECT_NE(r.status().message().find("crop.x_min"), std::string::npos) << r.status().message();
 
   r = CropToRect(in, Rect{0.0, 1.0, 0.5, 0.25});
   EXPECT_EQ(r.status().code(), StatusCode::kInvalidArgument);
@@ -106,8 +105,7 @@ TEST(CropToRect, Errors) {
   bad.points[9].y() = nan;
   r = CropToRect(bad, Rect{0, 10, 0, 10});
   EXPECT_EQ(r.status().code(), StatusCode::kInvalidArgument);
-  EXPECT_NE(r.status().message().find("point 9"), std::string::npos)
-      << r.status().message();
+  EXPECT_NE(r.status().message().find("point 9"), std::string::npos) << r.status().message();
 }
 
 TEST(Rect, ContainsIsClosedAndRejectsNan) {

@@ -65,9 +65,9 @@ TEST(NeighbourGrid, ClustersDuplicatesAndLines) {
   std::mt19937_64 rng(2);
   std::normal_distribution<double> g(0.0, 1e-5);
   std::vector<Eigen::Vector3d> pts;
-  for (int i = 0; i < 500; ++i) pts.emplace_back(g(rng), g(rng), 0.0);          // cluster
+  for (int i = 0; i < 500; ++i) pts.emplace_back(g(rng), g(rng), 0.0);         // cluster
   for (int i = 0; i < 500; ++i) pts.emplace_back(1e-2 + g(rng), g(rng), 1.0);  // cluster
-  for (int i = 0; i < 50; ++i) pts.emplace_back(5e-3, 5e-3, 2.0);             // duplicates
+  for (int i = 0; i < 50; ++i) pts.emplace_back(5e-3, 5e-3, 2.0);              // duplicates
   ExpectMatchesBruteForce(pts, Queries(rng, -2e-3, 1.2e-2, 200), 20);
 
   std::vector<Eigen::Vector3d> line;  // all on one x, y line: a 1-D grid

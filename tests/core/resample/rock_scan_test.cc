@@ -67,13 +67,12 @@ double RmsAfterPlaneRemoval(const PointPatch& p) {
   const Eigen::Vector3d c = ata.ldlt().solve(atb);
   double sum = 0.0;
   for (const auto& q : p.points) {
-    const double r = q.z() - mean.z() - c[0] - c[1] * (q.x() - mean.x()) -
-                     c[2] * (q.y() - mean.y());
+    const double r =
+        q.z() - mean.z() - c[0] - c[1] * (q.x() - mean.x()) - c[2] * (q.y() - mean.y());
     sum += r * r;
   }
   return std::sqrt(sum / static_cast<double>(p.size()));
 }
-
 
 class RockScanTest : public ::testing::Test {
  protected:
@@ -120,8 +119,8 @@ TEST_F(RockScanTest, ResampledTo0p2mmKeepsTheRms) {
   const double rms_in = RmsAfterPlaneRemoval(RockScan());
   const double rms_out = RmsAfterPlaneRemoval(*out);
   EXPECT_NEAR(rms_out, rms_in, 0.1 * rms_in);
-  std::printf("0.2 mm: %zu x %zu grid, %zu holes, RMS %.4f mm (input %.4f)\n",
-              rep.grid_width, rep.grid_height, rep.holes, rms_out * 1e3, rms_in * 1e3);
+  std::printf("0.2 mm: %zu x %zu grid, %zu holes, RMS %.4f mm (input %.4f)\n", rep.grid_width,
+              rep.grid_height, rep.holes, rms_out * 1e3, rms_in * 1e3);
 }
 
 TEST_F(RockScanTest, FitStaysCloseToTheMeasuredPoints) {

@@ -73,7 +73,9 @@ TEST(ScatteredInterpolation, ReproducesPlaneAndQuadraticOnJitteredPoints) {
 TEST(ScatteredInterpolation, DoesNotReproduceCubics) {
   // The exactness above is a property of the quadratic basis, not a
   // tautology: a cubic term leaves an error.
-  const Surface cubic = [](double x, double y) { return 1e4 * (x - 0.05) * (x - 0.05) * (x - 0.05); };
+  const Surface cubic = [](double x, double y) {
+    return 1e4 * (x - 0.05) * (x - 0.05) * (x - 0.05);
+  };
   const PointPatch in = Jittered(30, 1e-4, cubic, 4);
   Result<ScatteredInterpolator> interp = ScatteredInterpolator::Create(in, {});
   ASSERT_TRUE(interp.ok());
@@ -90,8 +92,7 @@ TEST(ScatteredInterpolation, DoesNotReproduceCubics) {
 std::vector<std::uint32_t> NearestSet(const NeighbourGrid& grid, double x, double y,
                                       std::size_t k) {
   std::vector<NeighbourGrid::Neighbour> nb(k);
-  const std::size_t n =
-      grid.Nearest(x, y, k, std::numeric_limits<double>::infinity(), nb.data());
+  const std::size_t n = grid.Nearest(x, y, k, std::numeric_limits<double>::infinity(), nb.data());
   std::vector<std::uint32_t> idx;
   for (std::size_t i = 0; i < n; ++i) idx.push_back(nb[i].index);
   std::sort(idx.begin(), idx.end());
@@ -131,7 +132,10 @@ TEST(ScatteredInterpolation, IsContinuousWhereTheNeighbourSetChanges) {
     for (int it = 0; it < 200 && b - a > 4e-16; ++it) {
       const double m = 0.5 * (a + b);
       at(m, &x, &y);
-      if (NearestSet(grid, x, y, k) == prev) a = m; else b = m;
+      if (NearestSet(grid, x, y, k) == prev)
+        a = m;
+      else
+        b = m;
     }
     double za, zb;
     at(a, &x, &y);
@@ -247,8 +251,7 @@ TEST(ScatteredInterpolation, OptionErrors) {
   EXPECT_EQ(code({.neighbours = 5}), StatusCode::kInvalidArgument);
   EXPECT_EQ(code({.neighbours = 65}), StatusCode::kInvalidArgument);
   EXPECT_EQ(code({.neighbours = 16, .max_gap_m = -1.0}), StatusCode::kInvalidArgument);
-  EXPECT_EQ(code({.neighbours = 16, .max_gap_m = std::nan("")}),
-            StatusCode::kInvalidArgument);
+  EXPECT_EQ(code({.neighbours = 16, .max_gap_m = std::nan("")}), StatusCode::kInvalidArgument);
   EXPECT_TRUE(ScatteredInterpolator::Create(in, {.neighbours = 6}).ok());
   EXPECT_TRUE(ScatteredInterpolator::Create(in, {.neighbours = 64}).ok());
   Result<ScatteredInterpolator> r = ScatteredInterpolator::Create(in, {.neighbours = 5});

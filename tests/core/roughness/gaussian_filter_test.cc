@@ -46,8 +46,7 @@ double InteriorTransmission(const std::vector<double>& u, const std::vector<doub
 
 TEST(GaussianFilterTest, WeightFunctionAndTransmissionFormula) {
   EXPECT_NEAR(kGaussianFilterAlpha, std::sqrt(std::log(2.0) / kPi), 1e-16);
-  EXPECT_NEAR(GaussianFilterWeight(0, kCutoff), 1.0 / (kGaussianFilterAlpha * kCutoff),
-              1e-6);
+  EXPECT_NEAR(GaussianFilterWeight(0, kCutoff), 1.0 / (kGaussianFilterAlpha * kCutoff), 1e-6);
   // The weight integrates to one.
   const double dx = kCutoff / 1000;
   double integral = 0;

@@ -50,8 +50,8 @@ TEST(ProfileRoughnessTest, SineGivesAnalyticRaRq) {
   EXPECT_NEAR(q.max_peak_m / a, 1.0, 1e-6);
   EXPECT_NEAR(q.max_valley_m / a, 1.0, 1e-6);
   EXPECT_NEAR(q.max_height_m / (2 * a), 1.0, 1e-6);
-  EXPECT_NEAR(q.skewness, 0.0, 1e-9);   // symmetric profile
-  EXPECT_NEAR(q.kurtosis, 1.5, 1e-9);   // mean sin^4 / (mean sin^2)^2 = 3/8 / 1/4
+  EXPECT_NEAR(q.skewness, 0.0, 1e-9);  // symmetric profile
+  EXPECT_NEAR(q.kurtosis, 1.5, 1e-9);  // mean sin^4 / (mean sin^2)^2 = 3/8 / 1/4
   EXPECT_EQ(r->signal, "primary");
   EXPECT_EQ(r->num_samples, p.u.size());
   EXPECT_FALSE(r->plane_removed);
@@ -156,7 +156,9 @@ TEST(ProfileRoughnessTest, GaussianFilterReportsRoughnessSignal) {
   Result<RoughnessReport> r = ComputeProfileRoughness(u, z, o);
   ASSERT_TRUE(r.ok()) << r.status().ToString();
   EXPECT_TRUE(r->gaussian_filtered);
-  EXPECT_EQ(r->signal, "roughness (Gaussian \xCE\xBB" "c=80 \xC2\xB5m)");
+  EXPECT_EQ(r->signal,
+            "roughness (Gaussian \xCE\xBB"
+            "c=80 \xC2\xB5m)");
   EXPECT_NEAR(r->parameters.rms_m / (a_short / std::sqrt(2.0)), 1.0, 0.01);
   EXPECT_NEAR(r->parameters.kurtosis, 1.5, 0.03);
 
@@ -246,7 +248,7 @@ TEST(ArealRoughnessTest, SineWallGivesAnalyticSaSq) {
   o.spacing_m = o.wavelength_m / 2000;  // 2000 samples per period
   o.nx = 4000;                          // two whole periods
   o.ny = 3;
-  o.phase_rad = kPi / 2;                // even about x = 0: no fitted tilt
+  o.phase_rad = kPi / 2;  // even about x = 0: no fitted tilt
   const PointPatch wall = MakeSineWall(o);
   Result<RoughnessReport> r = ComputeArealRoughness(wall);
   ASSERT_TRUE(r.ok()) << r.status().ToString();
@@ -291,7 +293,9 @@ TEST(ArealRoughnessTest, GaussianFilterOnOrganizedGrid) {
   Result<RoughnessReport> primary = ComputeArealRoughness(wall);
   ASSERT_TRUE(rough.ok()) << rough.status().ToString();
   ASSERT_TRUE(primary.ok());
-  EXPECT_EQ(rough->signal, "roughness (Gaussian \xCE\xBB" "c=100 \xC2\xB5m)");
+  EXPECT_EQ(rough->signal,
+            "roughness (Gaussian \xCE\xBB"
+            "c=100 \xC2\xB5m)");
   EXPECT_TRUE(rough->gaussian_filtered);
   EXPECT_EQ(rough->gaussian_cutoff_m, cutoff);
   EXPECT_GT(primary->parameters.rms_m, 40e-6);

@@ -47,8 +47,8 @@ double OneOverELag(const PointPatch& p, bool along_x) {
     if (cur <= std::exp(-1.0)) {
       // ACF = exp(-tau^2/lambda^2): -log ACF is linear in tau^2.
       const double a = -std::log(prev), b = -std::log(std::max(cur, 1e-12));
-      const double t2 = (k - 1.0) * (k - 1.0) +
-                        (1.0 - a) / (b - a) * (k * k - (k - 1.0) * (k - 1.0));
+      const double t2 =
+          (k - 1.0) * (k - 1.0) + (1.0 - a) / (b - a) * (k * k - (k - 1.0) * (k - 1.0));
       return std::sqrt(t2);
     }
     prev = cur;
@@ -267,7 +267,7 @@ TEST(SineWallTest, MatchesFormulaAlongXAndY) {
 TEST(LedgeWallTest, UpwardFacingStepWithSampledFace) {
   LedgeWallOptions o;
   o.nx = 6;
-  o.ny = 10;                // rows at y = (j - 4.5) * 4 µm: 5 below, 5 above 0
+  o.ny = 10;  // rows at y = (j - 4.5) * 4 µm: 5 below, 5 above 0
   o.spacing_m = 4e-6;
   o.step_height_m = 10e-6;  // ceil(10 / 4) = 3 face intervals, 4 face rows
   const PointPatch p = MakeLedgeWall(o);
@@ -305,16 +305,15 @@ TEST(LedgeWallTest, GridRowOnTheStepIsReplacedAndNegativeStep) {
   const PointPatch p = MakeLedgeWall(o);
   ASSERT_EQ(p.height, 2u + 5u + 2u);
   EXPECT_EQ(p.points[0].z(), -8e-6);
-  EXPECT_EQ(p.points[2 * 3].z(), -8e-6);       // face top row, at y = 0
+  EXPECT_EQ(p.points[2 * 3].z(), -8e-6);  // face top row, at y = 0
   EXPECT_EQ(p.points[2 * 3].y(), 0.0);
-  EXPECT_EQ(p.points[6 * 3].z(), 0.0);         // face bottom row
+  EXPECT_EQ(p.points[6 * 3].z(), 0.0);  // face bottom row
   EXPECT_EQ(p.points[8 * 3].z(), 0.0);
   EXPECT_EQ(p.points[8 * 3].y(), 8e-6);
 }
 
 TEST(HeightFieldWallTest, GenericAndInvalid) {
-  const PointPatch p =
-      MakeHeightFieldWall(3, 2, 1e-6, [](double x, double y) { return x * y; });
+  const PointPatch p = MakeHeightFieldWall(3, 2, 1e-6, [](double x, double y) { return x * y; });
   ASSERT_EQ(p.size(), 6u);
   EXPECT_DOUBLE_EQ(p.points[5].z(), 1e-6 * 0.5e-6);
   EXPECT_TRUE(MakeHeightFieldWall(0, 2, 1e-6, [](double, double) { return 0.0; }).empty());

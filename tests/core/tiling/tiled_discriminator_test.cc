@@ -2,18 +2,19 @@
 // bit for bit (contacts with triangle, centre and normal; contactable and
 // boundary counts; graspable triangles and points per direction), and a
 // halo of 0 must be caught as different (proof the comparison bites).
-#include <gtest/gtest.h>
+#include "clawplan/tiling/tiled_discriminator.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
 
+#include <gtest/gtest.h>
+
 #include "clawplan/discriminator/discriminator_3d.h"
-#include "core/discriminator/oracle_cases.h"
 #include "clawplan/synth/synthetic_wall.h"
-#include "clawplan/tiling/tiled_discriminator.h"
 #include "clawplan/units.h"
+#include "core/discriminator/oracle_cases.h"
 
 namespace clawplan {
 namespace {
@@ -94,19 +95,16 @@ TilingOptions Concurrent(TilingOptions t, int concurrent) {
   return t;
 }
 
-const CaseKind kKinds[] = {CaseKind::kGriddedRough, CaseKind::kJitteredRough,
-                           CaseKind::kFlatPlane,    CaseKind::kTiltedPlane,
-                           CaseKind::kDuplicates,   CaseKind::kCluster,
-                           CaseKind::kLedge,        CaseKind::kOverhang,
-                           CaseKind::kCrest};
+const CaseKind kKinds[] = {CaseKind::kGriddedRough, CaseKind::kJitteredRough, CaseKind::kFlatPlane,
+                           CaseKind::kTiltedPlane,  CaseKind::kDuplicates,    CaseKind::kCluster,
+                           CaseKind::kLedge,        CaseKind::kOverhang,      CaseKind::kCrest};
 
 TEST(TiledDiscriminator, EqualsUntiledOnSeededOracleCases) {
   struct P {
     double r, theta;
     bool include_boundary;
   };
-  const P params[] = {{10e-6, 40, false}, {14e-6, 50, false}, {7e-6, 23, true},
-                      {20e-6, 62, true}};
+  const P params[] = {{10e-6, 40, false}, {14e-6, 50, false}, {7e-6, 23, true}, {20e-6, 62, true}};
   std::size_t compared = 0, nonvacuous = 0;
   for (CaseKind kind : kKinds) {
     for (std::uint64_t seed = 1; seed <= 5; ++seed) {
@@ -166,14 +164,13 @@ TEST(TiledDiscriminator, EqualsUntiledOn200x200RoughWall) {
       TiledStats ts;
       auto got = DiscriminateTiled(wall.points, o, t, &ts);
       ASSERT_TRUE(got.ok());
-      EXPECT_EQ(Diff(*want, *got), "") << "boundary=" << include_boundary
-                                       << " tiles=" << ts.tiles;
-      std::printf("200x200 boundary=%d tiles=%d points/tile-sum=%zu contacts=%zu "
-                  "boundary_contacts=%zu graspable_points[d0]=%zu untiled %.3fs tiled %.3fs\n",
-                  include_boundary, ts.tiles, ts.tile_points, got->contacts.contacts.size(),
-                  got->contacts.stats.boundary_contacts,
-                  got->directions[0].graspable_points.size(), want->summary.total_s,
-                  got->summary.total_s);
+      EXPECT_EQ(Diff(*want, *got), "") << "boundary=" << include_boundary << " tiles=" << ts.tiles;
+      std::printf(
+          "200x200 boundary=%d tiles=%d points/tile-sum=%zu contacts=%zu "
+          "boundary_contacts=%zu graspable_points[d0]=%zu untiled %.3fs tiled %.3fs\n",
+          include_boundary, ts.tiles, ts.tile_points, got->contacts.contacts.size(),
+          got->contacts.stats.boundary_contacts, got->directions[0].graspable_points.size(),
+          want->summary.total_s, got->summary.total_s);
     }
   }
 }

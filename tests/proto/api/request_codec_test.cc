@@ -2,15 +2,16 @@
 // api::DecodeAnalyzeRequest / DecodePlanJob that the end-to-end tables in
 // tests/service do not reach gives its code and names its field (rows of
 // tests/BAD_INPUTS.md, "Handled but not tested" until these tests).
-#include <gtest/gtest.h>
+#include "api/request_codec.h"
 
 #include <functional>
 #include <limits>
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "api/plan_codec.h"
-#include "api/request_codec.h"
 #include "api/tile_codec.h"
 #include "clawplan/tiling/tiled_discriminator.h"
 #include "support/wall_requests.h"
@@ -41,10 +42,14 @@ TEST(RequestCodec, BadFieldsAreInvalidArgumentNamingTheField) {
   ASSERT_TRUE(DecodeAnalyzeRequest(good, RequestLimits()).ok());
   const std::vector<Bad> cases = {
       {"footprint NaN",
-       [](AnalyzeRequest& r) { SetRect(r.mutable_discriminator()->mutable_footprint(), kNaN, 1, 0, 1); },
+       [](AnalyzeRequest& r) {
+         SetRect(r.mutable_discriminator()->mutable_footprint(), kNaN, 1, 0, 1);
+       },
        "discriminator.footprint: bounds must be finite"},
       {"footprint inverted",
-       [](AnalyzeRequest& r) { SetRect(r.mutable_discriminator()->mutable_footprint(), 1, 0, 0, 1); },
+       [](AnalyzeRequest& r) {
+         SetRect(r.mutable_discriminator()->mutable_footprint(), 1, 0, 0, 1);
+       },
        "discriminator.footprint: need x_min_m < x_max_m and y_min_m < y_max_m"},
       {"crop infinite", [](AnalyzeRequest& r) { SetRect(r.mutable_crop(), 0, kInf, 0, 1); },
        "crop: bounds must be finite"},

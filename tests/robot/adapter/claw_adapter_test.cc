@@ -19,13 +19,13 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "robot/sim/plant_modbus_server.h"
-#include "robot/sim/simulated_plant.h"
-#include "core/claw/claw_test_walls.h"
 #include "clawplan/claw/claw_model_json.h"
 #include "clawplan/io/scan_reader.h"
 #include "clawplan/synth/synthetic_wall.h"
+#include "core/claw/claw_test_walls.h"
 #include "pipe_process.h"
+#include "robot/sim/plant_modbus_server.h"
+#include "robot/sim/simulated_plant.h"
 #include "support/server_process.h"
 #include "support/temp_dir.h"
 
@@ -182,10 +182,10 @@ TEST(ClawAdapterTest, PlanEventCarriesTheBestFeasiblePose) {
   const std::string scan = dir.File("two_band.xyz");
   ASSERT_TRUE(WriteXyz(scan, testing_claw::TwoBandWall(72, 58e-6, -58e-6)).ok());
   const std::string claw = dir.Write("claw.json", ClawModelToJson(testing_claw::SmallClaw()));
-  Adapter adapter({"--server", server.address(), "--modbus", plant.address(), "--scans", scan,
-                   "--claw", claw, "--position-step", "4e-6", "--min-separation", "20e-6",
-                   "--top", "3"},
-                  dir.File("adapter.err"));
+  Adapter adapter(
+      {"--server", server.address(), "--modbus", plant.address(), "--scans", scan, "--claw", claw,
+       "--position-step", "4e-6", "--min-separation", "20e-6", "--top", "3"},
+      dir.File("adapter.err"));
   std::optional<json> plan =
       adapter.WaitFor([](const json& j) { return j["event"] == "plan"; }, 60s);
   ASSERT_TRUE(plan) << adapter.Dump() << ReadFile(dir.File("adapter.err"));
@@ -198,8 +198,7 @@ TEST(ClawAdapterTest, PlanEventCarriesTheBestFeasiblePose) {
 // grasp_server on a fixed port, so it can come back on the same address.
 std::unique_ptr<PipeProcess> StartServerOn(int port, const std::string& err) {
   auto p = std::make_unique<PipeProcess>(
-      std::vector<std::string>{GRASP_SERVER, "--listen", "127.0.0.1:" + std::to_string(port)},
-      err);
+      std::vector<std::string>{GRASP_SERVER, "--listen", "127.0.0.1:" + std::to_string(port)}, err);
   std::optional<std::string> line = p->ReadLine(20s);
   EXPECT_TRUE(line && line->find("listening on") != std::string::npos)
       << (line ? *line : "no line") << ReadFile(err);
@@ -230,7 +229,9 @@ TEST(ClawAdapterTest, PlannerRestartMidStreamAnswersEachPatchOnceAndClawKeepsHol
   ASSERT_NE(server->SignalAndWait(SIGKILL, 5s), -1);
   server.reset();
   ASSERT_TRUE(adapter.WaitFor(
-      [](const json& j) { return j["event"] == "link" && j["link"] == "planner" && j["up"] == false; },
+      [](const json& j) {
+        return j["event"] == "link" && j["link"] == "planner" && j["up"] == false;
+      },
       20s))
       << adapter.Dump();
   std::this_thread::sleep_for(1s);
@@ -283,7 +284,9 @@ TEST(ClawAdapterTest, ModbusServerStoppedIsALinkFaultAndNeverVents) {
 
   plant.server->Stop();
   ASSERT_TRUE(adapter.WaitFor(
-      [](const json& j) { return j["event"] == "link" && j["link"] == "modbus" && j["up"] == false; },
+      [](const json& j) {
+        return j["event"] == "link" && j["link"] == "modbus" && j["up"] == false;
+      },
       10s))
       << adapter.Dump();
   ASSERT_TRUE(adapter.WaitFor(
@@ -314,7 +317,9 @@ TEST(ClawAdapterTest, ModbusServerStoppedIsALinkFaultAndNeverVents) {
   ASSERT_TRUE(back.ok()) << back.status().ToString();
   plant.server = std::move(back).value();
   ASSERT_TRUE(adapter.WaitFor(
-      [](const json& j) { return j["event"] == "link" && j["link"] == "modbus" && j["up"] == true; },
+      [](const json& j) {
+        return j["event"] == "link" && j["link"] == "modbus" && j["up"] == true;
+      },
       10s))
       << adapter.Dump();
   ASSERT_TRUE(adapter.WaitState("holding", 10s)) << adapter.Dump();

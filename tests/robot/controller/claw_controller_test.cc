@@ -3,13 +3,13 @@
 // release interlock, emergency stop, and the event log.
 #include "robot/controller/claw_controller.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <chrono>
 #include <memory>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "fake_cylinder_io.h"
 
@@ -106,9 +106,8 @@ TEST_F(ClawControllerTest, FullCycle) {
     EXPECT_FALSE(io_.inflate_open(i));
   }
   EXPECT_EQ(StatePath(),
-            (std::vector<ClawState>{ClawState::kIdle, ClawState::kPressurising,
-                                    ClawState::kHolding, ClawState::kReleasing,
-                                    ClawState::kIdle}));
+            (std::vector<ClawState>{ClawState::kIdle, ClawState::kPressurising, ClawState::kHolding,
+                                    ClawState::kReleasing, ClawState::kIdle}));
   EXPECT_EQ(CountEvents(ControlEventKind::kCommand), 2);  // Grasp, Release
   EXPECT_EQ(ctl_->fault().kind, FaultKind::kNone);
 }
@@ -165,8 +164,7 @@ TEST_F(ClawControllerTest, LeakBeyondCapacityFaultsWithoutVenting) {
   EXPECT_EQ(ctl_->state(), ClawState::kHoldingDegraded);
   EXPECT_EQ(ctl_->fault().kind, FaultKind::kPressureLow);
   EXPECT_EQ(ctl_->fault().cylinder, 3);
-  EXPECT_NE(ctl_->fault().message.find("cylinder 3"), std::string::npos)
-      << ctl_->fault().message;
+  EXPECT_NE(ctl_->fault().message.find("cylinder 3"), std::string::npos) << ctl_->fault().message;
   EXPECT_EQ(io_.vent_open_commands(), 0);
   for (int i = 0; i < kCylinderCount; ++i) EXPECT_FALSE(io_.vent_open(i));
   EXPECT_TRUE(io_.inflate_open(3));  // still trying to keep the force

@@ -64,10 +64,9 @@ void FakeCylinderIo::Step(std::chrono::milliseconds dt) {
 }
 
 int FakeCylinderIo::vent_open_commands() const {
-  return static_cast<int>(std::count_if(
-      commands_.begin(), commands_.end(), [](const Command& c) {
-        return c.kind == Command::kVent && c.on;
-      }));
+  return static_cast<int>(std::count_if(commands_.begin(), commands_.end(), [](const Command& c) {
+    return c.kind == Command::kVent && c.on;
+  }));
 }
 
 }  // namespace clawplan::claw_control

@@ -28,7 +28,7 @@ class FakeCylinderIo : public CylinderIo {
     enum Kind { kInflate, kVent, kSetpoint } kind;
     int cylinder;  // -1 for kSetpoint
     bool on;
-    double kpa;    // kSetpoint only
+    double kpa;  // kSetpoint only
   };
 
   double pump_kpa_per_s = 800.0;
@@ -44,12 +44,8 @@ class FakeCylinderIo : public CylinderIo {
 
   // Injection.
   void SetLeak(int cylinder, double kpa_per_s) { leak_[cylinder] = kpa_per_s; }
-  void SetInflateStuckClosed(int cylinder, bool stuck) {
-    inflate_stuck_closed_[cylinder] = stuck;
-  }
-  void SetVentStuckClosed(int cylinder, bool stuck) {
-    vent_stuck_closed_[cylinder] = stuck;
-  }
+  void SetInflateStuckClosed(int cylinder, bool stuck) { inflate_stuck_closed_[cylinder] = stuck; }
+  void SetVentStuckClosed(int cylinder, bool stuck) { vent_stuck_closed_[cylinder] = stuck; }
   void DropReads(int cylinder, int count) { drop_reads_[cylinder] = count; }
   void SetLinkDown(bool down) { link_down_ = down; }
   void SetPressure(int cylinder, double kpa) { pressure_[cylinder] = kpa; }

@@ -4,7 +4,6 @@
 #include "robot/driver/modbus_claw_driver.h"
 
 #include <arpa/inet.h>
-#include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <unistd.h>
@@ -13,8 +12,10 @@
 #include <memory>
 #include <thread>
 
-#include "robot/sim/plant_modbus_server.h"
+#include <gtest/gtest.h>
+
 #include "robot/driver/register_map.h"
+#include "robot/sim/plant_modbus_server.h"
 #include "robot/sim/simulated_plant.h"
 
 namespace clawplan::claw {

@@ -3,11 +3,11 @@
 // reads outside the register map get the ILLEGAL DATA ADDRESS exception.
 #include "robot/sim/plant_modbus_server.h"
 
-#include <gtest/gtest.h>
-#include <modbus/modbus.h>
-
 #include <cerrno>
 #include <memory>
+
+#include <gtest/gtest.h>
+#include <modbus/modbus.h>
 
 #include "robot/driver/register_map.h"
 

@@ -2,11 +2,11 @@
 // where a driver-level behaviour is checked. Deterministic time (Step).
 #include "robot/sim/simulated_plant.h"
 
-#include <gtest/gtest.h>
-
 #include <chrono>
 #include <cmath>
 #include <thread>
+
+#include <gtest/gtest.h>
 
 #include "robot/driver/register_map.h"
 #include "robot/sim/simulated_claw_driver.h"
@@ -203,10 +203,12 @@ TEST(RegisterMapTest, DecodersRejectOutOfRangeValues) {
   Result<double> p = registers::DecodePressure(Cylinder::kLeft, 10001);
   EXPECT_EQ(p.status().code(), StatusCode::kDataLoss);
   EXPECT_NE(p.status().message().find("input register 2 (left pressure): raw 10001"),
-            std::string::npos) << p.status().message();
+            std::string::npos)
+      << p.status().message();
   Result<double> x = registers::DecodePosition(Cylinder::kLower, 1751);
   EXPECT_NE(x.status().message().find("input register 5 (lower position): raw 1751"),
-            std::string::npos) << x.status().message();
+            std::string::npos)
+      << x.status().message();
   Result<ClawStatus> s = registers::DecodeStatus(0x8000);
   EXPECT_EQ(s.status().code(), StatusCode::kDataLoss);
   EXPECT_NE(s.status().message().find("input register 8 (status)"), std::string::npos);

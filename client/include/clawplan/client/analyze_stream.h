@@ -99,8 +99,7 @@ class AnalyzeStream {
   std::size_t chunk_points_;
   std::function<void(grasp::v1::PatchResult)> on_result_;
   std::unique_ptr<grpc::ClientContext> context_;
-  std::unique_ptr<grpc::ClientReaderWriter<grasp::v1::PatchChunk, grasp::v1::PatchResult>>
-      stream_;
+  std::unique_ptr<grpc::ClientReaderWriter<grasp::v1::PatchChunk, grasp::v1::PatchResult>> stream_;
   std::thread reader_;
   std::mutex mutex_;
   std::atomic<bool> writes_done_{false};

@@ -34,10 +34,10 @@
 #include <map>
 #include <string>
 
+#include "clawplan/client/planner_client.h"
 #include "clawplan/pipeline/analysis.h"
 #include "clawplan/point_patch.h"
 #include "clawplan/status.h"
-#include "clawplan/client/planner_client.h"
 
 namespace clawplan::client {
 
@@ -53,10 +53,10 @@ struct FanOutSummary {
   int tiles = 0;                // tiles sent (those with core points)
   std::size_t tile_points = 0;  // points sent, halos included
   double halo_m = 0;
-  std::uint64_t retries = 0;    // tile attempts beyond the first
+  std::uint64_t retries = 0;  // tile attempts beyond the first
   // Tiles answered per server (CallInfo::peer).
   std::map<std::string, int> tiles_by_server;
-  double contacts_s = 0;        // wall time of the fanned-out step
+  double contacts_s = 0;  // wall time of the fanned-out step
 };
 
 // RunAnalysis(patch, options) with the contact search fanned out over the
@@ -65,8 +65,7 @@ struct FanOutSummary {
 // field, ...), INVALID_ARGUMENT for bad fan-out options, and a tile call's
 // error as described above.
 Result<AnalysisReport> FanOutAnalysis(PlannerClient& client, PointPatch patch,
-                                      const AnalysisOptions& options,
-                                      const FanOutOptions& fan_out,
+                                      const AnalysisOptions& options, const FanOutOptions& fan_out,
                                       FanOutSummary* summary = nullptr);
 
 }  // namespace clawplan::client

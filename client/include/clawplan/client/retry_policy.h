@@ -4,8 +4,8 @@
 
 #include <chrono>
 
-#include "clawplan/status.h"
 #include "clawplan/client/client_options.h"
+#include "clawplan/status.h"
 
 namespace clawplan::client {
 
@@ -15,8 +15,7 @@ bool IsRetryable(StatusCode code);
 // The sleep before retry `retry` (1 for the first retry):
 // min(max_backoff, initial_backoff * multiplier^(retry-1)) * (1 + jitter * (2u - 1))
 // for `unit_random` u in [0, 1); never negative.
-std::chrono::milliseconds BackoffDelay(int retry, const ClientOptions& options,
-                                       double unit_random);
+std::chrono::milliseconds BackoffDelay(int retry, const ClientOptions& options, double unit_random);
 
 // OK, or INVALID_ARGUMENT naming the first out-of-range field of `options`
 // (the files are not looked at).

@@ -45,22 +45,21 @@ inline constexpr double kPaperVibrationAccelerationUndrivenMps2 =
     (2 * 3.141592653589793 * 12.5) * (2 * 3.141592653589793 * 12.5) * 0.69e-3;
 
 // Eq. 1: alpha < (pi/2 - theta) + atan(mu).
-bool IsSelfLocking(double theta_rad, double friction_coefficient,
-                   double grasp_force_angle_rad);
+bool IsSelfLocking(double theta_rad, double friction_coefficient, double grasp_force_angle_rad);
 
 // What the holding estimate needs of one secondary claw.
 struct ClawCatchCount {
-  int caught = 0;   // hooks that catch
-  int locking = 0;  // of which self-locking
+  int caught = 0;                                      // hooks that catch
+  int locking = 0;                                     // of which self-locking
   Eigen::Vector2d drag_wall = Eigen::Vector2d(0, -1);  // unit, wall frame
 };
 
 struct HoldingEstimate {
   std::array<double, kSecondaryClawCount> claw_force_n{};  // H_c
-  double up_n = 0;    // capacity against loads down the wall
-  double down_n = 0;  // capacity against loads up the wall
-  double holding_force_n = 0;  // = up_n
-  double weight_n = 0;         // m g
+  double up_n = 0;                                         // capacity against loads down the wall
+  double down_n = 0;                                       // capacity against loads up the wall
+  double holding_force_n = 0;                              // = up_n
+  double weight_n = 0;                                     // m g
   double max_wall_acceleration_mps2 = 0;
 };
 

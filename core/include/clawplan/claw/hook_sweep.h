@@ -31,10 +31,10 @@ namespace clawplan {
 
 struct HookCatch {
   bool caught = false;
-  double travel_m = 0;          // s at catch
-  double lateral_offset_m = 0;  // signed (o - rest) . p
-  double theta_rad = 0;         // contact angle of the caught contact
-  std::array<std::uint32_t, 3> triangle{};  // caught graspable triangle
+  double travel_m = 0;                                       // s at catch
+  double lateral_offset_m = 0;                               // signed (o - rest) . p
+  double theta_rad = 0;                                      // contact angle of the caught contact
+  std::array<std::uint32_t, 3> triangle{};                   // caught graspable triangle
   Eigen::Vector3d contact_centre = Eigen::Vector3d::Zero();  // ball centre o
   Eigen::Vector3d contact_normal = Eigen::Vector3d::Zero();
 };
@@ -50,20 +50,18 @@ class HookSweepIndex {
   // finite and non-zero); `grasp` must come from EvaluateGrasp with the
   // same direction (its z component zero). bin_width_m > 0: the lateral bin
   // width, best about the lateral tolerance of the sweeps.
-  HookSweepIndex(const DirectionResult& grasp, const Eigen::Vector2d& drag,
-                 double bin_width_m);
+  HookSweepIndex(const DirectionResult& grasp, const Eigen::Vector2d& drag, double bin_width_m);
 
   // First catch of a hook at `rest` (wall x, y, metres) dragged by up to
   // stroke_m, within lateral_tolerance_m; see the model above.
-  HookCatch Sweep(const Eigen::Vector2d& rest, double stroke_m,
-                  double lateral_tolerance_m) const;
+  HookCatch Sweep(const Eigen::Vector2d& rest, double stroke_m, double lateral_tolerance_m) const;
 
   const Eigen::Vector2d& drag() const { return d_; }
   std::size_t size() const { return targets_.size(); }
 
  private:
   struct Target {
-    double s = 0, l = 0;  // along d, along p
+    double s = 0, l = 0;      // along d, along p
     std::uint32_t index = 0;  // into grasp triangles
   };
   Eigen::Vector2d d_ = Eigen::Vector2d(0, -1), p_ = Eigen::Vector2d(1, 0);
@@ -79,8 +77,7 @@ class HookSweepIndex {
 // One-off sweep without an index (linear scan over `grasp`): same result as
 // HookSweepIndex(grasp, drag, any).Sweep(rest, stroke, tol).
 HookCatch SweepHook(const DirectionResult& grasp, const Eigen::Vector2d& drag,
-                    const Eigen::Vector2d& rest, double stroke_m,
-                    double lateral_tolerance_m);
+                    const Eigen::Vector2d& rest, double stroke_m, double lateral_tolerance_m);
 
 // Contact angle margin (pi/2 - theta) - theta_min (radians).
 inline double AngleMargin(double theta_rad, double theta_min_rad) {

@@ -115,13 +115,13 @@ struct PosePlannerOptions {
 Status ValidatePosePlannerOptions(const PosePlannerOptions& options);
 
 struct HookResult {
-  int hook = 0;                                     // index in the row
+  int hook = 0;                                       // index in the row
   Eigen::Vector2d rest_xy = Eigen::Vector2d::Zero();  // wall frame, metres
   bool path_covered = true;
-  HookCatch contact;                 // caught?, where, travel, theta
-  double stroke_reserve_m = 0;       // stroke - travel (0 if not caught)
-  double angle_margin_rad = 0;       // (pi/2 - theta) - theta_min (0 if not caught)
-  bool self_locking = false;         // Eq. 1 (false if not caught)
+  HookCatch contact;            // caught?, where, travel, theta
+  double stroke_reserve_m = 0;  // stroke - travel (0 if not caught)
+  double angle_margin_rad = 0;  // (pi/2 - theta) - theta_min (0 if not caught)
+  bool self_locking = false;    // Eq. 1 (false if not caught)
 };
 
 struct SecondaryClawResult {
@@ -134,7 +134,7 @@ struct SecondaryClawResult {
 };
 
 struct ClawPose {
-  double x_m = 0, y_m = 0, yaw_rad = 0;  // claw centre and yaw, wall frame
+  double x_m = 0, y_m = 0, yaw_rad = 0;    // claw centre and yaw, wall frame
   int column = 0, row = 0, yaw_index = 0;  // grid indices (the tie key)
   bool feasible = false;
   bool partial_coverage = false;
@@ -149,9 +149,9 @@ struct ClawPose {
 
 struct PosePlannerSummary {
   std::size_t contacts = 0;
-  std::size_t poses_searched = 0;  // grid centres x yaws
-  std::size_t poses_covered = 0;   // full coverage
-  std::size_t poses_evaluated = 0; // swept (covered, or partial when allowed)
+  std::size_t poses_searched = 0;   // grid centres x yaws
+  std::size_t poses_covered = 0;    // full coverage
+  std::size_t poses_evaluated = 0;  // swept (covered, or partial when allowed)
   std::size_t feasible_poses = 0;
   int yaws = 0;
   double position_step_m = 0, lateral_tolerance_m = 0, nms_min_distance_m = 0;

@@ -62,14 +62,12 @@ struct DiscriminatorResult {
 // coordinates beyond +-1e50 m (the message names the point index), a hook
 // radius beyond 1e50 m, or more than 2^32 - 1 points; CANCELLED if
 // options.should_stop returned true.
-Result<ContactSet> FindContacts(PointsView points,
-                                const DiscriminatorOptions& options);
+Result<ContactSet> FindContacts(PointsView points, const DiscriminatorOptions& options);
 
 // Steps 7-8 for one drag direction `d` (normalised here; must be non-zero)
 // over contacts found on a cloud of `point_count` points.
 DirectionResult EvaluateGrasp(const ContactSet& contacts, std::size_t point_count,
-                              const Eigen::Vector3d& d, double theta_min_rad,
-                              int num_threads = 1);
+                              const Eigen::Vector3d& d, double theta_min_rad, int num_threads = 1);
 
 // EvaluateGrasp for every drag direction of `options` over `contacts`
 // (found on a cloud of `point_count` points), with the summary filled in
@@ -78,19 +76,16 @@ Result<DiscriminatorResult> EvaluateAllDirections(ContactSet contacts, std::size
                                                   const DiscriminatorOptions& options);
 
 // FindContacts followed by EvaluateGrasp for every drag direction.
-Result<DiscriminatorResult> Discriminate(PointsView points,
-                                         const DiscriminatorOptions& options);
+Result<DiscriminatorResult> Discriminate(PointsView points, const DiscriminatorOptions& options);
 
 // Anything that computes steps 1-6 with FindContacts' exact result: the
 // tiled finder (FindContactsTiled), a fan-out over servers (client library).
-using FindContactsFn =
-    std::function<Result<ContactSet>(PointsView, const DiscriminatorOptions&)>;
+using FindContactsFn = std::function<Result<ContactSet>(PointsView, const DiscriminatorOptions&)>;
 
 // Discriminate with `find_contacts` for steps 1-6 (summary.total_s covers
 // both stages). Errors: those of find_contacts, unchanged, and of
 // EvaluateAllDirections.
-Result<DiscriminatorResult> DiscriminateWith(const FindContactsFn& find_contacts,
-                                             PointsView points,
+Result<DiscriminatorResult> DiscriminateWith(const FindContactsFn& find_contacts, PointsView points,
                                              const DiscriminatorOptions& options);
 
 // The drag directions of the paper's cross-shaped claw in the wall frame,

@@ -71,8 +71,7 @@ struct WallFrame {
 // (the spread across the line is below 1e-9 of the spread along it);
 // `up` or `outward` zero or non-finite; `up` within 1e-6 rad of the normal;
 // `outward` within 1e-6 rad of the wall plane.
-Result<WallFrame> EstimateWallFrame(const PointPatch& patch,
-                                    const WallFrameOptions& options = {});
+Result<WallFrame> EstimateWallFrame(const PointPatch& patch, const WallFrameOptions& options = {});
 
 // Re-expresses every point of `patch` in the wall frame: afterwards the
 // points are relative to the frame's origin (the fitted plane's centroid),

@@ -82,7 +82,6 @@ struct CurveTyping {
 // Segments `profile` as described above.
 // Errors: INVALID_ARGUMENT for an invalid profile (fewer than 2 samples, a
 // non-finite sample) or an invalid theta_min.
-Result<CurveTyping> TypeCurves(const Profile& profile,
-                               const CurveTypingOptions& options);
+Result<CurveTyping> TypeCurves(const Profile& profile, const CurveTypingOptions& options);
 
 }  // namespace clawplan

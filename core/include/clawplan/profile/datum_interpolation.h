@@ -47,8 +47,8 @@ int HalvingsForGap(double gap, double datum_length, double tau);
 // Errors: INVALID_ARGUMENT for an invalid profile (see ValidateProfile) or
 // invalid options; RESOURCE_EXHAUSTED when the result would exceed
 // options.max_points (the message names the first gap that crosses it).
-Result<Profile> InterpolateToDatumLength(
-    const Profile& profile, const DatumInterpolationOptions& options,
-    std::vector<std::size_t>* original_index = nullptr);
+Result<Profile> InterpolateToDatumLength(const Profile& profile,
+                                         const DatumInterpolationOptions& options,
+                                         std::vector<std::size_t>* original_index = nullptr);
 
 }  // namespace clawplan

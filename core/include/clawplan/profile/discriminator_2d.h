@@ -130,17 +130,14 @@ struct Discriminator2DResult {
 // an invalid profile (fewer than 2 samples, a non-finite sample; the
 // message names the sample index); RESOURCE_EXHAUSTED when interpolation
 // would exceed max_points. Never throws on bad input.
-Result<Discriminator2DResult> Discriminate2D(
-    const Profile& profile, const Discriminator2DOptions& options);
+Result<Discriminator2DResult> Discriminate2D(const Profile& profile,
+                                             const Discriminator2DOptions& options);
 
 // The spec's contact angle: acos(clamp(normal . (-drag/|drag|), -1, 1)),
 // radians in [0, pi]. `drag` must be non-zero and finite.
-double ContactAngle2D(const Eigen::Vector2d& normal,
-                      const Eigen::Vector2d& drag);
+double ContactAngle2D(const Eigen::Vector2d& normal, const Eigen::Vector2d& drag);
 
 // The spec's grasp test, exact: pi/2 - theta >= theta_min.
-inline bool PassesGraspTest(double theta, double theta_min) {
-  return kPi / 2 - theta >= theta_min;
-}
+inline bool PassesGraspTest(double theta, double theta_min) { return kPi / 2 - theta >= theta_min; }
 
 }  // namespace clawplan

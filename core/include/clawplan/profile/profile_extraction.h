@@ -61,9 +61,9 @@ struct ProfileExtractionOptions {
 };
 
 struct ProfileExtractionStats {
-  std::size_t num_in_band = 0;          // finite patch points in the band
+  std::size_t num_in_band = 0;            // finite patch points in the band
   std::size_t num_nonfinite_skipped = 0;  // patch points with a NaN/inf
-  std::size_t num_samples = 0;          // samples of the returned profile
+  std::size_t num_samples = 0;            // samples of the returned profile
 };
 
 // Returns the profile of `patch` along the line of `options` (see above).
@@ -73,8 +73,7 @@ struct ProfileExtractionStats {
 // line_point, line_direction, half_width, bin_length, tau), or when the
 // band holds fewer than 2 points (or binning leaves fewer than 2 samples),
 // or when bin_length is so small that bin numbers exceed 2^52.
-Result<Profile> ExtractProfile(const PointPatch& patch,
-                               const ProfileExtractionOptions& options,
+Result<Profile> ExtractProfile(const PointPatch& patch, const ProfileExtractionOptions& options,
                                ProfileExtractionStats* stats = nullptr);
 
 }  // namespace clawplan

@@ -77,9 +77,9 @@ struct ResampleReport {
   // empty when it did or when the method was forced.
   std::string not_a_grid_reason;
   double spacing_m = 0.0;
-  double x0 = 0.0, y0 = 0.0;  // node (0, 0), patch coordinates, m
+  double x0 = 0.0, y0 = 0.0;                    // node (0, 0), patch coordinates, m
   std::size_t grid_width = 0, grid_height = 0;  // W, H
-  std::size_t holes = 0;  // nodes dropped; output size = W * H - holes
+  std::size_t holes = 0;                        // nodes dropped; output size = W * H - holes
   // Scattered only: the hole distance used and the input's median
   // nearest-neighbour spacing, metres.
   double max_gap_m = 0.0;

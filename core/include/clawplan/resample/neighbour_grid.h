@@ -31,8 +31,7 @@ class NeighbourGrid {
   // finite, fewer than 2^32 points, points_per_cell > 0. O(n) time and
   // memory; never fails. An empty set gives a grid whose queries find
   // nothing.
-  explicit NeighbourGrid(const std::vector<Eigen::Vector3d>& points,
-                         double points_per_cell = 4.0);
+  explicit NeighbourGrid(const std::vector<Eigen::Vector3d>& points, double points_per_cell = 4.0);
 
   // Finds the min(k, size()) points nearest to (x, y) in x, y and writes
   // them to out[0..count) sorted by increasing distance (ties in any
@@ -41,8 +40,7 @@ class NeighbourGrid {
   // +infinity for no limit) returns 0 instead, and gives up early: a query
   // far from the data costs only the cells within max_nearest.
   // Thread-safe; allocates only when k > 72.
-  std::size_t Nearest(double x, double y, std::size_t k, double max_nearest,
-                      Neighbour* out) const;
+  std::size_t Nearest(double x, double y, std::size_t k, double max_nearest, Neighbour* out) const;
 
   std::size_t size() const { return xyz_.size() / 3; }
   double cell_size() const { return cell_; }
@@ -54,7 +52,7 @@ class NeighbourGrid {
   std::ptrdiff_t nx_ = 1, ny_ = 1;  // cells per axis
   // cell c = j * nx + i holds sorted points [start_[c], start_[c + 1]).
   std::vector<std::uint32_t> start_;
-  std::vector<double> xyz_;  // 3 doubles per point, cell order
+  std::vector<double> xyz_;           // 3 doubles per point, cell order
   std::vector<std::uint32_t> index_;  // original index per sorted point
 };
 

@@ -46,8 +46,7 @@ inline constexpr double kDefaultGridTolerance = 1e-4;
 // its nominal node. Otherwise returns nullopt and, when `why_not` is given,
 // stores a one-line reason there (e.g. "point 17 is 0.03 steps off the
 // grid"). Never fails otherwise; O(size).
-std::optional<RegularGrid> DetectRegularGrid(const PointPatch& patch,
-                                             double relative_tolerance,
+std::optional<RegularGrid> DetectRegularGrid(const PointPatch& patch, double relative_tolerance,
                                              std::string* why_not = nullptr);
 
 }  // namespace clawplan

@@ -56,9 +56,9 @@ double GaussianMeanLineTransmission(double wavelength_m, double cutoff_m);
 // non-finite values, unsorted or all-equal positions, cutoff not finite and
 // > 0, mean spacing > cutoff / kMinSamplesPerCutoff.
 // Cost: O(n * window) where window = 3 lambda_c / spacing samples.
-Result<std::vector<double>> GaussianProfileMeanLine(
-    std::span<const double> positions_m, std::span<const double> heights_m,
-    double cutoff_m);
+Result<std::vector<double>> GaussianProfileMeanLine(std::span<const double> positions_m,
+                                                    std::span<const double> heights_m,
+                                                    double cutoff_m);
 
 // Mean surface of a regular grid: heights_m[row * width + col], spacing
 // `spacing_x_m` between columns and `spacing_y_m` between rows (metres).
@@ -68,8 +68,9 @@ Result<std::vector<double>> GaussianProfileMeanLine(
 // < 2, non-finite heights, spacings not finite and > 0, cutoff not finite and
 // > 0, a spacing > cutoff / kMinSamplesPerCutoff.
 // Cost: O(width * height * 3 lambda_c / spacing) per direction.
-Result<std::vector<double>> GaussianArealMeanSurface(
-    std::span<const double> heights_m, std::size_t width, std::size_t height,
-    double spacing_x_m, double spacing_y_m, double cutoff_m);
+Result<std::vector<double>> GaussianArealMeanSurface(std::span<const double> heights_m,
+                                                     std::size_t width, std::size_t height,
+                                                     double spacing_x_m, double spacing_y_m,
+                                                     double cutoff_m);
 
 }  // namespace clawplan

@@ -59,17 +59,15 @@ Result<HeightLine> FitHeightLine(std::span<const double> positions_m,
 // least-squares plane of heights z over the points' x, y (an areal surface's
 // mean plane). Centred form.
 struct HeightPlane {
-  double slope_x = 0;                              // dz/dx, dimensionless
-  double slope_y = 0;                              // dz/dy, dimensionless
+  double slope_x = 0;                                // dz/dx, dimensionless
+  double slope_y = 0;                                // dz/dy, dimensionless
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // centroid, metres
   // Height of the plane at (x, y) (metres).
   double HeightAt(double x, double y) const {
     return centre.z() + slope_x * (x - centre.x()) + slope_y * (y - centre.y());
   }
   // Offset c of the uncentred form z = slope_x x + slope_y y + c (metres).
-  double offset() const {
-    return centre.z() - slope_x * centre.x() - slope_y * centre.y();
-  }
+  double offset() const { return centre.z() - slope_x * centre.x() - slope_y * centre.y(); }
 };
 
 // Fits z = a x + b y + c to the points by least squares on z, with one step

@@ -106,9 +106,9 @@ RoughnessParameters ComputeHeightParameters(std::span<const double> z_m,
 // remove_plane; the Gaussian filter additionally needs positions sorted
 // non-decreasing and at least 4 samples per cut-off (mean spacing). Any
 // violation is INVALID_ARGUMENT naming the problem.
-Result<RoughnessReport> ComputeProfileRoughness(
-    std::span<const double> positions_m, std::span<const double> heights_m,
-    const RoughnessOptions& options = {});
+Result<RoughnessReport> ComputeProfileRoughness(std::span<const double> positions_m,
+                                                std::span<const double> heights_m,
+                                                const RoughnessOptions& options = {});
 
 // Areal roughness of a patch (relative coordinates; the origin is
 // irrelevant). Requires >= 3 finite points whose x, y are not collinear when
@@ -126,8 +126,8 @@ struct PrescreenThresholds {
 };
 
 struct AttachmentPrescreen {
-  bool mean_abs_exceeds = false;  // Ra (or Sa) > threshold, strictly
-  bool rms_exceeds = false;       // Rq (or Sq) > threshold, strictly
+  bool mean_abs_exceeds = false;        // Ra (or Sa) > threshold, strictly
+  bool rms_exceeds = false;             // Rq (or Sq) > threshold, strictly
   bool rougher_than_test_wall = false;  // both of the above
   // One line, no newline, e.g. "Ra 120.0 µm > 93.0 µm and Rq 150.0 µm >
   // 130.0 µm: rougher than the paper's test wall, where the claw attached

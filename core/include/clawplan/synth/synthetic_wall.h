@@ -36,11 +36,11 @@ namespace clawplan {
 inline constexpr std::size_t kMaxSyntheticGridValues = std::size_t{1} << 27;
 
 struct RoughWallOptions {
-  std::size_t nx = 100, ny = 100;      // grid columns (x) and rows (y)
-  double spacing_m = 4e-6;             // grid spacing
-  double rms_height_m = 30e-6;         // target RMS of z after plane removal (exact after rescaling)
-  double correlation_length_m = 30e-6; // Gaussian ACF correlation length, 0 = white noise
-  double xy_jitter_m = 0;              // uniform jitter of x,y in [-j, j] (0 keeps an exact grid)
+  std::size_t nx = 100, ny = 100;  // grid columns (x) and rows (y)
+  double spacing_m = 4e-6;         // grid spacing
+  double rms_height_m = 30e-6;     // target RMS of z after plane removal (exact after rescaling)
+  double correlation_length_m = 30e-6;  // Gaussian ACF correlation length, 0 = white noise
+  double xy_jitter_m = 0;               // uniform jitter of x,y in [-j, j] (0 keeps an exact grid)
   std::uint64_t seed = 1;
 };
 
@@ -118,7 +118,7 @@ struct LedgeWallOptions {
   std::size_t nx = 20, ny = 20;
   double spacing_m = 4e-6;
   double step_height_m = 40e-6;
-  double step_y_m = 0;       // default: between the two middle rows if ny is even
+  double step_y_m = 0;        // default: between the two middle rows if ny is even
   double face_spacing_m = 0;  // 0 = spacing_m
 };
 PointPatch MakeLedgeWall(const LedgeWallOptions& options);

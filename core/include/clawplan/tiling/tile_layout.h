@@ -23,7 +23,7 @@ struct TileLayout {
   FootprintRect bounds;  // x-y bounding box of the cloud
   int nx = 1, ny = 1;    // tile columns and rows
   double tile_w = 0, tile_h = 0;
-  double halo = 0;       // metres, added on each side of a tile's core box
+  double halo = 0;  // metres, added on each side of a tile's core box
 
   int tile_count() const { return nx * ny; }
   // Tile index (row-major, ix + nx * iy) owning the point at (x, y).
@@ -32,13 +32,11 @@ struct TileLayout {
   // A layout of nx x ny tiles (each >= 1) over the bounding box of `points`.
   static TileLayout FromCounts(PointsView points, int nx, int ny, double halo);
   // Tiles of (at most) tile_w x tile_h metres (> 0) over the bounding box.
-  static TileLayout FromSize(PointsView points, double tile_w, double tile_h,
-                             double halo);
+  static TileLayout FromSize(PointsView points, double tile_w, double tile_h, double halo);
   // About `target_points` (>= 1) points per tile: ceil(n / target) tiles
   // (at most 4096 x 4096) in a grid shaped like the bounding box, so that
   // tiles are roughly square and an even cloud fills them evenly.
-  static TileLayout FromTargetPoints(PointsView points, std::size_t target_points,
-                                     double halo);
+  static TileLayout FromTargetPoints(PointsView points, std::size_t target_points, double halo);
 };
 
 // The halo that makes tiling exact for hook radius r and tolerance tau:

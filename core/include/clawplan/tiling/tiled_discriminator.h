@@ -53,8 +53,8 @@ struct TilingOptions {
 };
 
 struct TiledStats {
-  int tiles = 0;             // tiles of the layout
-  int tiles_run = 0;         // tiles with at least one core point
+  int tiles = 0;                // tiles of the layout
+  int tiles_run = 0;            // tiles with at least one core point
   std::size_t tile_points = 0;  // sum of working-set sizes (core + halo)
   double halo_m = 0;
 };
@@ -107,7 +107,6 @@ Result<DiscriminatorResult> DiscriminateTiled(PointsView points,
 
 // Steps 1-6 only, tiled: equals FindContacts(points, options).
 Result<ContactSet> FindContactsTiled(PointsView points, const DiscriminatorOptions& options,
-                                     const TilingOptions& tiling,
-                                     TiledStats* stats = nullptr);
+                                     const TilingOptions& tiling, TiledStats* stats = nullptr);
 
 }  // namespace clawplan
