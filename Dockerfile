@@ -15,8 +15,8 @@ RUN CLAWPLAN_BUILD_DIR=/build ./deploy/build.sh -DCLAWPLAN_BUILD_TESTS=OFF -DCLA
 FROM debian:bookworm-slim AS runtime
 COPY deploy/install-deps.sh /usr/local/share/clawplan/install-deps.sh
 RUN /usr/local/share/clawplan/install-deps.sh --runtime && rm -rf /var/lib/apt/lists/*
-COPY --from=builder /build/server/service/grasp_server /usr/local/bin/grasp_server
-COPY --from=builder /build/client/grasp_client /usr/local/bin/grasp_client
+COPY --from=builder /build/bin/grasp_server /usr/local/bin/grasp_server
+COPY --from=builder /build/bin/grasp_client /usr/local/bin/grasp_client
 COPY deploy/sample /usr/local/share/clawplan/sample
 RUN useradd --system --uid 10001 --home-dir /nonexistent --shell /usr/sbin/nologin clawplan
 USER clawplan

@@ -14,8 +14,8 @@ echo "building (log: $out.build.log) ..."
 "$root/deploy/build.sh" > "$out.build.log" 2>&1 || { tail -50 "$out.build.log"; exit 1; }
 rm -f "$out.build.log"
 mkdir -p "$out"
-client="$build/client/grasp_client"
-server="$build/server/service/grasp_server"
+client="$build/bin/grasp_client"
+server="$build/bin/grasp_server"
 
 # Start the server on a free loopback port; it prints "listening on ADDR".
 "$server" --listen 127.0.0.1:0 --log-level warn > "$out/server.stdout" 2> "$out/server.log" &

@@ -6,7 +6,7 @@
 #                             (benchmarks off), then ctest.
 #   deploy/sanitize.sh tsan   g++ with ThreadSanitizer into build-tsan/, the
 #                             server's concurrency tests: everything under
-#                             tests/service, tests/client and tests/adapter.
+#                             tests/server, tests/client, tests/cli and tests/robot.
 #
 # Environment: CLAWPLAN_ASAN_BUILD_DIR / CLAWPLAN_TSAN_BUILD_DIR (build
 # directories), CLAWPLAN_JOBS (build jobs, default nproc),
@@ -66,7 +66,7 @@ case "$mode" in
                    client_retry_policy_test planner_client_test plan_grasp_client_test
                    remote_cli_test fan_out_test tile_request_test
                    claw_adapter_test claw_adapter_units_test)
-    test_dirs=(tests/service tests/client tests/adapter)
+    test_dirs=(tests/server tests/client tests/cli tests/robot)
     # Only the targets above are built: tests of other executables that
     # live in these folders show up as <target>_NOT_BUILT placeholders.
     exclude="_NOT_BUILT$"

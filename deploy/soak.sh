@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Soak run of grasp_server at saturation (issue 7): one server on loopback,
+# Soak run of grasp_server at saturation: one server on loopback,
 # `grasp_client bench` keeping it overloaded for DURATION seconds after a
 # warm-up, the server's resident memory (VmRSS) sampled throughout.
 #
@@ -22,8 +22,8 @@ clients="${CLAWPLAN_SOAK_CLIENTS:-8}"
 points="${CLAWPLAN_SOAK_POINTS:-1200}"
 workers="${CLAWPLAN_SOAK_WORKERS:-2}"
 queue="${CLAWPLAN_SOAK_QUEUE:-4}"
-server_bin="$build/server/service/grasp_server"
-client_bin="$build/client/grasp_client"
+server_bin="$build/bin/grasp_server"
+client_bin="$build/bin/grasp_client"
 if [[ ! -x "$server_bin" || ! -x "$client_bin" ]]; then "$root/deploy/build.sh"; fi
 
 out="$(mktemp -d /tmp/clawplan-soak.XXXXXX)"
