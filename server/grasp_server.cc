@@ -13,6 +13,7 @@
 #include <spdlog/spdlog.h>
 
 #include "clawplan/number_text.h"
+#include "flags/exit_codes.h"
 #include "server/admission_control.h"
 #include "server/grasp_service.h"
 #include "server/server_credentials.h"
@@ -52,20 +53,20 @@ int RunGraspServer(const ServerConfig& config) {
     Result<std::string> token = ReadTokenFile(config.token_file);
     if (!token.ok()) {
       Fail(token.status().message());
-      return kExitUsage;
+      return flags::kExitUsage;
     }
     auth = TokenAuth(std::move(token).value());
   }
   Result<std::shared_ptr<grpc::ServerCredentials>> credentials = MakeServerCredentials(config);
   if (!credentials.ok()) {
     Fail(credentials.status().message());
-    return kExitUsage;
+    return flags::kExitUsage;
   }
 
   ShutdownSignal signals;
   if (Status installed = signals.Install(); !installed.ok()) {
     Fail(installed.message());
-    return kExitCannotStart;
+    return flags::kExitInternal;  // cannot start
   }
 
   std::atomic<bool> stopping{false};
@@ -85,7 +86,7 @@ int RunGraspServer(const ServerConfig& config) {
   if (server == nullptr || port == 0) {
     Fail("cannot listen on " + config.listen +
          " (address in use or invalid, or TLS material rejected: see gRPC's log above)");
-    return kExitCannotStart;
+    return flags::kExitInternal;  // cannot start
   }
   grpc::HealthCheckServiceInterface* health = server->GetHealthCheckService();
   if (health != nullptr) {
@@ -134,7 +135,7 @@ int RunGraspServer(const ServerConfig& config) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - serve_start).count());
   server.reset();
   spdlog::default_logger()->flush();
-  return kExitOk;
+  return flags::kExitOk;
 }
 
 }  // namespace clawplan::service

@@ -19,15 +19,11 @@
 
 namespace clawplan::service {
 
-// Exit codes of grasp_server.
-inline constexpr int kExitOk = 0;
-inline constexpr int kExitCannotStart = 1;  // bind failed, TLS material rejected
-inline constexpr int kExitUsage = 2;        // bad flag, value or unreadable file
-
-// Runs until a signal has shut the server down. Returns kExitOk then,
-// kExitUsage if a file named by a flag cannot be used, kExitCannotStart if
-// the server cannot be built or bound; the reason goes to stderr as one
-// line.
+// Runs until a signal has shut the server down. Returns the exit codes
+// every tool shares (flags/exit_codes.h): flags::kExitOk then,
+// flags::kExitUsage if a file named by a flag cannot be used,
+// flags::kExitInternal (1) if the server cannot be built or bound (address
+// in use, TLS material rejected); the reason goes to stderr as one line.
 int RunGraspServer(const ServerConfig& config);
 
 }  // namespace clawplan::service

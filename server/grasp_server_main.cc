@@ -4,22 +4,25 @@
 #include <thread>
 #include <vector>
 
+#include "flags/environment.h"
+#include "flags/exit_codes.h"
 #include "server/grasp_server.h"
 #include "server/server_config.h"
 
 int main(int argc, char** argv) {
   namespace svc = clawplan::service;
+  namespace flags = clawplan::flags;
   const int cores = static_cast<int>(std::thread::hardware_concurrency());
   const std::vector<std::string> args(argv + 1, argv + argc);
   clawplan::Result<svc::ServerConfig> config =
-      svc::ParseServerConfig(args, svc::ProcessEnvironment(), cores);
+      svc::ParseServerConfig(args, flags::ProcessEnvironment(), cores);
   if (!config.ok()) {
     std::fprintf(stderr, "grasp_server: %s\n", config.status().message().c_str());
-    return svc::kExitUsage;
+    return flags::kExitUsage;
   }
   if (config->help) {
     std::fputs(svc::Usage(cores).c_str(), stdout);
-    return svc::kExitOk;
+    return flags::kExitOk;
   }
   return svc::RunGraspServer(*config);
 }

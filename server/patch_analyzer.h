@@ -24,6 +24,7 @@
 #include <string>
 
 #include "api/plan_codec.h"
+#include "api/request_codec.h"
 #include "clawplan/status.h"
 #include "grasp/v1/grasp.pb.h"
 #include "server/admission_control.h"
@@ -33,7 +34,7 @@
 namespace clawplan::service {
 
 struct AnalyzerSettings {
-  std::size_t max_points = 5'000'000;  // as received and after resampling
+  std::size_t max_points = api::RequestLimits{}.max_points;  // as received and after resampling
   int threads_per_request = 0;         // discriminator threads, 0 = all cores
   // A cloud of more points than this is discriminated in exact tiles of
   // about this many points, threads_per_request tiles at once, each on one

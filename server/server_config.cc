@@ -2,27 +2,31 @@
 
 #include <algorithm>
 #include <cctype>
-#include <charconv>
 #include <climits>
-#include <cmath>
-#include <cstdlib>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "clawplan/number_text.h"
+#include "flags/flag_parser.h"
+#include "flags/flag_values.h"
 
 namespace clawplan::service {
 namespace {
 
+using flags::FlagParser;
+using flags::ValueSource;
+
 constexpr std::size_t kMaxPointsCeiling = 715'827'882;  // 3 * n fits a protobuf int size
+constexpr std::size_t kMinTilePoints = 16;
 
 struct FlagSpec {
   const char* name;        // without the leading "--"
-  const char* value_name;  // empty for --help
+  const char* value_name;  // empty for --help, the one switch
   const char* help;
 };
 
-// The order of --help.
+// The order of --help. Every value flag is bound to its variable (EnvName).
 constexpr FlagSpec kFlags[] = {
     {"listen", "HOST:PORT", "address to listen on; port 0 picks a free one"},
     {"workers", "N", "analyses that run at once"},
@@ -44,220 +48,23 @@ constexpr FlagSpec kFlags[] = {
     {"help", "", "print this text and exit"},
 };
 
+// "--some-name" -> "CLAWPLAN_SOME_NAME".
 std::string EnvName(const std::string& flag) {
   std::string env = "CLAWPLAN_";
   for (char c : flag) env.push_back(c == '-' ? '_' : static_cast<char>(std::toupper(c)));
   return env;
 }
 
-const FlagSpec* FindFlag(const std::string& name) {
-  for (const FlagSpec& f : kFlags) {
-    if (name == f.name) return &f;
-  }
-  return nullptr;
-}
-
-// A raw setting and where it came from ("--workers" or "CLAWPLAN_WORKERS").
-struct Raw {
-  std::string value;
-  std::string origin;
-  bool from_flag = false;
-};
-
-Status ParseInt(const Raw& raw, long long lo, long long hi, long long& out) {
-  const char* begin = raw.value.data();
-  const char* end = begin + raw.value.size();
-  long long v = 0;
-  const auto [ptr, ec] = std::from_chars(begin, end, v);
-  if (raw.value.empty() || ec != std::errc() || ptr != end) {
-    return InvalidArgument(raw.origin + ": '" + raw.value + "' is not an integer");
-  }
-  if (v < lo || v > hi) {
-    return InvalidArgument(raw.origin + ": " + raw.value + " is out of range [" +
-                           std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  }
-  out = v;
-  return Status::Ok();
-}
-
-Status ParseDouble(const Raw& raw, double lo, double hi, double& out) {
-  const char* begin = raw.value.data();
-  const char* end = begin + raw.value.size();
-  double v = 0;
-  const auto [ptr, ec] = std::from_chars(begin, end, v);
-  if (raw.value.empty() || ec != std::errc() || ptr != end || !std::isfinite(v)) {
-    return InvalidArgument(raw.origin + ": '" + raw.value + "' is not a finite number");
-  }
-  if (v < lo || v > hi) {
-    return InvalidArgument(raw.origin + ": " + raw.value + " is out of range [" + NumberText(lo) +
-                           ", " + NumberText(hi) + "]");
-  }
-  out = v;
-  return Status::Ok();
-}
-
-Status CheckListen(const Raw& raw) {
-  const std::string& a = raw.value;
-  const std::size_t colon = a.rfind(':');
-  if (colon == std::string::npos || colon == 0 || colon + 1 == a.size()) {
-    return InvalidArgument(raw.origin + ": '" + a + "' is not HOST:PORT");
-  }
-  const std::string host = a.substr(0, colon);
-  if (host.front() == '[' && host.back() != ']') {
-    return InvalidArgument(raw.origin + ": '" + a + "': unbalanced [ in the IPv6 host");
-  }
-  long long port = 0;
-  return ParseInt(Raw{a.substr(colon + 1), raw.origin + " port", raw.from_flag}, 0, 65535, port);
-}
-
 int CoresOrOne(int cores) { return std::max(1, cores); }
 
-}  // namespace
-
-EnvLookup ProcessEnvironment() {
-  return [](const char* name) -> const char* { return std::getenv(name); };
-}
-
-int DefaultMaxMessageBytes(std::size_t max_points) {
-  const long double wanted = static_cast<long double>(max_points) * 24 + (1 << 20);
-  const long double floor = 128 << 20;
-  return static_cast<int>(std::min<long double>(std::max(wanted, floor), INT_MAX));
-}
-
-Result<ServerConfig> ParseServerConfig(const std::vector<std::string>& args, const EnvLookup& env,
-                                       int cores) {
-  cores = CoresOrOne(cores);
-  std::map<std::string, Raw> raw;
-  for (const FlagSpec& f : kFlags) {
-    if (std::string(f.name) == "help") continue;
-    const std::string var = EnvName(f.name);
-    if (const char* v = env ? env(var.c_str()) : nullptr) raw[f.name] = Raw{v, var, false};
-  }
-  bool token_flag_seen = false;
-  ServerConfig config;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& arg = args[i];
-    if (arg.rfind("--", 0) != 0 || arg.size() == 2) {
-      return InvalidArgument("unexpected argument '" + arg + "' (see --help)");
-    }
-    std::string name = arg.substr(2);
-    std::optional<std::string> value;
-    if (const std::size_t eq = name.find('='); eq != std::string::npos) {
-      value = name.substr(eq + 1);
-      name.resize(eq);
-    }
-    const FlagSpec* spec = FindFlag(name);
-    if (spec == nullptr) return InvalidArgument("unknown flag --" + name + " (see --help)");
-    if (name == "help") {
-      if (value) return InvalidArgument("--help takes no value");
-      config.help = true;
-      continue;
-    }
-    if (!value) {
-      if (i + 1 >= args.size()) return InvalidArgument("--" + name + " needs a value");
-      value = args[++i];
-    }
-    if (name == "token" || name == "token-file") {
-      if (!token_flag_seen) {  // a flag of the pair overrides both variables
-        raw.erase("token");
-        raw.erase("token-file");
-        token_flag_seen = true;
-      }
-    }
-    raw[name] = Raw{*value, "--" + name, true};
-  }
-  if (config.help) return config;
-
-  auto get = [&](const char* name) -> const Raw* {
-    const auto it = raw.find(name);
-    return it == raw.end() ? nullptr : &it->second;
-  };
-  long long n = 0;
-  if (const Raw* r = get("listen")) {
-    CLAWPLAN_RETURN_IF_ERROR(CheckListen(*r));
-    config.listen = r->value;
-  }
-  config.workers = cores;
-  if (const Raw* r = get("workers")) {
-    CLAWPLAN_RETURN_IF_ERROR(ParseInt(*r, 1, 1024, n));
-    config.workers = static_cast<int>(n);
-  }
-  config.queue = 2 * config.workers;
-  if (const Raw* r = get("queue")) {
-    CLAWPLAN_RETURN_IF_ERROR(ParseInt(*r, 0, 1'000'000, n));
-    config.queue = static_cast<int>(n);
-  }
-  if (const Raw* r = get("threads-per-request")) {
-    CLAWPLAN_RETURN_IF_ERROR(ParseInt(*r, 0, 1024, n));
-    config.threads_per_request = static_cast<int>(n);
-  }
-  if (const Raw* r = get("max-points")) {
-    CLAWPLAN_RETURN_IF_ERROR(ParseInt(*r, 3, static_cast<long long>(kMaxPointsCeiling), n));
-    config.max_points = static_cast<std::size_t>(n);
-  }
-  if (const Raw* r = get("tile-points")) {
-    CLAWPLAN_RETURN_IF_ERROR(ParseInt(*r, 0, static_cast<long long>(kMaxPointsCeiling), n));
-    if (n > 0 && n < 16) {
-      return InvalidArgument(r->origin + ": " + r->value +
-                             " is too small a tile (0 = never tile, else at least 16)");
-    }
-    config.tile_points = static_cast<std::size_t>(n);
-  }
-  config.max_message_bytes = DefaultMaxMessageBytes(config.max_points);
-  if (const Raw* r = get("max-message-bytes")) {
-    CLAWPLAN_RETURN_IF_ERROR(ParseInt(*r, 1024, INT_MAX, n));
-    config.max_message_bytes = static_cast<int>(n);
-  }
-  const Raw* token = get("token");
-  const Raw* token_file = get("token-file");
-  if (token && token_file) {
-    return InvalidArgument(token->origin + " and " + token_file->origin +
-                           ": give the token or a file holding it, not both");
-  }
-  if (token) {
-    if (token->value.empty()) return InvalidArgument(token->origin + ": the token is empty");
-    config.token = token->value;
-  }
-  if (token_file) {
-    if (token_file->value.empty()) return InvalidArgument(token_file->origin + ": empty path");
-    config.token_file = token_file->value;
-  }
-  if (const Raw* r = get("tls-cert")) config.tls_cert = r->value;
-  if (const Raw* r = get("tls-key")) config.tls_key = r->value;
-  if (const Raw* r = get("tls-client-ca")) config.tls_client_ca = r->value;
-  if (config.tls_cert.empty() != config.tls_key.empty()) {
-    return InvalidArgument("--tls-cert and --tls-key go together (one of them is missing)");
-  }
-  if (!config.tls_client_ca.empty() && config.tls_cert.empty()) {
-    return InvalidArgument("--tls-client-ca needs --tls-cert and --tls-key (mutual TLS)");
-  }
-  if (const Raw* r = get("log-level")) {
-    static const std::set<std::string> kLevels = {"trace", "debug",    "info", "warn",
-                                                  "error", "critical", "off"};
-    if (kLevels.count(r->value) == 0) {
-      return InvalidArgument(r->origin + ": unknown level '" + r->value +
-                             "' (trace, debug, info, warn, error, critical, off)");
-    }
-    config.log_level = r->value;
-  }
-  if (const Raw* r = get("shutdown-grace-s")) {
-    CLAWPLAN_RETURN_IF_ERROR(ParseDouble(*r, 0, 3600, config.shutdown_grace_s));
-  }
-  if (const Raw* r = get("stream-pending")) {
-    CLAWPLAN_RETURN_IF_ERROR(ParseInt(*r, 1, 64, n));
-    config.stream_pending = static_cast<int>(n);
-  }
-  return config;
-}
-
-std::string Usage(int cores) {
-  cores = CoresOrOne(cores);
+// The default of every value flag as --help shows it, for `cores`.
+std::map<std::string, std::string> DefaultTexts(int cores) {
   const ServerConfig d;
-  const std::map<std::string, std::string> defaults = {
+  return {
       {"listen", d.listen},
       {"workers", std::to_string(cores) + " (the cores)"},
       {"queue", std::to_string(2 * cores) + " (2 * workers)"},
-      {"threads-per-request", "0"},
+      {"threads-per-request", std::to_string(d.threads_per_request)},
       {"max-points", std::to_string(d.max_points)},
       {"tile-points", std::to_string(d.tile_points)},
       {"max-message-bytes", std::to_string(DefaultMaxMessageBytes(d.max_points)) +
@@ -271,38 +78,194 @@ std::string Usage(int cores) {
       {"shutdown-grace-s", NumberText(d.shutdown_grace_s)},
       {"stream-pending", std::to_string(d.stream_pending)},
   };
-  std::string out =
-      "usage: grasp_server [--flag VALUE | --flag=VALUE]...\n"
-      "\n"
-      "Serves grasp.v1.GraspPlanner (Analyze, StreamAnalyze, GetServerInfo), the\n"
-      "standard health service grpc.health.v1.Health and server reflection.\n"
-      "Prints 'listening on HOST:PORT' (the bound port) as its first stdout line;\n"
-      "logs go to stderr. Each flag may also come from the environment variable\n"
-      "shown; the flag wins.\n\n";
+}
+
+// grasp_server's flags (kFlags), each value flag bound to its variable and
+// with its default for `cores` in the help.
+FlagParser ServerFlags(int cores) {
+  const std::map<std::string, std::string> defaults = DefaultTexts(cores);
+  FlagParser parser;
   for (const FlagSpec& f : kFlags) {
-    std::string head = std::string("  --") + f.name;
-    if (*f.value_name) head += std::string(" ") + f.value_name;
-    out += head;
-    out += std::string(head.size() < 30 ? 30 - head.size() : 1, ' ');
-    out += f.help;
-    out += "\n";
-    if (std::string(f.name) != "help") {
-      out += std::string(32, ' ') + "env " + EnvName(f.name) + ", default " + defaults.at(f.name) +
-             "\n";
+    if (*f.value_name == '\0') {
+      parser.AddSwitch(f.name, f.help);
+      continue;
     }
+    parser.AddValue(f.name, f.value_name, f.help);
+    parser.BindEnv(f.name, EnvName(f.name));
+    parser.DescribeDefault(f.name, defaults.at(f.name));
   }
-  out +=
-      "\nWith a token, every GraspPlanner call needs the metadata\n"
-      "'authorization: Bearer TOKEN' (else UNAUTHENTICATED); the health and\n"
-      "reflection services stay open. Prefer --token-file: a --token value is\n"
-      "visible to other users in the process list.\n"
-      "\nSIGINT/SIGTERM: stop accepting calls, report NOT_SERVING, let in-flight\n"
-      "calls finish for up to --shutdown-grace-s, then cancel them and exit 0; a\n"
-      "second signal cancels them at once.\n"
-      "\nExit codes: 0 after a clean shutdown (and for --help), 1 the server could\n"
-      "not start (address in use, TLS material rejected), 2 a bad flag, value or\n"
-      "unreadable file.\n";
-  return out;
+  return parser;
+}
+
+// Value parsers for FlagParser::Read, bound to their limits.
+auto IntIn(int min, int max) {
+  return [=](const std::string& flag, const std::string& text) {
+    return flags::ParseIntFlag(flag, text, min, max);
+  };
+}
+auto SizeIn(std::size_t min, std::size_t max) {
+  return [=](const std::string& flag, const std::string& text) {
+    return flags::ParseSizeFlag(flag, text, min, max);
+  };
+}
+auto SecondsIn(double min_s, double max_s) {
+  return [=](const std::string& flag, const std::string& text) {
+    return flags::ParseSecondsFlag(flag, text, min_s, max_s);
+  };
+}
+
+// HOST:PORT with PORT in [0, 65535] and a bracketed IPv6 host balanced;
+// the text unchanged, or INVALID_ARGUMENT "--FLAG: ...".
+Result<std::string> ParseListen(const std::string& flag, const std::string& text) {
+  const std::size_t colon = text.rfind(':');
+  if (colon == std::string::npos || colon == 0 || colon + 1 == text.size()) {
+    return InvalidArgument("--" + flag + ": '" + text + "' is not HOST:PORT");
+  }
+  const std::string host = text.substr(0, colon);
+  if (host.front() == '[' && host.back() != ']') {
+    return InvalidArgument("--" + flag + ": '" + text + "': unbalanced [ in the IPv6 host");
+  }
+  if (!flags::ParseIntFlag(flag, text.substr(colon + 1), 0, 65535).ok()) {
+    return InvalidArgument("--" + flag + ": expected HOST:PORT with PORT a whole number in [0, " +
+                           "65535] (got '" + text + "')");
+  }
+  return text;
+}
+
+// 0 (never tile) or [kMinTilePoints, kMaxPointsCeiling].
+Result<std::size_t> ParseTilePoints(const std::string& flag, const std::string& text) {
+  Result<std::size_t> n = flags::ParseSizeFlag(flag, text, 0, kMaxPointsCeiling);
+  if (n.ok() && *n > 0 && *n < kMinTilePoints) {
+    return InvalidArgument("--" + flag + ": " + text + " is too small a tile (0 = never tile, " +
+                           "else at least " + std::to_string(kMinTilePoints) + ")");
+  }
+  return n;
+}
+
+// One of spdlog's level names.
+Result<std::string> ParseLogLevel(const std::string& flag, const std::string& text) {
+  static const std::set<std::string> kLevels = {"trace", "debug",    "info", "warn",
+                                                "error", "critical", "off"};
+  if (kLevels.count(text) == 0) {
+    return InvalidArgument("--" + flag + ": unknown level '" + text +
+                           "' (trace, debug, info, warn, error, critical, off)");
+  }
+  return text;
+}
+
+// listen, workers and queue (whose defaults follow `cores`), the analyzer's
+// settings and the message limit (whose default follows max_points).
+Status ReadCapacity(const FlagParser& f, int cores, ServerConfig* config) {
+  CLAWPLAN_RETURN_IF_ERROR(f.Read("listen", ParseListen, &config->listen));
+  config->workers = cores;
+  CLAWPLAN_RETURN_IF_ERROR(f.Read("workers", IntIn(1, 1024), &config->workers));
+  config->queue = 2 * config->workers;
+  CLAWPLAN_RETURN_IF_ERROR(f.Read("queue", IntIn(0, 1'000'000), &config->queue));
+  CLAWPLAN_RETURN_IF_ERROR(
+      f.Read("threads-per-request", IntIn(0, 1024), &config->threads_per_request));
+  CLAWPLAN_RETURN_IF_ERROR(f.Read("max-points", SizeIn(3, kMaxPointsCeiling), &config->max_points));
+  CLAWPLAN_RETURN_IF_ERROR(f.Read("tile-points", ParseTilePoints, &config->tile_points));
+  config->max_message_bytes = DefaultMaxMessageBytes(config->max_points);
+  return f.Read("max-message-bytes", IntIn(1024, INT_MAX), &config->max_message_bytes);
+}
+
+// The value of `name`, one of --token / --token-file: those are one
+// setting, so either given as a flag overrides both variables.
+std::optional<std::string> TokenSetting(const FlagParser& f, const std::string& name) {
+  const bool flag_given = f.Source("token") == ValueSource::kCommandLine ||
+                          f.Source("token-file") == ValueSource::kCommandLine;
+  if (flag_given && f.Source(name) == ValueSource::kEnvironment) return std::nullopt;
+  return f.Get(name);
+}
+
+// token or token-file (not both, neither empty).
+Status ReadAuth(const FlagParser& f, ServerConfig* config) {
+  const std::optional<std::string> token = TokenSetting(f, "token");
+  const std::optional<std::string> token_file = TokenSetting(f, "token-file");
+  if (token && token_file) {
+    return InvalidArgument(f.Origin("token") + " and " + f.Origin("token-file") +
+                           ": give the token or a file holding it, not both");
+  }
+  if (token) {
+    if (token->empty()) return InvalidArgument(f.Origin("token") + ": the token is empty");
+    config->token = *token;
+  }
+  if (token_file) {
+    if (token_file->empty()) return InvalidArgument(f.Origin("token-file") + ": empty path");
+    config->token_file = *token_file;
+  }
+  return Status::Ok();
+}
+
+// tls-cert and tls-key together; tls-client-ca only with them.
+Status ReadTls(const FlagParser& f, ServerConfig* config) {
+  config->tls_cert = f.Get("tls-cert").value_or("");
+  config->tls_key = f.Get("tls-key").value_or("");
+  config->tls_client_ca = f.Get("tls-client-ca").value_or("");
+  if (config->tls_cert.empty() != config->tls_key.empty()) {
+    return InvalidArgument("--tls-cert and --tls-key go together (one of them is missing)");
+  }
+  if (!config->tls_client_ca.empty() && config->tls_cert.empty()) {
+    return InvalidArgument("--tls-client-ca needs --tls-cert and --tls-key (mutual TLS)");
+  }
+  return Status::Ok();
+}
+
+// log-level, shutdown-grace-s, stream-pending.
+Status ReadOperation(const FlagParser& f, ServerConfig* config) {
+  CLAWPLAN_RETURN_IF_ERROR(f.Read("log-level", ParseLogLevel, &config->log_level));
+  CLAWPLAN_RETURN_IF_ERROR(
+      f.Read("shutdown-grace-s", SecondsIn(0, 3600), &config->shutdown_grace_s));
+  return f.Read("stream-pending", IntIn(1, 64), &config->stream_pending);
+}
+
+}  // namespace
+
+int DefaultMaxMessageBytes(std::size_t max_points) {
+  const long double wanted = static_cast<long double>(max_points) * 24 + (1 << 20);
+  const long double floor = 128 << 20;
+  return static_cast<int>(std::min<long double>(std::max(wanted, floor), INT_MAX));
+}
+
+Result<ServerConfig> ParseServerConfig(const std::vector<std::string>& args,
+                                       const flags::EnvLookup& env, int cores) {
+  cores = CoresOrOne(cores);
+  FlagParser f = ServerFlags(cores);
+  CLAWPLAN_RETURN_IF_ERROR(f.Parse(args, env));
+  if (!f.positional().empty()) {
+    return InvalidArgument("unexpected argument '" + f.positional().front() + "' (see --help)");
+  }
+  ServerConfig config;
+  if (f.Has("help")) {
+    config.help = true;
+    return config;
+  }
+  CLAWPLAN_RETURN_IF_ERROR(ReadCapacity(f, cores, &config));
+  CLAWPLAN_RETURN_IF_ERROR(ReadAuth(f, &config));
+  CLAWPLAN_RETURN_IF_ERROR(ReadTls(f, &config));
+  CLAWPLAN_RETURN_IF_ERROR(ReadOperation(f, &config));
+  return config;
+}
+
+std::string Usage(int cores) {
+  return "usage: grasp_server [--flag VALUE | --flag=VALUE]...\n"
+         "\n"
+         "Serves grasp.v1.GraspPlanner (Analyze, StreamAnalyze, GetServerInfo), the\n"
+         "standard health service grpc.health.v1.Health and server reflection.\n"
+         "Prints 'listening on HOST:PORT' (the bound port) as its first stdout line;\n"
+         "logs go to stderr. Each flag may also come from the environment variable\n"
+         "shown; the flag wins. A flag may be given once.\n\n" +
+         ServerFlags(CoresOrOne(cores)).Help() +
+         "\nWith a token, every GraspPlanner call needs the metadata\n"
+         "'authorization: Bearer TOKEN' (else UNAUTHENTICATED); the health and\n"
+         "reflection services stay open. Prefer --token-file: a --token value is\n"
+         "visible to other users in the process list.\n"
+         "\nSIGINT/SIGTERM: stop accepting calls, report NOT_SERVING, let in-flight\n"
+         "calls finish for up to --shutdown-grace-s, then cancel them and exit 0; a\n"
+         "second signal cancels them at once.\n"
+         "\nExit codes (flags/exit_codes.h): 0 after a clean shutdown (and for --help),\n"
+         "1 the server could not start (address in use, TLS material rejected), 2 a bad\n"
+         "flag, value or unreadable file.\n";
 }
 
 }  // namespace clawplan::service

@@ -2,7 +2,8 @@
 //
 // Every flag --some-name has an environment variable CLAWPLAN_SOME_NAME; a
 // flag given on the command line wins over the variable, the variable over
-// the built-in default. Flags are written `--name VALUE` or `--name=VALUE`.
+// the built-in default. Flags are written `--name VALUE` or `--name=VALUE`
+// (the grammar of flags/flag_parser.h; a flag may be given once).
 // `--token` / `--token-file` are one setting: either given as a flag
 // overrides both variables.
 //
@@ -12,13 +13,12 @@
 #pragma once
 
 #include <cstddef>
-#include <cstdint>
-#include <functional>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include "clawplan/status.h"
+#include "flags/environment.h"
+#include "server/patch_analyzer.h"
 
 namespace clawplan::service {
 
@@ -30,13 +30,15 @@ struct ServerConfig {
   // Requests that may wait for a worker; beyond workers + queue a request
   // is RESOURCE_EXHAUSTED at once.
   int queue = 2;  // default: 2 * workers
+  // The analyzer's settings; their defaults are AnalyzerSettings's
+  // (patch_analyzer.h), the one place they are written.
   // Discriminator threads per analysis; 0 = all cores.
-  int threads_per_request = 0;
+  int threads_per_request = AnalyzerSettings{}.threads_per_request;
   // Points per request, as received and after resampling.
-  std::size_t max_points = 5'000'000;
+  std::size_t max_points = AnalyzerSettings{}.max_points;
   // Clouds of more points are discriminated in exact tiles of about this
   // many points, threads_per_request tiles at once; 0 = never tile.
-  std::size_t tile_points = 250'000;
+  std::size_t tile_points = AnalyzerSettings{}.tile_points;
   // Receive limit of one message, bytes. Default: enough for max_points
   // double coordinates (24 bytes a point) plus 1 MiB, at least 128 MiB.
   int max_message_bytes = 128 << 20;
@@ -64,25 +66,23 @@ struct ServerConfig {
   bool auth_required() const { return !token.empty() || !token_file.empty(); }
 };
 
-// Looks a variable up; nullptr when unset. Tests pass their own.
-using EnvLookup = std::function<const char*(const char* name)>;
-
-// The process environment (std::getenv).
-EnvLookup ProcessEnvironment();
-
-// Parses `args` (without the program name) over `env`. INVALID_ARGUMENT
-// with a one-line message naming the flag (or variable) for: an unknown
-// flag, a missing value, a positional argument, a value that does not
-// parse or is out of range (workers 1..1024, queue 0..1000000,
-// threads-per-request 0..1024, max-points 3..715827882, tile-points 0 or
-// 16..715827882, max-message-bytes
-// 1024..2147483647, shutdown-grace-s 0..3600, stream-pending 1..64), a
-// bad --listen (not HOST:PORT, port 0..65535), an unknown log level,
-// --token together with --token-file, an empty token, --tls-cert without
-// --tls-key (or the reverse), --tls-client-ca without --tls-cert.
-// `cores` is what the defaults of workers and queue derive from (>= 1).
-Result<ServerConfig> ParseServerConfig(const std::vector<std::string>& args, const EnvLookup& env,
-                                       int cores);
+// Parses `args` (without the program name) over `env` (tests pass
+// flags::FixedEnvironment, grasp_server flags::ProcessEnvironment()).
+// INVALID_ARGUMENT with a one-line message naming the flag, and the
+// variable for a value from the environment ("CLAWPLAN_WORKERS
+// (--workers): expected ..."), for: an unknown flag, a missing value, a
+// flag given twice, a positional argument, a value that does not parse or
+// is out of range (workers 1..1024, queue 0..1000000, threads-per-request
+// 0..1024, max-points 3..715827882, tile-points 0 or 16..715827882,
+// max-message-bytes 1024..2147483647, shutdown-grace-s 0..3600,
+// stream-pending 1..64), a bad --listen (not HOST:PORT, port 0..65535), an
+// unknown log level, --token together with --token-file, an empty token,
+// --tls-cert without --tls-key (or the reverse), --tls-client-ca without
+// --tls-cert. `cores` is what the defaults of workers and queue derive
+// from (>= 1). With --help only the command line's syntax is checked (no
+// value, no variable) and the result has just help set.
+Result<ServerConfig> ParseServerConfig(const std::vector<std::string>& args,
+                                       const flags::EnvLookup& env, int cores);
 
 // The --help text: every flag, its variable, its meaning and its default
 // (computed for `cores`), the exit codes.

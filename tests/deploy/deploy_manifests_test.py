@@ -34,8 +34,8 @@ APP_LABEL = "app.kubernetes.io/name"
 
 SRC = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..", ".."))
 BUILD = os.path.abspath(sys.argv[2] if len(sys.argv) > 2 else os.path.join(SRC, "build"))
-SERVER_EXE = os.path.join(BUILD, "server", "service", "grasp_server")
-CLIENT_EXE = os.path.join(BUILD, "client", "grasp_client")
+SERVER_EXE = os.path.join(BUILD, "bin", "grasp_server")
+CLIENT_EXE = os.path.join(BUILD, "bin", "grasp_client")
 
 passed = 0
 failed = 0
@@ -65,7 +65,7 @@ def port_of(address):
 def server_env_names():
     """CLAWPLAN_* names grasp_server accepts: from --help if built, else from the source."""
     from_source = set()
-    cfg = os.path.join(SRC, "server", "service", "server_config.cc")
+    cfg = os.path.join(SRC, "server", "server_config.cc")
     with open(cfg) as f:
         text = f.read()
     table = re.search(r"kFlags\[\]\s*=\s*\{(.*?)\n\};", text, re.S)

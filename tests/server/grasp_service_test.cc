@@ -27,7 +27,7 @@
 #include "support/test_certificates.h"
 #include "support/wall_requests.h"
 
-namespace clawplan::testing {
+namespace clawplan::test_support {
 namespace {
 
 using grasp::v1::AnalyzeRequest;
@@ -838,4 +838,4 @@ TEST(ServiceBinary, PortInUseExitsOne) {
 }
 
 }  // namespace
-}  // namespace clawplan::testing
+}  // namespace clawplan::test_support

@@ -1,6 +1,6 @@
 #include "grpc_channels.h"
 
-namespace clawplan::testing {
+namespace clawplan::test_support {
 
 std::shared_ptr<grpc::Channel> PlainChannel(const std::string& address) {
   grpc::ChannelArguments args;
@@ -29,4 +29,4 @@ void SetTimeout(grpc::ClientContext& context, std::chrono::milliseconds timeout)
   context.set_deadline(std::chrono::system_clock::now() + timeout);
 }
 
-}  // namespace clawplan::testing
+}  // namespace clawplan::test_support

@@ -11,7 +11,7 @@
 
 #include "grasp/v1/grasp.grpc.pb.h"
 
-namespace clawplan::testing {
+namespace clawplan::test_support {
 
 // A plaintext channel to `address` without message size limits.
 std::shared_ptr<grpc::Channel> PlainChannel(const std::string& address);
@@ -27,4 +27,4 @@ std::unique_ptr<grasp::v1::GraspPlanner::Stub> Stub(const std::shared_ptr<grpc::
 // Sets a deadline `timeout` from now on `context`.
 void SetTimeout(grpc::ClientContext& context, std::chrono::milliseconds timeout);
 
-}  // namespace clawplan::testing
+}  // namespace clawplan::test_support

@@ -7,7 +7,7 @@
 
 #include "grpc_channels.h"
 
-namespace clawplan::testing {
+namespace clawplan::test_support {
 namespace {
 
 grpc::ByteBuffer BufferOf(const std::string& bytes) {
@@ -97,4 +97,4 @@ std::string ReflectionListServices(const std::shared_ptr<grpc::Channel>& channel
   return answer;
 }
 
-}  // namespace clawplan::testing
+}  // namespace clawplan::test_support

@@ -10,7 +10,7 @@
 
 #include <grpcpp/grpcpp.h>
 
-namespace clawplan::testing {
+namespace clawplan::test_support {
 
 // grpc.health.v1.Health/Check for `service` ("" = the whole server): the
 // ServingStatus number (1 SERVING, 2 NOT_SERVING) or nullopt when the call
@@ -23,4 +23,4 @@ std::optional<int> HealthCheck(const std::shared_ptr<grpc::Channel>& channel,
 // which the service names appear verbatim.
 std::string ReflectionListServices(const std::shared_ptr<grpc::Channel>& channel);
 
-}  // namespace clawplan::testing
+}  // namespace clawplan::test_support

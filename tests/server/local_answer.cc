@@ -2,7 +2,7 @@
 
 #include "api/response_codec.h"
 
-namespace clawplan::testing {
+namespace clawplan::test_support {
 
 std::optional<grasp::v1::AnalyzeResponse> LocalAnswer(const PointPatch& patch,
                                                       const AnalysisOptions& options,
@@ -20,4 +20,4 @@ void ClearRunDependentFields(grasp::v1::AnalyzeResponse& response) {
   for (grasp::v1::DirectionResult& d : *response.mutable_directions()) d.clear_grasp_s();
 }
 
-}  // namespace clawplan::testing
+}  // namespace clawplan::test_support

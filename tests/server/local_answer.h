@@ -9,7 +9,7 @@
 #include "clawplan/point_patch.h"
 #include "grasp/v1/grasp.pb.h"
 
-namespace clawplan::testing {
+namespace clawplan::test_support {
 
 // RunAnalysis + EncodeAnalyzeResponse in process. Empty optional if the
 // analysis fails.
@@ -21,4 +21,4 @@ std::optional<grasp::v1::AnalyzeResponse> LocalAnswer(const PointPatch& patch,
 // direction grasp_s, the thread count.
 void ClearRunDependentFields(grasp::v1::AnalyzeResponse& response);
 
-}  // namespace clawplan::testing
+}  // namespace clawplan::test_support

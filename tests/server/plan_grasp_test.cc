@@ -1,7 +1,7 @@
 // PlanGrasp and the plan option of Analyze / StreamAnalyze, end to end: the
 // real grasp_server on a loopback port, called through the generated stub,
 // compared with PlanClawPoses in-process on the same constructed walls
-// (tests/claw/claw_test_walls.h).
+// (tests/core/claw/claw_test_walls.h).
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -18,7 +18,7 @@
 #include "grpc_channels.h"
 #include "support/server_process.h"
 
-namespace clawplan::testing {
+namespace clawplan::test_support {
 namespace {
 
 using grasp::v1::AnalyzeRequest;
@@ -26,8 +26,8 @@ using grasp::v1::AnalyzeResponse;
 using grasp::v1::PlanGraspRequest;
 using grasp::v1::PlanGraspResponse;
 using std::chrono::seconds;
-using testing_claw::SmallClaw;
-using testing_claw::TwoBandWall;
+using claw_test_walls::SmallClaw;
+using claw_test_walls::TwoBandWall;
 
 constexpr double kUp = 58e-6, kDown = -58e-6;  // the two ledge faces
 
@@ -345,4 +345,4 @@ TEST(PlanGraspTest, AnalyzeAndStreamAnalyzeWithThePlanOptionReturnPosesPerPatch)
 }
 
 }  // namespace
-}  // namespace clawplan::testing
+}  // namespace clawplan::test_support

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <string>
 
-namespace clawplan::testing {
+namespace clawplan::test_support {
 
 double ProcessCpuSeconds(pid_t pid) {
   std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
@@ -25,4 +25,4 @@ double ProcessCpuSeconds(pid_t pid) {
   return static_cast<double>(utime + stime) / static_cast<double>(sysconf(_SC_CLK_TCK));
 }
 
-}  // namespace clawplan::testing
+}  // namespace clawplan::test_support

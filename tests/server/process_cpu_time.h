@@ -4,9 +4,9 @@
 
 #include <sys/types.h>
 
-namespace clawplan::testing {
+namespace clawplan::test_support {
 
 // utime + stime of `pid`, seconds (from /proc/PID/stat); negative on error.
 double ProcessCpuSeconds(pid_t pid);
 
-}  // namespace clawplan::testing
+}  // namespace clawplan::test_support

@@ -6,19 +6,15 @@
 
 #include <gtest/gtest.h>
 
+#include "flags/environment.h"
+#include "server/patch_analyzer.h"
+
 namespace clawplan::service {
 namespace {
 
-EnvLookup Env(std::map<std::string, std::string> vars) {
-  return [vars = std::move(vars)](const char* name) -> const char* {
-    const auto it = vars.find(name);
-    return it == vars.end() ? nullptr : it->second.c_str();
-  };
-}
-
 Result<ServerConfig> Parse(const std::vector<std::string>& args,
                            std::map<std::string, std::string> env = {}, int cores = 4) {
-  return ParseServerConfig(args, Env(std::move(env)), cores);
+  return ParseServerConfig(args, flags::FixedEnvironment(std::move(env)), cores);
 }
 
 std::string Error(const Result<ServerConfig>& r) { return r.ok() ? "(ok)" : r.status().message(); }
@@ -31,13 +27,26 @@ TEST(ServiceConfig, DefaultsFollowTheCores) {
   EXPECT_EQ(c->queue, 8);
   EXPECT_EQ(c->threads_per_request, 0);
   EXPECT_EQ(c->max_points, 5'000'000u);
+  EXPECT_EQ(c->tile_points, 250'000u);
   EXPECT_EQ(c->max_message_bytes, 128 << 20);
   EXPECT_EQ(c->log_level, "info");
   EXPECT_EQ(c->shutdown_grace_s, 30);
   EXPECT_FALSE(c->auth_required());
   EXPECT_FALSE(c->tls());
+  EXPECT_EQ(c->stream_pending, 2);
   // The queue default follows --workers.
   EXPECT_EQ(Parse({"--workers", "3"})->queue, 6);
+  EXPECT_EQ(Parse({}, {{"CLAWPLAN_WORKERS", "5"}})->queue, 10);
+  // No core count still means one worker.
+  EXPECT_EQ(Parse({}, {}, 0)->workers, 1);
+}
+
+TEST(ServiceConfig, AnalyzerDefaultsHaveOneSource) {
+  const ServerConfig config;
+  const AnalyzerSettings analyzer;
+  EXPECT_EQ(config.max_points, analyzer.max_points);
+  EXPECT_EQ(config.tile_points, analyzer.tile_points);
+  EXPECT_EQ(config.threads_per_request, analyzer.threads_per_request);
 }
 
 TEST(ServiceConfig, MessageLimitDefaultCoversMaxPointsAsDoubles) {
@@ -111,6 +120,21 @@ TEST(ServiceConfig, BadValuesNameTheirOrigin) {
       {{"--workers"}, "--workers"},
       {{"positional"}, "positional"},
       {{"--help=yes"}, "--help"},
+      {{"--workers", "nan"}, "--workers"},
+      {{"--workers", "1e10"}, "--workers"},
+      {{"--workers", "1.5"}, "--workers"},
+      {{"--workers", "inf"}, "--workers"},
+      {{"--workers", "2", "--workers", "3"}, "--workers"},
+      {{"--max-points", "-1"}, "--max-points"},
+      {{"--max-points", "18446744073709551616"}, "--max-points"},
+      {{"--tile-points", "15"}, "--tile-points"},
+      {{"--tile-points", "1.5"}, "--tile-points"},
+      {{"--listen", "127.0.0.1:70000"}, "--listen"},
+      {{"--shutdown-grace-s", "inf"}, "--shutdown-grace-s"},
+      {{"--shutdown-grace-s", "-1"}, "--shutdown-grace-s"},
+      {{"--stream-pending", "65"}, "--stream-pending"},
+      {{"--token-file="}, "--token-file"},
+      {{"--"}, "'--'"},
   };
   for (const auto& [args, named] : cases) {
     SCOPED_TRACE(args[0] + (args.size() > 1 ? " " + args[1] : ""));
@@ -123,6 +147,29 @@ TEST(ServiceConfig, BadValuesNameTheirOrigin) {
   const Result<ServerConfig> env = Parse({}, {{"CLAWPLAN_QUEUE", "many"}});
   ASSERT_FALSE(env.ok());
   EXPECT_NE(env.status().message().find("CLAWPLAN_QUEUE"), std::string::npos);
+}
+
+TEST(ServiceConfig, BadVariableNamesTheVariableAndTheFlag) {
+  Result<ServerConfig> c = Parse({}, {{"CLAWPLAN_WORKERS", "x"}});
+  ASSERT_FALSE(c.ok());
+  EXPECT_EQ(c.status().code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(Error(c),
+            "CLAWPLAN_WORKERS (--workers): expected a whole number in [1, 1024] (got 'x')");
+  c = Parse({}, {{"CLAWPLAN_SHUTDOWN_GRACE_S", "nan"}});
+  EXPECT_EQ(Error(c),
+            "CLAWPLAN_SHUTDOWN_GRACE_S (--shutdown-grace-s): expected a number of seconds in "
+            "[0, 3600] (got 'nan')");
+  c = Parse({}, {{"CLAWPLAN_LOG_LEVEL", "loud"}});
+  EXPECT_NE(Error(c).find("CLAWPLAN_LOG_LEVEL (--log-level): unknown level 'loud'"),
+            std::string::npos)
+      << Error(c);
+  c = Parse({}, {{"CLAWPLAN_TOKEN", ""}});
+  EXPECT_EQ(Error(c), "CLAWPLAN_TOKEN (--token): the token is empty");
+  // The flag wins: a bad variable behind a good flag is never read.
+  EXPECT_TRUE(Parse({"--workers", "2"}, {{"CLAWPLAN_WORKERS", "x"}}).ok());
+  // A command-line value is named as the flag alone.
+  EXPECT_EQ(Error(Parse({"--workers", "x"})),
+            "--workers: expected a whole number in [1, 1024] (got 'x')");
 }
 
 TEST(ServiceConfig, AcceptedEdgeValues) {
@@ -144,6 +191,13 @@ TEST(ServiceConfig, HelpNeedsNothingElse) {
   const std::string usage = Usage(4);
   EXPECT_NE(usage.find("default 4 (the cores)"), std::string::npos) << usage;
   EXPECT_NE(usage.find("CLAWPLAN_MAX_MESSAGE_BYTES"), std::string::npos);
+  EXPECT_NE(usage.find("env CLAWPLAN_LISTEN, default 127.0.0.1:50051"), std::string::npos) << usage;
+  EXPECT_NE(usage.find("env CLAWPLAN_QUEUE, default 8 (2 * workers)"), std::string::npos);
+  EXPECT_NE(usage.find("env CLAWPLAN_TILE_POINTS, default 250000"), std::string::npos);
+  EXPECT_NE(usage.find("  --help "), std::string::npos);
+  EXPECT_EQ(usage.find("CLAWPLAN_HELP"), std::string::npos);
+  // A syntax error still fails with --help.
+  EXPECT_FALSE(Parse({"--help", "--bogus"}).ok());
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// Tiles in and on grasp_server (issue 6):
+// Tiles in and on grasp_server:
 //  - in-server tiling (--tile-points) answers exactly what the untiled
 //    pipeline answers, on the core's randomized oracle cases and on a
 //    40,000-point wall;
@@ -21,7 +21,7 @@
 #include "support/server_process.h"
 #include "support/wall_requests.h"
 
-namespace clawplan::testing {
+namespace clawplan::test_support {
 namespace {
 
 using grasp::v1::AnalyzeRequest;
@@ -264,4 +264,4 @@ TEST(TileRequest, MalformedTileAnswersAreDataLoss) {
 }
 
 }  // namespace
-}  // namespace clawplan::testing
+}  // namespace clawplan::test_support

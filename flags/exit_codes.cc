@@ -1,0 +1,34 @@
+#include "flags/exit_codes.h"
+
+namespace clawplan::flags {
+
+int ExitCodeFor(const Status& status, bool input_error) {
+  switch (status.code()) {
+    case StatusCode::kOk:
+      return kExitOk;
+    case StatusCode::kInvalidArgument:
+      return input_error ? kExitBadInput : kExitUsage;
+    case StatusCode::kNotFound:
+    case StatusCode::kDataLoss:
+      return kExitBadInput;
+    case StatusCode::kOutOfRange:
+      return kExitUsage;
+    case StatusCode::kResourceExhausted:
+      return kExitLimit;
+    case StatusCode::kCancelled:
+    case StatusCode::kDeadlineExceeded:
+      return kExitInterrupted;
+    case StatusCode::kUnavailable:
+      return kExitUnavailable;
+    case StatusCode::kInternal:
+      return kExitInternal;
+    case StatusCode::kUnauthenticated:
+    case StatusCode::kPermissionDenied:
+      return kExitNotAuthorised;
+    case StatusCode::kUnimplemented:
+      return kExitUnavailable;
+  }
+  return kExitInternal;
+}
+
+}  // namespace clawplan::flags
