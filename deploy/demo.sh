@@ -3,7 +3,8 @@
 # the network: installs what is missing, builds, starts grasp_server on
 # loopback, has grasp_client analyse the bundled sample wall (a real rock
 # scan) through it, prints the summary, writes an SVG top view, stops the
-# server. Then the paper's scale on a generated wall, in-process.
+# server. Then the paper's scale on a generated wall, in-process, claw pose
+# plans, and the robot side (claw_adapter) against a simulated claw.
 # Results land in ./demo-out/.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -64,8 +65,74 @@ echo "   generated wall at the paper's hook scale, yaw -30..30 deg (deploy/sampl
   --yaw-range 30 --yaw-step 5 --top 3 --json "$out/paper_wall_plan.json" --svg "$out/paper_wall_plan.svg"
 
 echo
+echo "== 4. The robot side without hardware"
+echo "   sim_claw (a simulated claw: four pneumatic cylinders behind a Modbus TCP valve"
+echo "   controller), a fresh grasp_server, and claw_adapter between them: it plans on the"
+echo "   generated wall with the paper-scale claw and drives the simulated claw as the motion"
+echo "   side asks (grasp, status once holding, release). Its events, one JSON line each:"
+sim_claw="$build/bin/sim_claw"
+claw_adapter="$build/bin/claw_adapter"
+robot_pids=()
+stop_robot() {
+  local pid
+  for pid in "${robot_pids[@]}"; do kill -TERM "$pid" 2>/dev/null || true; done
+  for pid in "${robot_pids[@]}"; do wait "$pid" 2>/dev/null || true; done
+}
+trap stop_robot EXIT
+"$sim_claw" --host 127.0.0.1 --port 0 > "$out/sim_claw.stdout" 2> "$out/sim_claw.log" &
+robot_pids+=($!)
+"$server" --listen 127.0.0.1:0 --log-level warn > "$out/robot_server.stdout" 2> "$out/robot_server.log" &
+robot_pids+=($!)
+for _ in $(seq 1 100); do
+  grep -q "^listening on " "$out/sim_claw.stdout" 2>/dev/null &&
+    grep -q "^listening on " "$out/robot_server.stdout" 2>/dev/null && break
+  sleep 0.1
+done
+modbus=$(sed -n 's/^listening on //p' "$out/sim_claw.stdout")
+robot_server=$(sed -n 's/^listening on //p' "$out/robot_server.stdout")
+[[ -n "$modbus" ]] || { echo "sim_claw did not start:"; cat "$out/sim_claw.log"; exit 1; }
+[[ -n "$robot_server" ]] || { echo "grasp_server did not start:"; cat "$out/robot_server.log"; exit 1; }
+coproc ADAPTER { exec "$claw_adapter" --server "$robot_server" --modbus "$modbus" \
+  --scans "$out/paper_wall.xyz" --claw "$root/deploy/sample/paper_scale_claw.json" \
+  --tick-ms 10 2> "$out/claw_adapter.log"; }
+adapter_pid=$ADAPTER_PID
+robot_pids+=("$adapter_pid")
+# Our own copies of the coprocess's pipes (bash closes its own when it reaps
+# the coprocess); its stdin is then only ours, so closing it ends the input.
+exec {adapter_out}<&"${ADAPTER[0]}" {adapter_in}>&"${ADAPTER[1]}"
+eval "exec ${ADAPTER[1]}>&- ${ADAPTER[0]}<&-"
+: > "$out/claw_adapter_events.jsonl"
+# The motion side: one command per milestone; every event printed without t_ms.
+send() { if [[ -n "$adapter_in" ]]; then echo "$1" >&"$adapter_in"; fi; }
+while true; do
+  if ! IFS= read -r -t 60 event <&"$adapter_out"; then
+    echo "   claw_adapter: no event within 60 s (or it exited); its log:"; cat "$out/claw_adapter.log"
+    exit 1
+  fi
+  printf '%s\n' "$event" >> "$out/claw_adapter_events.jsonl"
+  echo "   $(sed -e 's/,"t_ms":[0-9]*//' <<< "$event")"
+  case "$event" in
+    '{"event":"plan"'*) send '{"command":"grasp"}' ;;
+    '{"event":"state"'*'"state":"holding"'*) send '{"command":"status"}' ;;
+    '{"event":"status"'*) send '{"command":"release","other_claws_holding":true}' ;;
+    '{"event":"state"'*'"state":"idle"'*)  # the end of the commands
+      if [[ -n "$adapter_in" ]]; then exec {adapter_in}>&-; adapter_in=""; fi ;;
+    '{"event":"exit"'*) break ;;
+  esac
+done
+exec {adapter_out}<&-
+if wait "$adapter_pid"; then
+  echo "   (claw_adapter exited cleanly at the end of its commands; the claw released)"
+else
+  echo "   claw_adapter failed; its log:"; cat "$out/claw_adapter.log"; exit 1
+fi
+stop_robot
+trap - EXIT
+
+echo
 echo "Results in $out/: rock.svg (open it in a browser: top view coloured by height, graspable"
 echo "  points marked per drag direction), rock.ply (CloudCompare/MeshLab), rock.json,"
 echo "  paper_wall_r10um.{json,svg}, paper_wall_r20um.{json,svg}, rock_plan.{json,svg},"
 echo "  paper_wall_plan.{json,svg} (best claw poses drawn); rock_analysed.xyz is the cloud"
-echo "  the indices in rock.json refer to"
+echo "  the indices in rock.json refer to; claw_adapter_events.jsonl (the robot side's events,"
+echo "  section 4) with claw_adapter.log, sim_claw.log and robot_server.log"

@@ -94,7 +94,6 @@ json ControlEventJson(const claw_control::ControlEvent& e) {
 }
 
 json PoseJson(const grasp::v1::ClawPose& p) {
-  json claws = json::array();
   return json{{"x_m", p.x_m()},
               {"y_m", p.y_m()},
               {"yaw_deg", p.yaw_deg()},

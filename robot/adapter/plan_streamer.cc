@@ -1,22 +1,23 @@
 #include "robot/adapter/plan_streamer.h"
 
-#include <algorithm>
-#include <chrono>
-#include <vector>
+#include <random>
+#include <utility>
 
-#include "clawplan/client/analyze_stream.h"
+#include "clawplan/client/retry_policy.h"
 
 namespace clawplan::adapter {
 
-PlanStreamer::PlanStreamer(ConnectFn connect, client::StreamOptions stream_options,
+PlanStreamer::PlanStreamer(ConnectFn connect, PlanStreamerOptions options,
                            PlanStreamerCallbacks callbacks)
     : connect_(std::move(connect)),
-      stream_options_(stream_options),
+      options_(std::move(options)),
       callbacks_(std::move(callbacks)) {}
 
 PlanStreamer::~PlanStreamer() { Stop(); }
 
 void PlanStreamer::Start() {
+  std::lock_guard<std::mutex> lock(mu_);
+  if (thread_.joinable() || stop_) return;
   thread_ = std::thread([this] { Run(); });
 }
 
@@ -46,136 +47,134 @@ std::uint64_t PlanStreamer::duplicates_dropped() const {
   return duplicates_;
 }
 
-void PlanStreamer::Run() {
-  using namespace std::chrono;
-  milliseconds backoff{200};
-  int attempt = 0;
+void PlanStreamer::OnResult(grasp::v1::PatchResult result, int attempt) {
+  std::unique_lock<std::mutex> lock(mu_);
+  if (stop_) return;  // Stop() is cancelling this stream
+  const std::uint64_t id = result.sequence_id();
+  auto it = pending_.find(id);
+  if (answered_.count(id) || it == pending_.end()) {
+    ++duplicates_;
+    return;
+  }
+  const std::string file = std::move(it->second.file);
+  pending_.erase(it);
+  answered_.insert(id);
+  const bool became_up = !link_up_;
+  if (became_up) {
+    link_up_ = true;
+    reported_down_ = false;
+  }
+  lock.unlock();
+  if (became_up && callbacks_.on_link) callbacks_.on_link(true, "answer received", attempt);
+  if (callbacks_.on_result) callbacks_.on_result(result, file);
+}
 
+void PlanStreamer::SendLoop(client::PlannerClient& client, client::AnalyzeStream& stream) {
+  using Clock = std::chrono::steady_clock;
+  std::uint64_t last_sent = 0;
+  bool sent_any = false;
+  auto next_probe = Clock::now() + options_.probe_interval;
+  std::unique_lock<std::mutex> lock(mu_);
+  auto has_next = [&] {
+    return sent_any ? pending_.upper_bound(last_sent) != pending_.end() : !pending_.empty();
+  };
+  while (true) {
+    cv_.wait_until(lock, next_probe, [&] { return stop_ || stream_broken_ || has_next(); });
+    if (stop_ || stream_broken_) return;
+    if (Clock::now() >= next_probe) {
+      lock.unlock();
+      Result<bool> health = client.CheckHealth();
+      lock.lock();
+      next_probe = Clock::now() + options_.probe_interval;
+      if (!health.ok() && health.status().code() == StatusCode::kUnavailable) {
+        if (down_reason_.empty()) down_reason_ = health.status().ToString();
+        stream_broken_ = true;
+        return;
+      }
+      continue;
+    }
+    if (!has_next()) continue;
+    auto it = sent_any ? pending_.upper_bound(last_sent) : pending_.begin();
+    const std::uint64_t id = it->first;
+    grasp::v1::AnalyzeRequest request = it->second.request;  // a copy: may be resent
+    lock.unlock();
+    Status s = stream.Send(id, std::move(request));
+    lock.lock();
+    last_sent = id;
+    sent_any = true;
+    if (s.code() == StatusCode::kUnavailable) {
+      if (down_reason_.empty()) down_reason_ = s.ToString();
+      stream_broken_ = true;
+      return;
+    }
+    // Other errors: the patch was refused locally; it cannot be sent.
+    if (!s.ok()) {
+      auto refused_it = pending_.find(id);
+      if (refused_it == pending_.end()) continue;  // answered meanwhile
+      grasp::v1::PatchResult refused;
+      refused.set_sequence_id(id);
+      refused.set_status_code(3);  // INVALID_ARGUMENT
+      refused.set_status_message(s.message());
+      const std::string file = std::move(refused_it->second.file);
+      pending_.erase(refused_it);
+      answered_.insert(id);
+      lock.unlock();
+      if (callbacks_.on_result) callbacks_.on_result(refused, file);
+      lock.lock();
+    }
+  }
+}
+
+void PlanStreamer::Run() {
+  int attempt = 0;
+  int retry = 0;  // failed streams since the last one that answered
+  std::minstd_rand random(
+      static_cast<unsigned>(std::chrono::steady_clock::now().time_since_epoch().count()));
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
   while (true) {
     {
-      std::unique_lock<std::mutex> lock(mu_);
+      std::lock_guard<std::mutex> lock(mu_);
       if (stop_) return;
       stream_broken_ = false;
       down_reason_.clear();
     }
     ++attempt;
-    std::unique_ptr<client::AnalyzeStream> stream;
-    if (!client_) {
-      Result<std::unique_ptr<client::PlannerClient>> c = connect_();
-      if (c.ok())
-        client_ = std::move(c).value();
-      else
-        down_reason_ = c.status().ToString();
+    std::string reason;
+    Result<std::unique_ptr<client::PlannerClient>> connected = connect_();
+    if (connected.ok()) {
+      std::unique_ptr<client::PlannerClient> client = std::move(connected).value();
+      Result<std::unique_ptr<client::AnalyzeStream>> opened = client->OpenStream(
+          options_.stream,
+          [this, attempt](grasp::v1::PatchResult r) { OnResult(std::move(r), attempt); });
+      if (opened.ok()) {
+        std::unique_ptr<client::AnalyzeStream> stream = std::move(opened).value();
+        SendLoop(*client, *stream);
+        // Cancels the call if it is still open and joins the stream's reader
+        // (mu_ is not held: the reader may be waiting for it in OnResult).
+        stream.reset();
+      } else {
+        reason = opened.status().ToString();
+      }
+    } else {
+      reason = connected.status().ToString();
     }
-    if (client_) {
-      Result<std::unique_ptr<client::AnalyzeStream>> opened = client_->OpenStream(stream_options_);
-      if (opened.ok())
-        stream = std::move(opened).value();
-      else
-        down_reason_ = opened.status().ToString();
-    }
-    if (stream) {
-      // Reader: results in order; any end of the stream breaks it.
-      client::AnalyzeStream* raw = stream.get();
-      std::thread reader([this, raw, attempt] {
-        while (true) {
-          Result<grasp::v1::PatchResult> r = raw->Receive();
-          std::unique_lock<std::mutex> lock(mu_);
-          if (!r.ok()) {
-            down_reason_ = r.status().ToString();
-            stream_broken_ = true;
-            cv_.notify_all();
-            return;
-          }
-          const std::uint64_t id = r->sequence_id();
-          if (answered_.count(id) || !pending_.count(id)) {
-            ++duplicates_;
-            continue;
-          }
-          const std::string file = pending_[id].file;
-          pending_.erase(id);
-          answered_.insert(id);
-          if (!link_up_) {
-            link_up_ = true;
-            reported_down_ = false;
-            lock.unlock();
-            if (callbacks_.on_link) callbacks_.on_link(true, "answer received", attempt);
-            lock.lock();
-          }
-          lock.unlock();
-          if (callbacks_.on_result) callbacks_.on_result(*r, file);
-        }
-      });
 
-      // Sender: everything unanswered in order, then new patches as they come.
-      std::uint64_t last_sent = 0;
-      bool sent_any = false;
-      while (true) {
-        std::unique_lock<std::mutex> lock(mu_);
-        cv_.wait(lock, [&] {
-          return stop_ || stream_broken_ || pending_.upper_bound(last_sent) != pending_.end() ||
-                 (!sent_any && !pending_.empty());
-        });
-        if (stop_ || stream_broken_) break;
-        auto it = sent_any ? pending_.upper_bound(last_sent) : pending_.begin();
-        if (it == pending_.end()) continue;
-        const std::uint64_t id = it->first;
-        grasp::v1::AnalyzeRequest request = it->second.request;  // copy: may be resent
-        lock.unlock();
-        Status s = raw->Send(id, request);
-        lock.lock();
-        last_sent = id;
-        sent_any = true;
-        if (!s.ok() && s.code() == StatusCode::kUnavailable) {
-          if (down_reason_.empty()) down_reason_ = s.ToString();  // the reader may say more
-          stream_broken_ = true;
-          break;
-        }
-        // Other errors: the patch was refused locally; it cannot be sent.
-        if (!s.ok()) {
-          grasp::v1::PatchResult refused;
-          refused.set_sequence_id(id);
-          refused.set_status_code(3);
-          refused.set_status_message(s.message());
-          const std::string file = pending_[id].file;
-          pending_.erase(id);
-          answered_.insert(id);
-          lock.unlock();
-          if (callbacks_.on_result) callbacks_.on_result(refused, file);
-        }
-      }
-      bool stopping;
-      {
-        std::lock_guard<std::mutex> lock(mu_);
-        stopping = stop_;
-      }
-      if (stopping) {
-        // The reader may still be blocked in Receive(); the stream has no
-        // cancel call that is safe alongside it. Stop() happens at exit:
-        // leave both to the process's end.
-        reader.detach();
-        (void)stream.release();
-        (void)client_.release();
-        return;
-      }
-      // Broken: the reader saw the end, or a write failed (then the read
-      // ends too). Join it before the stream goes.
-      reader.join();
-      stream.reset();
-    }
-    client_.reset();  // a fresh channel for the next attempt
-    {
-      std::lock_guard<std::mutex> lock(mu_);
-      if (link_up_) backoff = milliseconds(200);  // this stream worked
-      if (link_up_ || !reported_down_) {
-        link_up_ = false;
-        reported_down_ = true;
-        if (callbacks_.on_link) callbacks_.on_link(false, down_reason_, attempt);
-      }
-    }
     std::unique_lock<std::mutex> lock(mu_);
-    if (cv_.wait_for(lock, backoff, [&] { return stop_; })) return;
-    backoff = std::min(backoff * 2, milliseconds(5000));
+    if (stop_) return;
+    if (down_reason_.empty()) down_reason_ = reason;
+    if (link_up_) retry = 0;  // this stream worked
+    if (link_up_ || !reported_down_) {
+      link_up_ = false;
+      reported_down_ = true;
+      const std::string why = down_reason_;
+      lock.unlock();
+      if (callbacks_.on_link) callbacks_.on_link(false, why, attempt);
+      lock.lock();
+    }
+    ++retry;
+    const std::chrono::milliseconds delay =
+        client::BackoffDelay(retry, options_.backoff, unit(random));
+    if (cv_.wait_for(lock, delay, [&] { return stop_; })) return;
   }
 }
 

@@ -20,32 +20,68 @@ std::string Ms(ControlClock::duration d) {
 
 std::string Cyl(int i) { return "cylinder " + std::to_string(i); }
 
+claw::Cylinder AsCylinder(int i) { return static_cast<claw::Cylinder>(i); }
+
+bool ValidIndex(int i) { return i >= 0 && i < claw::kCylinderCount; }
+
+// "inflate on", "inflate off, vent on", ...: the valves whose state a
+// command changes from `from` (both named when unknown).
+std::string ValveChange(std::optional<claw::ValveCommand> from, claw::ValveCommand to) {
+  const bool inflate = to == claw::ValveCommand::kInflate;
+  const bool vent = to == claw::ValveCommand::kVent;
+  std::string msg;
+  auto add = [&msg](const char* valve, bool on) {
+    if (!msg.empty()) msg += ", ";
+    msg += std::string(valve) + (on ? " on" : " off");
+  };
+  // Closing first in the text: the driver sets the pair in one write.
+  const bool was_inflate = from && *from == claw::ValveCommand::kInflate;
+  const bool was_vent = from && *from == claw::ValveCommand::kVent;
+  if (!from || was_inflate != inflate) {
+    if (!inflate) add("inflate", false);
+  }
+  if (!from || was_vent != vent) {
+    if (!vent) add("vent", false);
+  }
+  if (inflate && (!from || !was_inflate)) add("inflate", true);
+  if (vent && (!from || !was_vent)) add("vent", true);
+  if (msg.empty()) msg = claw::ValveCommandName(to);
+  return msg;
+}
+
 }  // namespace
 
 Result<std::unique_ptr<ClawController>> ClawController::Create(
-    CylinderIo* io, const ClawControllerOptions& options) {
-  if (io == nullptr) return InvalidArgument("ClawController needs a CylinderIo");
+    claw::ClawDriver* driver, const ClawControllerOptions& options) {
+  if (driver == nullptr) return InvalidArgument("ClawController needs a ClawDriver");
   Status st = ValidateClawControllerOptions(options);
   if (!st.ok()) return st;
-  return std::unique_ptr<ClawController>(new ClawController(io, options));
+  return std::unique_ptr<ClawController>(new ClawController(driver, options));
 }
 
-ClawController::ClawController(CylinderIo* io, const ClawControllerOptions& options)
-    : io_(io), options_(options), log_(options.max_log_events) {}
+ClawController::ClawController(claw::ClawDriver* driver, const ClawControllerOptions& options)
+    : driver_(driver), options_(options), log_(options.max_log_events) {}
 
 std::optional<double> ClawController::pressure_kpa(int cylinder) const {
-  if (cylinder < 0 || cylinder >= kCylinderCount) return std::nullopt;
+  if (!ValidIndex(cylinder)) return std::nullopt;
   return cyl_[cylinder].pressure;
 }
 
+std::optional<claw::ValveCommand> ClawController::valves(int cylinder) const {
+  if (!ValidIndex(cylinder)) return std::nullopt;
+  return cyl_[cylinder].valves;
+}
+
 std::optional<bool> ClawController::inflate_open(int cylinder) const {
-  if (cylinder < 0 || cylinder >= kCylinderCount) return std::nullopt;
-  return cyl_[cylinder].inflate;
+  const std::optional<claw::ValveCommand> v = valves(cylinder);
+  if (!v) return std::nullopt;
+  return *v == claw::ValveCommand::kInflate;
 }
 
 std::optional<bool> ClawController::vent_open(int cylinder) const {
-  if (cylinder < 0 || cylinder >= kCylinderCount) return std::nullopt;
-  return cyl_[cylinder].vent;
+  const std::optional<claw::ValveCommand> v = valves(cylinder);
+  if (!v) return std::nullopt;
+  return *v == claw::ValveCommand::kVent;
 }
 
 // ---- commands ----------------------------------------------------------
@@ -56,15 +92,14 @@ Status ClawController::Grasp(TimePoint now) {
                                        ClawStateName(state_) + ": only from idle"));
   }
   Log(now, ControlEventKind::kCommand, -1, "Grasp");
-  for (Cylinder& c : cyl_) {
+  for (CylinderState& c : cyl_) {
     c.reached = false;
     c.have_start_pressure = false;
     c.low_since.reset();
-    c.want_vent = false;
-    c.want_inflate = true;
+    c.want = claw::ValveCommand::kInflate;
   }
   phase_start_ = now;
-  setpoint_sent_ = false;
+  setpoint_sent_ = {};
   SetState(now, ClawState::kPressurising, "Grasp");
   EnsureSetpoint(now);
   (void)ApplyValves(now);  // failures are logged and retried on Tick
@@ -93,10 +128,7 @@ Status ClawController::Release(TimePoint now, bool other_claws_holding) {
         std::string("fault ") + FaultKindName(fault_.kind) + " cleared by Release");
     fault_ = ClawFault{};
   }
-  for (Cylinder& c : cyl_) {
-    c.want_inflate = false;
-    c.want_vent = true;
-  }
+  for (CylinderState& c : cyl_) c.want = claw::ValveCommand::kVent;
   phase_start_ = now;
   SetState(now, ClawState::kReleasing, "Release");
   (void)ApplyValves(now);  // failures are logged and retried on Tick
@@ -106,10 +138,7 @@ Status ClawController::Release(TimePoint now, bool other_claws_holding) {
 Status ClawController::EmergencyStop(TimePoint now) {
   Log(now, ControlEventKind::kCommand, -1, "EmergencyStop");
   fault_ = ClawFault{};
-  for (Cylinder& c : cyl_) {
-    c.want_inflate = false;
-    c.want_vent = true;
-  }
+  for (CylinderState& c : cyl_) c.want = claw::ValveCommand::kVent;
   SetState(now, ClawState::kEmergencyStop, "EmergencyStop");
   return ApplyValves(now);
 }
@@ -124,10 +153,7 @@ Status ClawController::ResetFault(TimePoint now) {
             std::string("fault ") + FaultKindName(fault_.kind) + " cleared by ResetFault");
       }
       fault_ = ClawFault{};
-      for (Cylinder& c : cyl_) {
-        c.want_inflate = false;
-        c.want_vent = false;
-      }
+      for (CylinderState& c : cyl_) c.want = claw::ValveCommand::kHold;
       SetState(now, ClawState::kIdle, "ResetFault");
       (void)ApplyValves(now);
       return Status::Ok();
@@ -137,7 +163,7 @@ Status ClawController::ResetFault(TimePoint now) {
       Log(now, ControlEventKind::kFaultCleared, fault_.cylinder,
           std::string("fault ") + FaultKindName(fault_.kind) + " cleared by ResetFault");
       fault_ = ClawFault{};
-      for (Cylinder& c : cyl_) c.low_since.reset();  // grace starts again
+      for (CylinderState& c : cyl_) c.low_since.reset();  // grace starts again
       SetState(now, ClawState::kHolding, "ResetFault");
       return Status::Ok();
     }
@@ -171,9 +197,9 @@ void ClawController::Tick(TimePoint now) {
 }
 
 void ClawController::ReadPressures(TimePoint now) {
-  for (int i = 0; i < kCylinderCount; ++i) {
-    Cylinder& c = cyl_[i];
-    Result<double> r = io_->ReadPressureKpa(i);
+  for (int i = 0; i < claw::kCylinderCount; ++i) {
+    CylinderState& c = cyl_[i];
+    Result<double> r = driver_->ReadPressure(AsCylinder(i));
     std::string error;
     if (!r.ok()) {
       error = r.status().ToString();
@@ -200,10 +226,16 @@ void ClawController::ReadPressures(TimePoint now) {
 }
 
 void ClawController::EnsureSetpoint(TimePoint now) {
-  if (setpoint_sent_) return;
-  Status st = io_->SetPressureSetpoint(options_.setpoint_kpa);
+  Status st;
+  bool all_sent = true;
+  for (int i = 0; i < claw::kCylinderCount && st.ok(); ++i) {
+    if (setpoint_sent_[i]) continue;
+    all_sent = false;
+    st = driver_->SetPressureSetpoint(AsCylinder(i), options_.setpoint_kpa);
+    if (st.ok()) setpoint_sent_[i] = true;
+  }
+  if (all_sent) return;
   if (st.ok()) {
-    setpoint_sent_ = true;
     if (setpoint_failures_ > 0) {
       Log(now, ControlEventKind::kValve, -1,
           "set-point " + Kpa(options_.setpoint_kpa) + " after " +
@@ -223,8 +255,8 @@ void ClawController::TickPressurising(TimePoint now) {
   EnsureSetpoint(now);
   const double reach = options_.setpoint_kpa - options_.tolerance_kpa;
   bool all_reached = true;
-  for (int i = 0; i < kCylinderCount; ++i) {
-    Cylinder& c = cyl_[i];
+  for (int i = 0; i < claw::kCylinderCount; ++i) {
+    CylinderState& c = cyl_[i];
     if (c.pressure) {
       if (!c.have_start_pressure) {
         c.start_pressure = *c.pressure;
@@ -232,23 +264,23 @@ void ClawController::TickPressurising(TimePoint now) {
       }
       if (!c.reached && *c.pressure >= reach) {
         c.reached = true;
-        c.want_inflate = false;
+        c.want = claw::ValveCommand::kHold;
       }
     }
     all_reached = all_reached && c.reached;
   }
   if (all_reached) {
     (void)ApplyValves(now);
-    for (Cylinder& c : cyl_) c.low_since.reset();
+    for (CylinderState& c : cyl_) c.low_since.reset();
     SetState(now, ClawState::kHolding, "all cylinders at the set-point");
     return;
   }
   const auto elapsed = now - phase_start_;
   if (elapsed >= options_.stuck_check_after) {
-    for (int i = 0; i < kCylinderCount; ++i) {
-      const Cylinder& c = cyl_[i];
+    for (int i = 0; i < claw::kCylinderCount; ++i) {
+      const CylinderState& c = cyl_[i];
       if (c.reached || !c.pressure || !c.have_start_pressure) continue;
-      if (c.inflate != std::optional<bool>(true)) continue;  // not confirmed
+      if (c.valves != claw::ValveCommand::kInflate) continue;  // not confirmed
       const double rise = *c.pressure - c.start_pressure;
       if (rise < options_.stuck_min_rise_kpa) {
         RaiseFault(now, ClawState::kFault, FaultKind::kValveStuck, i,
@@ -260,12 +292,12 @@ void ClawController::TickPressurising(TimePoint now) {
     }
   }
   if (elapsed >= options_.pressurise_timeout) {
-    for (int i = 0; i < kCylinderCount; ++i) {
-      const Cylinder& c = cyl_[i];
+    for (int i = 0; i < claw::kCylinderCount; ++i) {
+      const CylinderState& c = cyl_[i];
       if (c.reached) continue;
       std::string why =
           c.pressure ? "at " + Kpa(*c.pressure) : std::string("pressure reads failing");
-      if (!c.inflate) why += ", inflate valve command failing";
+      if (!c.valves) why += ", inflate valve command failing";
       RaiseFault(now, ClawState::kFault, FaultKind::kPressuriseTimeout, i,
                  Cyl(i) + ": did not reach " + Kpa(reach) + " within " +
                      Ms(options_.pressurise_timeout) + " (" + why + ")");
@@ -278,14 +310,13 @@ void ClawController::TickPressurising(TimePoint now) {
 void ClawController::Regulate(TimePoint now) {
   const double low = options_.setpoint_kpa - options_.hysteresis_kpa;
   const double high = options_.setpoint_kpa - options_.tolerance_kpa;
-  for (Cylinder& c : cyl_) {
+  for (CylinderState& c : cyl_) {
     if (!c.pressure) continue;  // unknown: valves stay as they are
     const double p = *c.pressure;
-    c.want_vent = false;
     if (p < low) {
-      c.want_inflate = true;
-    } else if (p >= high) {
-      c.want_inflate = false;
+      c.want = claw::ValveCommand::kInflate;
+    } else if (p >= high || c.want == claw::ValveCommand::kVent) {
+      c.want = claw::ValveCommand::kHold;  // never a vent while holding
     }
     if (p < options_.min_hold_kpa) {
       if (!c.low_since) c.low_since = now;
@@ -301,8 +332,8 @@ void ClawController::TickHolding(TimePoint now) {
 
   // Cannot keep the driving force: latched until ResetFault or Release.
   if (fault_.kind != FaultKind::kPressureLow) {
-    for (int i = 0; i < kCylinderCount; ++i) {
-      const Cylinder& c = cyl_[i];
+    for (int i = 0; i < claw::kCylinderCount; ++i) {
+      const CylinderState& c = cyl_[i];
       if (c.low_since && now - *c.low_since >= options_.low_pressure_grace) {
         RaiseFault(now, ClawState::kHoldingDegraded, FaultKind::kPressureLow, i,
                    Cyl(i) + ": pressure " + Kpa(*c.last_valid) + " below " +
@@ -316,8 +347,8 @@ void ClawController::TickHolding(TimePoint now) {
 
   // Reads failing: degraded, valves of that cylinder left as they are.
   if (fault_.kind == FaultKind::kNone) {
-    for (int i = 0; i < kCylinderCount; ++i) {
-      const Cylinder& c = cyl_[i];
+    for (int i = 0; i < claw::kCylinderCount; ++i) {
+      const CylinderState& c = cyl_[i];
       if (c.consecutive_read_failures >= options_.read_failures_before_degraded) {
         RaiseFault(now, ClawState::kHoldingDegraded, FaultKind::kLinkLost, i,
                    Cyl(i) + ": " + std::to_string(c.consecutive_read_failures) +
@@ -331,7 +362,7 @@ void ClawController::TickHolding(TimePoint now) {
   // The link is back: all reads valid again.
   if (fault_.kind == FaultKind::kLinkLost) {
     bool all_valid = true;
-    for (const Cylinder& c : cyl_) all_valid = all_valid && c.pressure;
+    for (const CylinderState& c : cyl_) all_valid = all_valid && c.pressure;
     if (all_valid) {
       Log(now, ControlEventKind::kFaultCleared, fault_.cylinder,
           "fault link_lost cleared: all pressure reads valid again");
@@ -340,33 +371,30 @@ void ClawController::TickHolding(TimePoint now) {
     }
   }
 
-  std::array<bool, kCylinderCount> skip{};
-  for (int i = 0; i < kCylinderCount; ++i) skip[i] = !cyl_[i].pressure;
+  std::array<bool, claw::kCylinderCount> skip{};
+  for (int i = 0; i < claw::kCylinderCount; ++i) skip[i] = !cyl_[i].pressure;
   (void)ApplyValves(now, skip);
 }
 
 void ClawController::TickReleasing(TimePoint now) {
   int first_not_done = -1;
-  for (int i = 0; i < kCylinderCount; ++i) {
-    const Cylinder& c = cyl_[i];
+  for (int i = 0; i < claw::kCylinderCount; ++i) {
+    const CylinderState& c = cyl_[i];
     if (!c.pressure || *c.pressure > options_.released_kpa) {
       first_not_done = i;
       break;
     }
   }
   if (first_not_done < 0) {
-    for (Cylinder& c : cyl_) {
-      c.want_inflate = false;
-      c.want_vent = false;
-    }
+    for (CylinderState& c : cyl_) c.want = claw::ValveCommand::kHold;
     (void)ApplyValves(now);
     SetState(now, ClawState::kIdle, "all cylinders vented");
     return;
   }
   if (now - phase_start_ >= options_.release_timeout) {
-    const Cylinder& c = cyl_[first_not_done];
+    const CylinderState& c = cyl_[first_not_done];
     std::string why = c.pressure ? "at " + Kpa(*c.pressure) : std::string("pressure reads failing");
-    if (!c.vent) why += ", vent valve command failing";
+    if (!c.valves) why += ", vent valve command failing";
     RaiseFault(now, ClawState::kFault, FaultKind::kReleaseTimeout, first_not_done,
                Cyl(first_not_done) + ": did not vent to " + Kpa(options_.released_kpa) +
                    " within " + Ms(options_.release_timeout) + " (" + why +
@@ -378,54 +406,41 @@ void ClawController::TickReleasing(TimePoint now) {
 
 // ---- valves, state, log ------------------------------------------------
 
-Status ClawController::SendValve(TimePoint now, int i, bool vent, bool on) {
-  Cylinder& c = cyl_[i];
-  std::optional<bool>& confirmed = vent ? c.vent : c.inflate;
-  int& failures = vent ? c.vent_failures : c.inflate_failures;
-  const char* name = vent ? "vent" : "inflate";
-  Status st = vent ? io_->CommandVent(i, on) : io_->CommandInflate(i, on);
+Status ClawController::SendValves(TimePoint now, int i, claw::ValveCommand command) {
+  CylinderState& c = cyl_[i];
+  const std::string change = ValveChange(c.valves, command);
+  Status st = driver_->CommandValves(AsCylinder(i), command);
   if (st.ok()) {
-    confirmed = on;
-    std::string msg = Cyl(i) + ": " + name + (on ? " on" : " off");
-    if (failures > 0) {
-      msg += " after " + std::to_string(failures) + " failed";
-    }
-    failures = 0;
+    std::string msg = Cyl(i) + ": " + change;
+    if (c.valve_failures > 0) msg += " after " + std::to_string(c.valve_failures) + " failed";
+    c.valves = command;
+    c.valve_failures = 0;
     Log(now, ControlEventKind::kValve, i, msg);
     return st;
   }
-  confirmed.reset();
-  if (failures++ == 0) {
+  c.valves.reset();
+  if (c.valve_failures++ == 0) {
     Log(now, ControlEventKind::kIoCommandFailed, i,
-        Cyl(i) + ": " + name + (on ? " on" : " off") + " failed: " + st.ToString());
+        Cyl(i) + ": " + change + " failed: " + st.ToString());
   }
   return st;
 }
 
-Status ClawController::ApplyValves(TimePoint now, const std::array<bool, kCylinderCount>& skip) {
+Status ClawController::ApplyValves(TimePoint now,
+                                   const std::array<bool, claw::kCylinderCount>& skip) {
   Status first;
-  auto keep = [&first](Status st) {
+  for (int i = 0; i < claw::kCylinderCount; ++i) {
+    if (skip[i]) continue;
+    const CylinderState& c = cyl_[i];
+    if (c.valves == c.want) continue;
+    Status st = SendValves(now, i, c.want);
     if (first.ok() && !st.ok()) first = std::move(st);
-  };
-  // Pass 0 closes, pass 1 opens: inflate and vent are never open together.
-  for (int pass = 0; pass < 2; ++pass) {
-    const bool open = pass == 1;
-    for (int i = 0; i < kCylinderCount; ++i) {
-      if (skip[i]) continue;
-      Cylinder& c = cyl_[i];
-      if (c.want_inflate == open && c.inflate != std::optional<bool>(open)) {
-        keep(SendValve(now, i, /*vent=*/false, open));
-      }
-      if (c.want_vent == open && c.vent != std::optional<bool>(open)) {
-        keep(SendValve(now, i, /*vent=*/true, open));
-      }
-    }
   }
   return first;
 }
 
 Status ClawController::ApplyValves(TimePoint now) {
-  return ApplyValves(now, std::array<bool, kCylinderCount>{});
+  return ApplyValves(now, std::array<bool, claw::kCylinderCount>{});
 }
 
 void ClawController::SetState(TimePoint now, ClawState to, const std::string& why) {
@@ -456,9 +471,11 @@ void ClawController::RaiseFault(TimePoint now, ClawState to, FaultKind kind, int
   log_.Append(std::move(e));
   SetState(now, to, std::string(FaultKindName(kind)) + ": " + message);
   if (to == ClawState::kFault) {
-    for (Cylinder& c : cyl_) {
-      c.want_inflate = false;
-      if (kind != FaultKind::kReleaseTimeout) c.want_vent = false;
+    for (CylinderState& c : cyl_) {
+      // A release that timed out keeps its vents open (it was commanded).
+      const bool keep_vent =
+          kind == FaultKind::kReleaseTimeout && c.want == claw::ValveCommand::kVent;
+      c.want = keep_vent ? claw::ValveCommand::kVent : claw::ValveCommand::kHold;
     }
     (void)ApplyValves(now);
   }

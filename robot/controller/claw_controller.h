@@ -1,10 +1,12 @@
 // ClawController: the state machine of one claw's four pneumatic cylinders.
 // It is driven by commands (Grasp, Release, EmergencyStop, ResetFault) and
 // by Tick(now), called periodically (e.g. every 10 ms); it reads the
-// cylinders and moves their valves only through CylinderIo, and only inside
-// those calls. Time comes in as arguments, so it is deterministic.
+// cylinders and moves their valves only through claw::ClawDriver (the one
+// hardware interface, robot/driver/claw_driver.h: Modbus in the adapter, a
+// simulated plant or a fake in tests), and only inside those calls. Time
+// comes in as arguments, so it is deterministic.
 //
-//   auto ctl = ClawController::Create(&io, ClawControllerOptions{});
+//   auto ctl = ClawController::Create(&driver, ClawControllerOptions{});
 //   (*ctl)->log().SetCallback(EmitJsonLine);
 //   (*ctl)->Grasp(ControlClock::now());
 //   for (;;) { (*ctl)->Tick(ControlClock::now()); sleep(10ms); }
@@ -25,6 +27,11 @@
 //   releasing --timeout (cylinder named)--> fault
 //   fault --ResetFault--> idle
 //   any --EmergencyStop--> emergency_stop --ResetFault--> idle
+//
+// Valves: each cylinder's inflate/vent pair is set by one
+// ClawDriver::CommandValves (kInflate, kHold or kVent), so the two valves of
+// a cylinder are never open together. The set-point goes to all four
+// cylinders (ClawDriver::SetPressureSetpoint per cylinder).
 //
 // Valves per state:
 //   idle: inflate and vent closed.
@@ -75,7 +82,8 @@
 #include "robot/controller/claw_controller_options.h"
 #include "robot/controller/claw_state.h"
 #include "robot/controller/control_event_log.h"
-#include "robot/controller/cylinder_io.h"
+#include "robot/driver/claw_driver.h"
+#include "robot/driver/cylinder.h"
 
 namespace clawplan::claw_control {
 
@@ -90,9 +98,10 @@ class ClawController {
  public:
   using TimePoint = ControlClock::time_point;
 
-  // `io` must outlive the controller. INVALID_ARGUMENT for bad options or
-  // a null io. Creating sends nothing: the valves are assumed closed.
-  static Result<std::unique_ptr<ClawController>> Create(CylinderIo* io,
+  // `driver` must outlive the controller. INVALID_ARGUMENT for bad options
+  // or a null driver. Creating sends nothing: the valves are assumed closed
+  // (kHold on all four).
+  static Result<std::unique_ptr<ClawController>> Create(claw::ClawDriver* driver,
                                                         const ClawControllerOptions& options);
 
   // idle -> pressurising: sets the set-point, closes the vents, opens the
@@ -122,8 +131,11 @@ class ClawController {
   // The last valid pressure of `cylinder`; nullopt before the first valid
   // read or while its reads fail.
   std::optional<double> pressure_kpa(int cylinder) const;
-  // The valve states last confirmed by CylinderIo; nullopt when a command
-  // for it failed (unknown).
+  // The valve command of `cylinder` (0 .. claw::kCylinderCount - 1) last
+  // acknowledged by the driver; nullopt when the last command for it failed
+  // (unknown) or for a bad index.
+  std::optional<claw::ValveCommand> valves(int cylinder) const;
+  // The same, per valve: whether the inflate (vent) valve is open.
   std::optional<bool> inflate_open(int cylinder) const;
   std::optional<bool> vent_open(int cylinder) const;
 
@@ -132,31 +144,28 @@ class ClawController {
   const ClawControllerOptions& options() const { return options_; }
 
  private:
-  struct Cylinder {
-    std::optional<double> pressure;    // this tick's valid read
-    std::optional<double> last_valid;  // last valid read
+  struct CylinderState {
+    std::optional<double> pressure;    // this tick's valid read, kPa
+    std::optional<double> last_valid;  // last valid read, kPa
     int consecutive_read_failures = 0;
-    bool want_inflate = false;
-    bool want_vent = false;
-    std::optional<bool> inflate = false;  // confirmed valve state
-    std::optional<bool> vent = false;
-    int inflate_failures = 0;  // consecutive failed commands
-    int vent_failures = 0;
+    claw::ValveCommand want = claw::ValveCommand::kHold;
+    // Acknowledged by the driver; nullopt after a failed command.
+    std::optional<claw::ValveCommand> valves = claw::ValveCommand::kHold;
+    int valve_failures = 0;       // consecutive failed commands
     bool reached = false;         // pressurising: reached set-point
     double start_pressure = 0.0;  // pressurising: first valid read
     bool have_start_pressure = false;
     std::optional<TimePoint> low_since;  // holding: below min_hold since
   };
 
-  ClawController(CylinderIo* io, const ClawControllerOptions& options);
+  ClawController(claw::ClawDriver* driver, const ClawControllerOptions& options);
 
   void ReadPressures(TimePoint now);
   // Sends the valve commands whose wanted state differs from the confirmed
-  // one (closing before opening); skips cylinders in `skip`. Returns the
-  // first failure.
-  Status ApplyValves(TimePoint now, const std::array<bool, kCylinderCount>& skip);
+  // one; skips cylinders in `skip`. Returns the first failure.
+  Status ApplyValves(TimePoint now, const std::array<bool, claw::kCylinderCount>& skip);
   Status ApplyValves(TimePoint now);
-  Status SendValve(TimePoint now, int cylinder, bool vent, bool on);
+  Status SendValves(TimePoint now, int cylinder, claw::ValveCommand command);
   void EnsureSetpoint(TimePoint now);
 
   void TickPressurising(TimePoint now);
@@ -171,13 +180,13 @@ class ClawController {
   void Log(TimePoint now, ControlEventKind kind, int cylinder, std::string message);
   Status Refuse(TimePoint now, Status status);
 
-  CylinderIo* io_;
+  claw::ClawDriver* driver_;
   ClawControllerOptions options_;
   ControlEventLog log_;
   ClawState state_ = ClawState::kIdle;
   ClawFault fault_;
-  std::array<Cylinder, kCylinderCount> cyl_;
-  bool setpoint_sent_ = false;
+  std::array<CylinderState, claw::kCylinderCount> cyl_;
+  std::array<bool, claw::kCylinderCount> setpoint_sent_{};  // this phase
   int setpoint_failures_ = 0;
   TimePoint phase_start_{};  // pressurising / releasing started
 };

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "flags/exit_codes.h"
 #include "flags/flag_parser.h"
 #include "flags/flag_values.h"
 #include "robot/sim/plant_modbus_server.h"
@@ -20,24 +21,20 @@
 
 namespace {
 
-constexpr int kExitOk = 0;
-constexpr int kExitFailure = 1;
-constexpr int kExitUsage = 2;
-
 constexpr const char* kUsage =
     "usage: sim_claw [--host ADDR] [--port N] [--unit-id ID] [--time-scale X]\n"
     "A simulated claw (four pneumatic cylinders) as a Modbus TCP server.\n";
 
 int UsageError(const std::string& message) {
   std::fprintf(stderr, "sim_claw: %s\n%s", message.c_str(), kUsage);
-  return kExitUsage;
+  return clawplan::flags::kExitUsage;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace clawplan;
-  cli::FlagParser flags;
+  flags::FlagParser flags;
   flags.AddValue("host", "ADDR", "address to listen on (default 127.0.0.1)");
   flags.AddValue("port", "N", "TCP port, 0 for any free one (default 1502)");
   flags.AddValue("unit-id", "ID", "Modbus unit id, 1..247 (default 1)");
@@ -47,7 +44,7 @@ int main(int argc, char** argv) {
   if (Status s = flags.Parse(args); !s.ok()) return UsageError(s.message());
   if (flags.Has("help")) {
     std::printf("%s%s", kUsage, flags.Help().c_str());
-    return kExitOk;
+    return flags::kExitOk;
   }
   if (!flags.positional().empty()) {
     return UsageError("unexpected argument '" + flags.positional().front() + "'");
@@ -56,18 +53,18 @@ int main(int argc, char** argv) {
   options.host = flags.Get("host").value_or("127.0.0.1");
   options.port = 1502;
   if (auto text = flags.Get("port")) {
-    Result<std::size_t> port = cli::ParseCountFlag("port", *text, 0, 65535);
+    Result<std::size_t> port = flags::ParseCountFlag("port", *text, 0, 65535);
     if (!port.ok()) return UsageError(port.status().message());
     options.port = static_cast<int>(*port);
   }
   if (auto text = flags.Get("unit-id")) {
-    Result<std::size_t> unit = cli::ParseCountFlag("unit-id", *text, 1, 247);
+    Result<std::size_t> unit = flags::ParseCountFlag("unit-id", *text, 1, 247);
     if (!unit.ok()) return UsageError(unit.status().message());
     options.unit_id = static_cast<int>(*unit);
   }
   double time_scale = 1.0;
   if (auto text = flags.Get("time-scale")) {
-    Result<double> scale = cli::ParseNumberFlag("time-scale", *text);
+    Result<double> scale = flags::ParseNumberFlag("time-scale", *text);
     if (!scale.ok()) return UsageError(scale.status().message());
     if (!(*scale > 0.0 && *scale <= 100.0)) {
       return UsageError("--time-scale: expected a number in (0, 100] (got '" + *text + "')");
@@ -86,13 +83,13 @@ int main(int argc, char** argv) {
   claw::SimulatedPlant plant;
   if (Status s = plant.StartRealTime(std::chrono::milliseconds(5), time_scale); !s.ok()) {
     std::fprintf(stderr, "sim_claw: %s\n", s.message().c_str());
-    return kExitFailure;
+    return flags::kExitUnavailable;
   }
   Result<std::unique_ptr<claw::PlantModbusServer>> server =
       claw::PlantModbusServer::Start(&plant, options);
   if (!server.ok()) {
     std::fprintf(stderr, "sim_claw: %s\n", server.status().message().c_str());
-    return kExitFailure;
+    return flags::kExitUnavailable;
   }
   std::printf("listening on %s:%d\n", options.host.c_str(), (*server)->port());
   std::fflush(stdout);
@@ -102,5 +99,5 @@ int main(int argc, char** argv) {
   plant.StopRealTime();
   std::fprintf(stderr, "sim_claw: stopped (signal %d) after %ld requests\n", signal_number,
                (*server)->requests_served());
-  return kExitOk;
+  return flags::kExitOk;
 }

@@ -1,12 +1,14 @@
 // The adapter's pieces without processes: command parsing, controller
-// events as JSON, plan events, DriverCylinderIo over the simulated driver,
-// scan sources.
+// events as JSON, plan events, LinkWatchingDriver over the simulated
+// driver and a failing one, scan sources.
 #include <chrono>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
-#include "robot/adapter/driver_cylinder_io.h"
+#include "robot/adapter/link_watching_driver.h"
 #include "robot/adapter/motion_protocol.h"
 #include "robot/adapter/scan_source.h"
 #include "robot/sim/simulated_claw_driver.h"
@@ -86,43 +88,91 @@ TEST(MotionProtocolTest, PlanEventCarriesTheBestPoseOrTheError) {
   EXPECT_TRUE(j["poses"].empty());
 }
 
-TEST(DriverCylinderIoTest, ValvePairsFollowTheControllersSingleValveCommands) {
+// A driver whose every call fails UNAVAILABLE while `down`.
+class FlakyDriver final : public claw::ClawDriver {
+ public:
+  bool down = false;
+  Status CommandValves(claw::Cylinder, claw::ValveCommand) override { return Answer(); }
+  Status SetPressureSetpoint(claw::Cylinder, double) override { return Answer(); }
+  Result<double> ReadPressure(claw::Cylinder) override {
+    if (down) return Answer();
+    return 1.0;
+  }
+  Result<double> ReadPosition(claw::Cylinder) override {
+    if (down) return Answer();
+    return 2.0;
+  }
+  Result<claw::ClawStatus> ReadStatus() override {
+    if (down) return Answer();
+    return claw::ClawStatus{};
+  }
+
+ private:
+  Status Answer() const {
+    return down ? Status(StatusCode::kUnavailable, "connection refused") : Status::Ok();
+  }
+};
+
+TEST(LinkWatchingDriverTest, PassesCallsThroughToTheDriver) {
   claw::SimulatedPlant plant;
   claw::SimulatedClawDriver driver(&plant);
-  DriverCylinderIo io(&driver);
-  ASSERT_TRUE(io.SetPressureSetpoint(400).ok());
+  LinkWatchingDriver link(&driver);
+  for (claw::Cylinder c : claw::kAllCylinders) ASSERT_TRUE(link.SetPressureSetpoint(c, 400).ok());
   for (claw::Cylinder c : claw::kAllCylinders) EXPECT_EQ(plant.Setpoint(c), 400.0);
-  ASSERT_TRUE(io.CommandInflate(1, true).ok());
+  ASSERT_TRUE(link.CommandValves(claw::Cylinder::kLower, claw::ValveCommand::kInflate).ok());
   plant.Step(1.0);
   EXPECT_GT(plant.Read(claw::Cylinder::kLower).pressure_kpa, 390.0);
   EXPECT_EQ(plant.Read(claw::Cylinder::kUpper).pressure_kpa, 0.0);
-  // Both open is never sent.
-  EXPECT_FALSE(io.CommandVent(1, true).ok());
-  ASSERT_TRUE(io.CommandInflate(1, false).ok());
+  ASSERT_TRUE(link.CommandValves(claw::Cylinder::kLower, claw::ValveCommand::kHold).ok());
   plant.Step(0.5);
   EXPECT_GT(plant.Read(claw::Cylinder::kLower).pressure_kpa, 390.0);  // held
-  ASSERT_TRUE(io.CommandVent(1, true).ok());
+  ASSERT_TRUE(link.CommandValves(claw::Cylinder::kLower, claw::ValveCommand::kVent).ok());
   plant.Step(1.0);
   EXPECT_LT(plant.Read(claw::Cylinder::kLower).pressure_kpa, 5.0);
-  auto p = io.ReadPressureKpa(1);
+  Result<double> p = link.ReadPressure(claw::Cylinder::kLower);
   ASSERT_TRUE(p.ok());
-  EXPECT_FALSE(io.CommandInflate(4, true).ok());
-  EXPECT_FALSE(io.ReadPressureKpa(-1).ok());
+  EXPECT_LT(*p, 5.0);
+  // A cylinder outside 0..3 is the driver's INVALID_ARGUMENT, not a link loss.
+  EXPECT_EQ(link.CommandValves(static_cast<claw::Cylinder>(4), claw::ValveCommand::kInflate).code(),
+            StatusCode::kInvalidArgument);
+  EXPECT_FALSE(link.ReadPressure(static_cast<claw::Cylinder>(-1)).ok());
+  EXPECT_TRUE(link.link_up());
 }
 
-TEST(DriverCylinderIoTest, SensorDropoutIsAnErrorNotAValue) {
+TEST(LinkWatchingDriverTest, SensorDropoutIsAnErrorNotAValue) {
   claw::SimulatedPlant plant;
   claw::SimulatedClawDriver driver(&plant);
-  DriverCylinderIo io(&driver);
+  LinkWatchingDriver link(&driver);
   plant.SetSensorDropout(claw::Cylinder::kLeft, true);
-  auto p = io.ReadPressureKpa(2);
+  auto p = link.ReadPressure(claw::Cylinder::kLeft);
   ASSERT_FALSE(p.ok());
   EXPECT_EQ(p.status().code(), StatusCode::kDataLoss);
-  EXPECT_TRUE(io.link_up());  // the device answered
+  EXPECT_TRUE(link.link_up());  // the device answered
+}
+
+TEST(LinkWatchingDriverTest, TransitionsReachTheCallbackOnce) {
+  FlakyDriver driver;
+  LinkWatchingDriver link(&driver);
+  std::vector<std::pair<bool, std::string>> seen;
+  link.SetCallback([&](bool up, const std::string& error) { seen.emplace_back(up, error); });
+  EXPECT_TRUE(link.ReadPressure(claw::Cylinder::kUpper).ok());
+  EXPECT_TRUE(seen.empty());  // up at start: no transition
+  driver.down = true;
+  EXPECT_FALSE(link.ReadPressure(claw::Cylinder::kUpper).ok());
+  EXPECT_FALSE(link.CommandValves(claw::Cylinder::kUpper, claw::ValveCommand::kHold).ok());
+  EXPECT_FALSE(link.link_up());
+  driver.down = false;
+  EXPECT_TRUE(link.ReadStatus().ok());
+  EXPECT_TRUE(link.link_up());
+  ASSERT_EQ(seen.size(), 2u);
+  EXPECT_FALSE(seen[0].first);
+  EXPECT_NE(seen[0].second.find("connection refused"), std::string::npos) << seen[0].second;
+  EXPECT_TRUE(seen[1].first);
+  EXPECT_EQ(seen[1].second, "");
 }
 
 TEST(ScanSourceTest, DirectoryInNameOrderPacedAtTheRate) {
-  testing::TempDir dir;
+  test_support::TempDir dir;
   dir.Write("b.xyz", "0 0 0\n");
   dir.Write("a.xyz", "0 0 0\n");
   dir.Write("notes.md", "x\n");
@@ -147,7 +197,7 @@ TEST(ScanSourceTest, StdinPathsAndErrors) {
   EXPECT_EQ(source->Next(), std::nullopt);
   EXPECT_EQ(ScanSource::Create("/nonexistent/scan.xyz", 1).status().code(), StatusCode::kNotFound);
   EXPECT_FALSE(ScanSource::Create("-", 0).ok());
-  testing::TempDir empty;
+  test_support::TempDir empty;
   EXPECT_FALSE(ScanSource::Create(empty.path(), 1).ok());
 }
 

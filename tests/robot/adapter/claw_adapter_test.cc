@@ -34,6 +34,9 @@ namespace {
 
 using nlohmann::json;
 using namespace std::chrono_literals;
+using test_support::ReadFile;
+using test_support::ServerProcess;
+using test_support::TempDir;
 
 std::string WriteWall(const TempDir& dir, const std::string& name, std::uint64_t seed) {
   RoughWallOptions o;
@@ -180,8 +183,8 @@ TEST(ClawAdapterTest, PlanEventCarriesTheBestFeasiblePose) {
   Plant plant;
   ASSERT_TRUE(plant.server);
   const std::string scan = dir.File("two_band.xyz");
-  ASSERT_TRUE(WriteXyz(scan, testing_claw::TwoBandWall(72, 58e-6, -58e-6)).ok());
-  const std::string claw = dir.Write("claw.json", ClawModelToJson(testing_claw::SmallClaw()));
+  ASSERT_TRUE(WriteXyz(scan, claw_test_walls::TwoBandWall(72, 58e-6, -58e-6)).ok());
+  const std::string claw = dir.Write("claw.json", ClawModelToJson(claw_test_walls::SmallClaw()));
   Adapter adapter(
       {"--server", server.address(), "--modbus", plant.address(), "--scans", scan, "--claw", claw,
        "--position-step", "4e-6", "--min-separation", "20e-6", "--top", "3"},
