@@ -8,11 +8,16 @@ add_library(clawplan_output STATIC
 target_include_directories(clawplan_output PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(clawplan_output PUBLIC clawplan_core)
 
+# The JSON of one planned claw pose (pose_json.h): its own library, the core
+# and nlohmann_json only, so that other tools can write the same document.
+add_library(clawplan_pose_json STATIC pose_json.cc)
+target_include_directories(clawplan_pose_json PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(clawplan_pose_json PUBLIC clawplan_core nlohmann_json::nlohmann_json)
+
 add_library(clawplan_cli STATIC
   analysis_flags.cc
   analyze_command.cc
   analyze_outputs.cc
-  exit_codes.cc
   plan_command.cc
   profile_command.cc
   remote_analyze.cc
@@ -26,7 +31,7 @@ add_library(clawplan_cli STATIC
 )
 target_include_directories(clawplan_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(clawplan_cli PUBLIC clawplan_core clawplan_api clawplan_client
-                      clawplan_output clawplan_claw_json clawplan_flags
+                      clawplan_output clawplan_claw_json clawplan_flags clawplan_pose_json
                       nlohmann_json::nlohmann_json)
 
 add_executable(grasp_client grasp_client_main.cc)

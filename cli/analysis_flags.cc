@@ -13,7 +13,7 @@ constexpr std::size_t kMaxCountFlag = 4'000'000'000;
 
 }  // namespace
 
-void AddAnalysisFlags(FlagParser& f) {
+void AddAnalysisFlags(flags::FlagParser& f) {
   f.AddValue("units", "m|mm|um", "unit of the coordinates in the input file (default m)");
   f.AddSwitch("drop-non-finite", "drop NaN/Inf points instead of rejecting the file");
   f.AddValue("hook-radius", "LEN", "hook-tip radius r, e.g. 10um, 0.01mm, 1e-5 (default 10um)");
@@ -34,7 +34,7 @@ void AddAnalysisFlags(FlagParser& f) {
   f.AddValue("max-points", "N", "refuse to analyse more points than this (default 25000000)");
 }
 
-Result<AnalysisConfig> ParseAnalysisFlags(const FlagParser& f) {
+Result<AnalysisConfig> ParseAnalysisFlags(const flags::FlagParser& f) {
   AnalysisConfig c;
   DiscriminatorOptions& d = c.analysis.discriminator;
   c.analysis.max_points = 25'000'000;
@@ -46,7 +46,7 @@ Result<AnalysisConfig> ParseAnalysisFlags(const FlagParser& f) {
   }
   c.read.drop_non_finite = f.Has("drop-non-finite");
   if (auto v = f.Get("hook-radius")) {
-    Result<double> r = ParseLengthFlag("hook-radius", *v);
+    Result<double> r = flags::ParseLengthFlag("hook-radius", *v);
     if (!r.ok()) return r.status();
     if (*r <= 0) return InvalidArgument("--hook-radius must be > 0 (got '" + *v + "')");
     d.hook_radius_m = *r;
@@ -62,19 +62,19 @@ Result<AnalysisConfig> ParseAnalysisFlags(const FlagParser& f) {
   std::vector<Eigen::Vector3d> directions;
   if (f.Has("claw-directions")) directions = ClawDragDirections();
   for (const std::string& v : f.GetAll("direction")) {
-    Result<Eigen::Vector3d> dir = ParseVectorFlag("direction", v);
+    Result<Eigen::Vector3d> dir = flags::ParseVectorFlag("direction", v);
     if (!dir.ok()) return dir.status();
     directions.push_back(*dir);
   }
   if (!directions.empty()) d.drag_directions = directions;
   d.include_boundary = f.Has("include-boundary");
   if (auto v = f.Get("threads")) {
-    Result<std::size_t> t = ParseCountFlag("threads", *v, 0, 1024);
+    Result<std::size_t> t = flags::ParseCountFlag("threads", *v, 0, 1024);
     if (!t.ok()) return t.status();
     d.num_threads = static_cast<int>(*t);
   }
   if (auto v = f.Get("resample")) {
-    Result<double> s = ParseLengthFlag("resample", *v);
+    Result<double> s = flags::ParseLengthFlag("resample", *v);
     if (!s.ok()) return s.status();
     if (*s <= 0) return InvalidArgument("--resample spacing must be > 0 (got '" + *v + "')");
     ResampleOptions r;
@@ -96,7 +96,8 @@ Result<AnalysisConfig> ParseAnalysisFlags(const FlagParser& f) {
   }
   if (auto v = f.Get("crop")) {
     double b[4];
-    CLAWPLAN_RETURN_IF_ERROR(ParseListFlag("crop", *v, FlagValueKind::kLength, "X0,X1,Y0,Y1", b));
+    CLAWPLAN_RETURN_IF_ERROR(
+        flags::ParseListFlag("crop", *v, flags::FlagValueKind::kLength, "X0,X1,Y0,Y1", b));
     if (b[0] >= b[1] || b[2] >= b[3]) {
       return InvalidArgument("--crop: need X0 < X1 and Y0 < Y1 (got '" + *v + "')");
     }
@@ -105,19 +106,19 @@ Result<AnalysisConfig> ParseAnalysisFlags(const FlagParser& f) {
   c.analysis.estimate_wall_frame = f.Has("wall-frame");
   if (auto v = f.Get("up")) {
     if (!c.analysis.estimate_wall_frame) return InvalidArgument("--up needs --wall-frame");
-    Result<Eigen::Vector3d> up = ParseVectorFlag("up", *v);
+    Result<Eigen::Vector3d> up = flags::ParseVectorFlag("up", *v);
     if (!up.ok()) return up.status();
     c.analysis.wall_frame.up = *up;
   }
   if (auto v = f.Get("gaussian-cutoff")) {
-    Result<double> g = ParseLengthFlag("gaussian-cutoff", *v);
+    Result<double> g = flags::ParseLengthFlag("gaussian-cutoff", *v);
     if (!g.ok()) return g.status();
     if (*g <= 0) return InvalidArgument("--gaussian-cutoff must be > 0 (got '" + *v + "')");
     c.analysis.roughness.gaussian_cutoff_m = *g;
   }
   c.analysis.compute_roughness = !f.Has("no-roughness");
   if (auto v = f.Get("max-points")) {
-    Result<std::size_t> m = ParseCountFlag("max-points", *v, 0, kMaxCountFlag);
+    Result<std::size_t> m = flags::ParseCountFlag("max-points", *v, 0, kMaxCountFlag);
     if (!m.ok()) return m.status();
     c.analysis.max_points = *m;
     if (c.analysis.resample) c.analysis.resample->max_points = *m;

@@ -15,7 +15,7 @@ namespace clawplan::cli {
 // --resample, --resample-method, --crop, --wall-frame, --up,
 // --include-boundary, --threads, --gaussian-cutoff, --no-roughness,
 // --max-points, --units, --drop-non-finite.
-void AddAnalysisFlags(FlagParser& flags);
+void AddAnalysisFlags(flags::FlagParser& flags);
 
 struct AnalysisConfig {
   ScanReadOptions read;
@@ -26,6 +26,6 @@ struct AnalysisConfig {
 // INVALID_ARGUMENT naming the flag for any value that does not parse or is
 // out of range (the core re-validates, but a flag name is the better
 // message for a person).
-Result<AnalysisConfig> ParseAnalysisFlags(const FlagParser& flags);
+Result<AnalysisConfig> ParseAnalysisFlags(const flags::FlagParser& flags);
 
 }  // namespace clawplan::cli

@@ -8,13 +8,13 @@
 #include "clawplan/io/scan_reader.h"
 #include "cli/analysis_flags.h"
 #include "cli/analyze_outputs.h"
-#include "cli/exit_codes.h"
 #include "cli/remote_analyze.h"
+#include "flags/exit_codes.h"
 
 namespace clawplan::cli {
 namespace {
 
-void DeclareFlags(FlagParser& f) {
+void DeclareFlags(flags::FlagParser& f) {
   f.AddSwitch("local", "run the analysis in this process");
   AddAnalysisFlags(f);
   AddAnalyzeOutputFlags(f);
@@ -23,13 +23,13 @@ void DeclareFlags(FlagParser& f) {
 
 int Fail(const Status& status, bool input_error) {
   std::fprintf(stderr, "grasp_client analyze: %s\n", status.message().c_str());
-  return ExitCodeFor(status, input_error);
+  return flags::ExitCodeFor(status, input_error);
 }
 
 }  // namespace
 
 std::string AnalyzeHelp() {
-  FlagParser f;
+  flags::FlagParser f;
   DeclareFlags(f);
   return "usage: grasp_client analyze FILE --local [flags]\n"
          "       grasp_client analyze FILE --server HOST:PORT [flags]  (see --server --help)\n"
@@ -42,12 +42,12 @@ int RunAnalyzeCommand(const std::vector<std::string>& args) {
   for (const std::string& a : args) {
     if (a == "--server" || a.rfind("--server=", 0) == 0) return RunRemoteAnalyze(args);
   }
-  FlagParser flags;
+  flags::FlagParser flags;
   DeclareFlags(flags);
   if (Status s = flags.Parse(args); !s.ok()) return Fail(s, false);
   if (flags.Has("help")) {
     std::fputs(AnalyzeHelp().c_str(), stdout);
-    return kExitOk;
+    return flags::kExitOk;
   }
   if (flags.positional().size() != 1) {
     return Fail(InvalidArgument("expected exactly one input FILE (see --help)"), false);
@@ -83,7 +83,7 @@ int RunAnalyzeCommand(const std::vector<std::string>& args) {
   if (Status s = EmitAnalyzeOutputs(flags, file, *config, response); !s.ok()) {
     return Fail(s, false);
   }
-  return kExitOk;
+  return flags::kExitOk;
 }
 
 }  // namespace clawplan::cli

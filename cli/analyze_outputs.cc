@@ -86,7 +86,7 @@ void PrintSummary(const std::string& file, const std::string& units,
 
 }  // namespace
 
-void AddAnalyzeOutputFlags(FlagParser& f) {
+void AddAnalyzeOutputFlags(flags::FlagParser& f) {
   f.AddValue("json", "OUT", "write the JSON report to OUT ('-' for standard output)");
   f.AddSwitch("triangle-details",
               "add centre, normal and theta of each graspable triangle to the JSON");
@@ -98,7 +98,7 @@ void AddAnalyzeOutputFlags(FlagParser& f) {
   f.AddSwitch("quiet", "print nothing but errors");
 }
 
-grasp::v1::ResultDetail DetailForOutputs(const FlagParser& flags) {
+grasp::v1::ResultDetail DetailForOutputs(const flags::FlagParser& flags) {
   grasp::v1::ResultDetail detail;
   detail.set_triangles(true);  // the JSON lists the graspable triangles
   detail.set_triangle_details(flags.Has("triangle-details"));
@@ -106,7 +106,7 @@ grasp::v1::ResultDetail DetailForOutputs(const FlagParser& flags) {
   return detail;
 }
 
-Status EmitAnalyzeOutputs(const FlagParser& flags, const std::string& file,
+Status EmitAnalyzeOutputs(const flags::FlagParser& flags, const std::string& file,
                           const AnalysisConfig& config,
                           const grasp::v1::AnalyzeResponse& response) {
   if (flags.Has("dump-points") || flags.Has("svg") || flags.Has("ply")) {

@@ -14,15 +14,15 @@
 namespace clawplan::cli {
 
 // Declares --json, --triangle-details, --dump-points, --svg, --ply, --quiet.
-void AddAnalyzeOutputFlags(FlagParser& flags);
+void AddAnalyzeOutputFlags(flags::FlagParser& flags);
 
 // The optional parts the response must carry for the flags given.
-grasp::v1::ResultDetail DetailForOutputs(const FlagParser& flags);
+grasp::v1::ResultDetail DetailForOutputs(const flags::FlagParser& flags);
 
 // Writes every output the flags ask for and prints the summary on stdout
 // (unless --quiet or --json -). Errors name the file that could not be
 // written.
-Status EmitAnalyzeOutputs(const FlagParser& flags, const std::string& file,
+Status EmitAnalyzeOutputs(const flags::FlagParser& flags, const std::string& file,
                           const AnalysisConfig& config, const grasp::v1::AnalyzeResponse& response);
 
 }  // namespace clawplan::cli

@@ -11,13 +11,13 @@
 #include <vector>
 
 #include "cli/analyze_command.h"
-#include "cli/exit_codes.h"
 #include "cli/plan_command.h"
 #include "cli/profile_command.h"
 #include "cli/remote_bench.h"
 #include "cli/remote_info.h"
 #include "cli/remote_stream.h"
 #include "cli/synth_command.h"
+#include "flags/exit_codes.h"
 
 namespace {
 
@@ -41,7 +41,7 @@ const char kUsage[] =
 int main(int argc, char** argv) {
   if (argc < 2) {
     std::fputs(kUsage, stderr);
-    return clawplan::cli::kExitUsage;
+    return clawplan::flags::kExitUsage;
   }
   const std::string command = argv[1];
   const std::vector<std::string> args(argv + 2, argv + argc);
@@ -55,8 +55,8 @@ int main(int argc, char** argv) {
   if (command == "synth") return clawplan::cli::RunSynthCommand(args);
   if (command == "help" || command == "--help" || command == "-h") {
     std::fputs(kUsage, stdout);
-    return clawplan::cli::kExitOk;
+    return clawplan::flags::kExitOk;
   }
   std::fprintf(stderr, "grasp_client: unknown command '%s'\n%s", command.c_str(), kUsage);
-  return clawplan::cli::kExitUsage;
+  return clawplan::flags::kExitUsage;
 }

@@ -16,9 +16,10 @@
 #include "clawplan/pipeline/analysis.h"
 #include "clawplan/units.h"
 #include "cli/analysis_flags.h"
-#include "cli/exit_codes.h"
 #include "cli/output/graspability_svg.h"
+#include "cli/pose_json.h"
 #include "cli/text_output.h"
+#include "flags/exit_codes.h"
 #include "flags/flag_values.h"
 
 namespace clawplan::cli {
@@ -26,7 +27,7 @@ namespace {
 
 using Json = nlohmann::json;
 
-void DeclareFlags(FlagParser& f) {
+void DeclareFlags(flags::FlagParser& f) {
   f.AddSwitch("local", "run the analysis and the planner in this process");
   AddAnalysisFlags(f);
   f.AddValue("claw", "FILE.json", "claw model (default: the paper's claw; see --print-claw)");
@@ -45,7 +46,7 @@ void DeclareFlags(FlagParser& f) {
 
 int Fail(const Status& status, bool input_error) {
   std::fprintf(stderr, "grasp_client plan: %s\n", status.message().c_str());
-  return ExitCodeFor(status, input_error);
+  return flags::ExitCodeFor(status, input_error);
 }
 
 // "12.0 µm" below a millimetre, "1.250 mm" from there.
@@ -65,7 +66,7 @@ std::string Format(const char* fmt, double v) {
   return buf;
 }
 
-Result<double> DegreesFlag(const FlagParser& f, const char* flag, double min, double max,
+Result<double> DegreesFlag(const flags::FlagParser& f, const char* flag, double min, double max,
                            bool min_included) {
   const std::string v = *f.Get(flag);
   Result<double> d = ParseNumber(v, std::string("--") + flag);
@@ -76,23 +77,6 @@ Result<double> DegreesFlag(const FlagParser& f, const char* flag, double min, do
                            "')");
   }
   return *d;
-}
-
-// Per secondary claw: the largest travel and the smallest angle margin over
-// its caught hooks (0 when none).
-struct ClawFigures {
-  double max_travel_m = 0, min_margin_rad = 0;
-};
-ClawFigures Figures(const SecondaryClawResult& c) {
-  ClawFigures f;
-  bool first = true;
-  for (const HookResult& h : c.hooks) {
-    if (!h.contact.caught) continue;
-    f.max_travel_m = first ? h.contact.travel_m : std::max(f.max_travel_m, h.contact.travel_m);
-    f.min_margin_rad = first ? h.angle_margin_rad : std::min(f.min_margin_rad, h.angle_margin_rad);
-    first = false;
-  }
-  return f;
 }
 
 std::string Ranking(const PosePlan& plan, const ClawModel& claw) {
@@ -109,7 +93,7 @@ std::string Ranking(const PosePlan& plan, const ClawModel& claw) {
            " m/s^2 (paper, with driving force: " +
            Format("%.1f", kPaperVibrationAccelerationDrivenMps2) + " m/s^2)\n";
     for (const SecondaryClawResult& c : p.claws) {
-      const ClawFigures f = Figures(c);
+      const ClawFigures f = ClawFiguresOf(c);
       char line[256];
       std::snprintf(line, sizeof(line), "   %-6s %d/%zu hooks caught (%d locking)",
                     SecondaryClawName(c.id), c.caught_hooks, c.hooks.size(), c.locking_hooks);
@@ -125,66 +109,14 @@ std::string Ranking(const PosePlan& plan, const ClawModel& claw) {
   return out;
 }
 
-Json Vec(const Eigen::Vector2d& v) { return Json::array({v.x(), v.y()}); }
 Json Vec(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
-
-Json PoseJson(const ClawPose& p, int rank) {
-  Json claws = Json::array();
-  for (const SecondaryClawResult& c : p.claws) {
-    Json hooks = Json::array();
-    for (const HookResult& h : c.hooks) {
-      Json j = {{"hook", h.hook},
-                {"rest_m", Vec(h.rest_xy)},
-                {"path_covered", h.path_covered},
-                {"caught", h.contact.caught}};
-      if (h.contact.caught) {
-        j["travel_m"] = h.contact.travel_m;
-        j["lateral_offset_m"] = h.contact.lateral_offset_m;
-        j["theta_deg"] = RadToDeg(h.contact.theta_rad);
-        j["stroke_reserve_m"] = h.stroke_reserve_m;
-        j["angle_margin_deg"] = RadToDeg(h.angle_margin_rad);
-        j["self_locking"] = h.self_locking;
-        j["contact_centre_m"] = Vec(h.contact.contact_centre);
-        j["contact_normal"] = Vec(h.contact.contact_normal);
-        j["triangle"] = h.contact.triangle;
-      }
-      hooks.push_back(std::move(j));
-    }
-    const ClawFigures f = Figures(c);
-    claws.push_back({{"name", SecondaryClawName(c.id)},
-                     {"drag_wall", Vec(c.drag_wall)},
-                     {"caught_hooks", c.caught_hooks},
-                     {"locking_hooks", c.locking_hooks},
-                     {"max_travel_m", f.max_travel_m},
-                     {"min_angle_margin_deg", RadToDeg(f.min_margin_rad)},
-                     {"holding_force_n", c.holding_force_n},
-                     {"hooks", std::move(hooks)}});
-  }
-  return {{"rank", rank},
-          {"x_m", p.x_m},
-          {"y_m", p.y_m},
-          {"yaw_deg", RadToDeg(p.yaw_rad)},
-          {"feasible", p.feasible},
-          {"infeasible_reason", p.infeasible_reason},
-          {"partial_coverage", p.partial_coverage},
-          {"claws_catching", p.claws_catching},
-          {"caught_hooks", p.caught_hooks},
-          {"min_stroke_reserve_m", p.min_stroke_reserve_m},
-          {"min_angle_margin_deg", RadToDeg(p.min_angle_margin_rad)},
-          {"holding_force_n", p.holding.holding_force_n},
-          {"up_n", p.holding.up_n},
-          {"down_n", p.holding.down_n},
-          {"weight_n", p.holding.weight_n},
-          {"max_wall_acceleration_mps2", p.holding.max_wall_acceleration_mps2},
-          {"claws", std::move(claws)}};
-}
 
 Json PlanJson(const std::string& file, const AnalysisReport& report, const ClawModel& claw,
               const PosePlannerOptions& o, const PosePlan& plan) {
   const PosePlannerSummary& s = plan.summary;
   Json poses = Json::array();
   for (std::size_t k = 0; k < plan.poses.size(); ++k) {
-    poses.push_back(PoseJson(plan.poses[k], static_cast<int>(k + 1)));
+    poses.push_back(PlannedPoseJson(plan.poses[k], static_cast<int>(k + 1)));
   }
   return {{"file", file},
           {"input_points", report.input_points},
@@ -249,110 +181,84 @@ Status WriteSvg(const std::string& out, const AnalysisReport& report, const Claw
   return WriteGraspabilitySvg(out, report.analysed, sets, svg);
 }
 
-}  // namespace
-
-std::string PlanHelp() {
-  FlagParser f;
-  DeclareFlags(f);
-  return "usage: grasp_client plan FILE --local [flags]\n"
-         "       grasp_client plan --print-claw [--claw FILE.json]\n"
-         "Recommends claw poses (centre, yaw) on the scanned wall in FILE: every secondary\n"
-         "claw's hooks are dragged over the graspable ground; a pose is feasible when the\n"
-         "upper and lower claws catch and the holding force exceeds weight x safety factor.\n"
-         "The scan is prepared as by 'analyze' (--wall-frame, --crop, --resample);\n"
-         "--hook-radius and --theta-min override the claw file.\n\nflags:\n" +
-         f.Help();
-}
-
-int RunPlanCommand(const std::vector<std::string>& args) {
-  FlagParser flags;
-  DeclareFlags(flags);
-  if (Status s = flags.Parse(args); !s.ok()) return Fail(s, false);
-  if (flags.Has("help")) {
-    std::fputs(PlanHelp().c_str(), stdout);
-    return kExitOk;
-  }
+// The claw of --claw (a bad file is an input error), else the paper's.
+Result<ClawModel> ReadClawFlag(const flags::FlagParser& flags) {
   ClawModel claw;
   if (auto path = flags.Get("claw")) {
     Result<ClawModel> c = ReadClawModelFile(*path);
-    if (!c.ok()) return Fail(c.status(), true);
+    if (!c.ok()) return c.status();
     claw = *c;
   }
-  if (flags.Has("print-claw")) {
-    std::fputs(ClawModelToJson(claw).c_str(), stdout);
-    return kExitOk;
-  }
+  return claw;
+}
+
+// OK when the arguments ask for a plan: no flag that plan refuses, one
+// input FILE, --local.
+Status CheckPlanArguments(const flags::FlagParser& flags) {
   for (const char* refused : {"direction", "claw-directions", "include-boundary"}) {
     if (flags.Has(refused)) {
-      return Fail(InvalidArgument(std::string("--") + refused +
-                                  " is not a plan flag: the claw model gives the drag "
-                                  "directions and boundary contacts are always excluded"),
-                  false);
+      return InvalidArgument(std::string("--") + refused +
+                             " is not a plan flag: the claw model gives the drag "
+                             "directions and boundary contacts are always excluded");
     }
   }
   if (flags.positional().size() != 1) {
-    return Fail(InvalidArgument("expected exactly one input FILE (see --help)"), false);
+    return InvalidArgument("expected exactly one input FILE (see --help)");
   }
-  if (!flags.Has("local")) {
-    return Fail(InvalidArgument("give --local (plan runs in-process only)"), false);
-  }
-  Result<AnalysisConfig> config = ParseAnalysisFlags(flags);
-  if (!config.ok()) return Fail(config.status(), false);
-  AnalysisOptions analysis = config->analysis;
-  if (flags.Has("hook-radius")) claw.hook_tip_radius_m = analysis.discriminator.hook_radius_m;
-  if (flags.Has("theta-min")) claw.theta_min_rad = analysis.discriminator.theta_min_rad;
-  if (Status s = ValidateClawModel(claw); !s.ok()) return Fail(s, false);
+  if (!flags.Has("local")) return InvalidArgument("give --local (plan runs in-process only)");
+  return Status::Ok();
+}
 
+// The planner's options from the plan flags (--yaw-range, --yaw-step,
+// --step, --top, --min-separation, --safety-factor) and the analysis's
+// threads and tolerance; validated.
+Result<PosePlannerOptions> ParsePlannerFlags(const flags::FlagParser& flags,
+                                             const AnalysisOptions& analysis) {
   PosePlannerOptions options;
   if (flags.Has("yaw-range")) {
     Result<double> r = DegreesFlag(flags, "yaw-range", 0, 180, true);
-    if (!r.ok()) return Fail(r.status(), false);
+    if (!r.ok()) return r.status();
     options.yaw_min_rad = -DegToRad(*r);
     options.yaw_max_rad = DegToRad(*r);
   }
   if (flags.Has("yaw-step")) {
     Result<double> r = DegreesFlag(flags, "yaw-step", 0, 360, false);
-    if (!r.ok()) return Fail(r.status(), false);
+    if (!r.ok()) return r.status();
     options.yaw_step_rad = DegToRad(*r);
   }
   if (auto v = flags.Get("step")) {
-    Result<double> s = ParseLengthFlag("step", *v);
-    if (!s.ok()) return Fail(s.status(), false);
-    if (!(*s > 0)) return Fail(InvalidArgument("--step must be > 0 (got '" + *v + "')"), false);
+    Result<double> s = flags::ParseLengthFlag("step", *v);
+    if (!s.ok()) return s.status();
+    if (!(*s > 0)) return InvalidArgument("--step must be > 0 (got '" + *v + "')");
     options.position_step_m = *s;
   }
   if (auto v = flags.Get("top")) {
-    Result<std::size_t> k = ParseCountFlag("top", *v, 1, 100000);
-    if (!k.ok()) return Fail(k.status(), false);
+    Result<std::size_t> k = flags::ParseCountFlag("top", *v, 1, 100000);
+    if (!k.ok()) return k.status();
     options.top_k = static_cast<int>(*k);
   }
   if (auto v = flags.Get("min-separation")) {
-    Result<double> s = ParseLengthFlag("min-separation", *v);
-    if (!s.ok()) return Fail(s.status(), false);
-    if (!(*s > 0)) {
-      return Fail(InvalidArgument("--min-separation must be > 0 (got '" + *v + "')"), false);
-    }
+    Result<double> s = flags::ParseLengthFlag("min-separation", *v);
+    if (!s.ok()) return s.status();
+    if (!(*s > 0)) return InvalidArgument("--min-separation must be > 0 (got '" + *v + "')");
     options.nms_min_distance_m = *s;
   }
   if (auto v = flags.Get("safety-factor")) {
     Result<double> s = ParseNumber(*v, "--safety-factor");
-    if (!s.ok()) return Fail(s.status(), false);
-    if (!(*s >= 1)) {
-      return Fail(InvalidArgument("--safety-factor must be >= 1 (got '" + *v + "')"), false);
-    }
+    if (!s.ok()) return s.status();
+    if (!(*s >= 1)) return InvalidArgument("--safety-factor must be >= 1 (got '" + *v + "')");
     options.safety_factor = *s;
   }
   options.num_threads = analysis.discriminator.num_threads;
   options.discriminator_tolerance = analysis.discriminator.tolerance;
-  if (Status s = ValidatePosePlannerOptions(options); !s.ok()) return Fail(s, false);
+  CLAWPLAN_RETURN_IF_ERROR(ValidatePosePlannerOptions(options));
+  return options;
+}
 
-  const std::string& file = flags.positional()[0];
-  const bool quiet = flags.Has("quiet");
-  Result<PointPatch> patch = ReadScan(file, config->read);
-  if (!patch.ok()) return Fail(patch.status(), true);
-
-  // The analysis of `analyze`, with the claw's tip, theta_min and yaw-0
-  // drag directions: its contacts are what the planner needs.
+// The analysis of `analyze`, with the claw's tip, theta_min and yaw-0
+// drag directions: its contacts are what the planner needs. Progress on a
+// terminal's stderr unless `quiet`.
+void UseClawForAnalysis(const ClawModel& claw, bool quiet, AnalysisOptions& analysis) {
   DiscriminatorOptions& d = analysis.discriminator;
   d.hook_radius_m = claw.hook_tip_radius_m;
   d.theta_min_rad = claw.theta_min_rad;
@@ -369,42 +275,103 @@ int RunPlanCommand(const std::vector<std::string>& args) {
       if (f >= 1) std::fputs("\r                      \r", stderr);
     };
   }
+}
+
+// The text on stdout: counts, the claw, then the ranking or why no pose.
+std::string PlanText(const std::string& file, const AnalysisReport& report, const ClawModel& claw,
+                     const PosePlannerOptions& options, const PosePlan& plan) {
+  const PosePlannerSummary& s = plan.summary;
+  std::string text = file + ": " + std::to_string(report.analysed.size()) + " points analysed, " +
+                     std::to_string(s.contacts) + " contacts; " + std::to_string(s.poses_searched) +
+                     " poses searched (" + std::to_string(s.yaws) +
+                     (s.yaws == 1 ? " yaw" : " yaws") + "), " + std::to_string(s.feasible_poses) +
+                     " feasible\n";
+  text += "claw: stroke " + Length(claw.stroke_m) + ", tip radius " +
+          Length(claw.hook_tip_radius_m) + ", driving force " + Format("%g", claw.driving_force_n) +
+          " N per secondary claw, weight " + Format("%.2f", claw.mass_kg * kStandardGravityMps2) +
+          " N (needs > " +
+          Format("%.2f", claw.mass_kg * kStandardGravityMps2 * options.safety_factor) + " N)\n";
+  if (plan.poses.empty()) {
+    text += "no feasible pose: " + s.reason + "\n";
+  } else {
+    text += Ranking(plan, claw);
+  }
+  return text;
+}
+
+// --json and --svg, when given.
+Status WriteOutputs(const flags::FlagParser& flags, const std::string& file,
+                    const AnalysisReport& report, const ClawModel& claw,
+                    const PosePlannerOptions& options, const PosePlan& plan) {
+  if (auto out = flags.Get("json")) {
+    const Json doc = PlanJson(file, report, claw, options, plan);
+    CLAWPLAN_RETURN_IF_ERROR(WriteTextOutput(*out, doc.dump(2) + "\n"));
+  }
+  if (auto out = flags.Get("svg")) CLAWPLAN_RETURN_IF_ERROR(WriteSvg(*out, report, claw, plan));
+  return Status::Ok();
+}
+
+}  // namespace
+
+std::string PlanHelp() {
+  flags::FlagParser f;
+  DeclareFlags(f);
+  return "usage: grasp_client plan FILE --local [flags]\n"
+         "       grasp_client plan --print-claw [--claw FILE.json]\n"
+         "Recommends claw poses (centre, yaw) on the scanned wall in FILE: every secondary\n"
+         "claw's hooks are dragged over the graspable ground; a pose is feasible when the\n"
+         "upper and lower claws catch and the holding force exceeds weight x safety factor.\n"
+         "The scan is prepared as by 'analyze' (--wall-frame, --crop, --resample);\n"
+         "--hook-radius and --theta-min override the claw file.\n\nflags:\n" +
+         f.Help();
+}
+
+int RunPlanCommand(const std::vector<std::string>& args) {
+  flags::FlagParser flags;
+  DeclareFlags(flags);
+  if (Status s = flags.Parse(args); !s.ok()) return Fail(s, false);
+  if (flags.Has("help")) {
+    std::fputs(PlanHelp().c_str(), stdout);
+    return flags::kExitOk;
+  }
+  Result<ClawModel> read_claw = ReadClawFlag(flags);
+  if (!read_claw.ok()) return Fail(read_claw.status(), true);
+  ClawModel claw = *read_claw;
+  if (flags.Has("print-claw")) {
+    std::fputs(ClawModelToJson(claw).c_str(), stdout);
+    return flags::kExitOk;
+  }
+  if (Status s = CheckPlanArguments(flags); !s.ok()) return Fail(s, false);
+  Result<AnalysisConfig> config = ParseAnalysisFlags(flags);
+  if (!config.ok()) return Fail(config.status(), false);
+  AnalysisOptions analysis = config->analysis;
+  if (flags.Has("hook-radius")) claw.hook_tip_radius_m = analysis.discriminator.hook_radius_m;
+  if (flags.Has("theta-min")) claw.theta_min_rad = analysis.discriminator.theta_min_rad;
+  if (Status s = ValidateClawModel(claw); !s.ok()) return Fail(s, false);
+  Result<PosePlannerOptions> options = ParsePlannerFlags(flags, analysis);
+  if (!options.ok()) return Fail(options.status(), false);
+
+  const std::string& file = flags.positional()[0];
+  const bool quiet = flags.Has("quiet");
+  Result<PointPatch> patch = ReadScan(file, config->read);
+  if (!patch.ok()) return Fail(patch.status(), true);
+  UseClawForAnalysis(claw, quiet, analysis);
   Result<AnalysisReport> report = RunAnalysis(std::move(patch).value(), analysis);
   if (!report.ok()) {
     return Fail(report.status(), report.status().code() == StatusCode::kInvalidArgument &&
                                      report.status().message().find("points") != std::string::npos);
   }
-  Result<PosePlan> plan = PlanClawPosesWithContacts(report->analysed.points,
-                                                    report->discrimination.contacts, claw, options);
+  Result<PosePlan> plan = PlanClawPosesWithContacts(
+      report->analysed.points, report->discrimination.contacts, claw, *options);
   if (!plan.ok()) return Fail(plan.status(), false);
 
-  if (!quiet) {
-    const PosePlannerSummary& s = plan->summary;
-    std::string text = file + ": " + std::to_string(report->analysed.size()) +
-                       " points analysed, " + std::to_string(s.contacts) + " contacts; " +
-                       std::to_string(s.poses_searched) + " poses searched (" +
-                       std::to_string(s.yaws) + (s.yaws == 1 ? " yaw" : " yaws") + "), " +
-                       std::to_string(s.feasible_poses) + " feasible\n";
-    text += "claw: stroke " + Length(claw.stroke_m) + ", tip radius " +
-            Length(claw.hook_tip_radius_m) + ", driving force " +
-            Format("%g", claw.driving_force_n) + " N per secondary claw, weight " +
-            Format("%.2f", claw.mass_kg * kStandardGravityMps2) + " N (needs > " +
-            Format("%.2f", claw.mass_kg * kStandardGravityMps2 * options.safety_factor) + " N)\n";
-    if (plan->poses.empty()) {
-      text += "no feasible pose: " + s.reason + "\n";
-    } else {
-      text += Ranking(*plan, claw);
-    }
-    if (flags.Get("json") != std::optional<std::string>("-")) std::fputs(text.c_str(), stdout);
+  if (!quiet && flags.Get("json") != std::optional<std::string>("-")) {
+    std::fputs(PlanText(file, *report, claw, *options, *plan).c_str(), stdout);
   }
-  if (auto out = flags.Get("json")) {
-    const Json doc = PlanJson(file, *report, claw, options, *plan);
-    if (Status s = WriteTextOutput(*out, doc.dump(2) + "\n"); !s.ok()) return Fail(s, false);
+  if (Status s = WriteOutputs(flags, file, *report, claw, *options, *plan); !s.ok()) {
+    return Fail(s, false);
   }
-  if (auto out = flags.Get("svg")) {
-    if (Status s = WriteSvg(*out, *report, claw, *plan); !s.ok()) return Fail(s, false);
-  }
-  return kExitOk;
+  return flags::kExitOk;
 }
 
 }  // namespace clawplan::cli

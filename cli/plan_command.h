@@ -22,7 +22,7 @@
 // file from.
 //
 // Exit codes (exit_codes.h): a bad flag 2; a bad scan or claw file 3 (the
-// message names the file and the key); other errors as ExitCodeFor.
+// message names the file and the key); other errors as flags::ExitCodeFor.
 #pragma once
 
 #include <string>

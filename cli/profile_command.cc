@@ -11,15 +11,15 @@
 #include "clawplan/profile/discriminator_2d.h"
 #include "clawplan/profile/profile_extraction.h"
 #include "clawplan/units.h"
-#include "cli/exit_codes.h"
 #include "cli/text_output.h"
+#include "flags/exit_codes.h"
 #include "flags/flag_parser.h"
 #include "flags/flag_values.h"
 
 namespace clawplan::cli {
 namespace {
 
-void DeclareFlags(FlagParser& f) {
+void DeclareFlags(flags::FlagParser& f) {
   f.AddSwitch("local", "run in this process (the only mode in this version)");
   f.AddValue("units", "m|mm|um", "unit of the coordinates in the input file (default m)");
   f.AddSwitch("wall-frame", "fit the wall plane first and take the profile in the wall frame");
@@ -39,25 +39,25 @@ void DeclareFlags(FlagParser& f) {
 
 int Fail(const Status& s, bool input_error = false) {
   std::fprintf(stderr, "grasp_client profile: %s\n", s.message().c_str());
-  return ExitCodeFor(s, input_error);
+  return flags::ExitCodeFor(s, input_error);
 }
 
 // The length given with --FLAG, or `fallback` if the flag is absent.
-Result<double> Length(const FlagParser& f, const std::string& flag, double fallback) {
+Result<double> Length(const flags::FlagParser& f, const std::string& flag, double fallback) {
   const auto v = f.Get(flag);
   if (!v) return fallback;
-  return ParseLengthFlag(flag, *v);
+  return flags::ParseLengthFlag(flag, *v);
 }
 
 }  // namespace
 
 int RunProfileCommand(const std::vector<std::string>& args) {
-  FlagParser f;
+  flags::FlagParser f;
   DeclareFlags(f);
   if (Status s = f.Parse(args); !s.ok()) return Fail(s);
   if (f.Has("help")) {
     std::printf("usage: grasp_client profile FILE --local [flags]\nflags:\n%s", f.Help().c_str());
-    return kExitOk;
+    return flags::kExitOk;
   }
   if (f.positional().size() != 1) return Fail(InvalidArgument("expected exactly one input FILE"));
   if (!f.Has("local"))
@@ -72,12 +72,13 @@ int RunProfileCommand(const std::vector<std::string>& args) {
   ProfileExtractionOptions extraction;
   Discriminator2DOptions disc;
   if (auto v = f.Get("through")) {
-    Result<Eigen::Vector2d> p = ParsePairFlag("through", *v, FlagValueKind::kLength);
+    Result<Eigen::Vector2d> p = flags::ParsePairFlag("through", *v, flags::FlagValueKind::kLength);
     if (!p.ok()) return Fail(p.status());
     extraction.line_point = *p;
   }
   if (auto v = f.Get("line-direction")) {
-    Result<Eigen::Vector2d> d = ParsePairFlag("line-direction", *v, FlagValueKind::kNumber);
+    Result<Eigen::Vector2d> d =
+        flags::ParsePairFlag("line-direction", *v, flags::FlagValueKind::kNumber);
     if (!d.ok()) return Fail(d.status());
     extraction.line_direction = *d;
   }
@@ -156,7 +157,7 @@ int RunProfileCommand(const std::vector<std::string>& args) {
     }
     if (Status s = WriteTextOutput(*out, doc.dump(1) + "\n"); !s.ok()) return Fail(s);
   }
-  return kExitOk;
+  return flags::kExitOk;
 }
 
 }  // namespace clawplan::cli

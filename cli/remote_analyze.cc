@@ -16,8 +16,8 @@
 #include "clawplan/units.h"
 #include "cli/analysis_flags.h"
 #include "cli/analyze_outputs.h"
-#include "cli/exit_codes.h"
 #include "cli/remote_common.h"
+#include "flags/exit_codes.h"
 #include "flags/flag_values.h"
 
 namespace clawplan::cli {
@@ -26,7 +26,7 @@ namespace {
 constexpr double kDefaultDeadlineS = 300;
 constexpr int kDefaultAttempts = 4;
 
-void DeclareFlags(FlagParser& f) {
+void DeclareFlags(flags::FlagParser& f) {
   f.AddSwitch("local", "run the analysis in this process (not with --server)");
   AddConnectionFlags(f, kDefaultDeadlineS, kDefaultAttempts);
   AddAnalysisFlags(f);
@@ -41,21 +41,21 @@ void DeclareFlags(FlagParser& f) {
 }
 
 int Fail(const Status& status, bool input_error) {
-  return PrintError("analyze", status.message(), ExitCodeFor(status, input_error));
+  return PrintError("analyze", status.message(), flags::ExitCodeFor(status, input_error));
 }
 
 // --fan-out: the pipeline here, the contact search in tiles over the servers.
-int RunFanOut(const FlagParser& flags, const std::string& file, const AnalysisConfig& config,
+int RunFanOut(const flags::FlagParser& flags, const std::string& file, const AnalysisConfig& config,
               client::ClientOptions connection, PointPatch patch,
               const grasp::v1::ResultDetail& detail) {
   client::FanOutOptions fan_out;
   if (auto v = flags.Get("tile-points")) {
-    Result<std::size_t> n = ParseCountFlag("tile-points", *v, 1000, 715'827'882);
+    Result<std::size_t> n = flags::ParseCountFlag("tile-points", *v, 1000, 715'827'882);
     if (!n.ok()) return Fail(n.status(), false);
     fan_out.tile_points = *n;
   }
   if (auto v = flags.Get("in-flight")) {
-    Result<std::size_t> n = ParseCountFlag("in-flight", *v, 1, 1024);
+    Result<std::size_t> n = flags::ParseCountFlag("in-flight", *v, 1, 1024);
     if (!n.ok()) return Fail(n.status(), false);
     fan_out.max_in_flight = static_cast<int>(*n);
   }
@@ -74,7 +74,7 @@ int RunFanOut(const FlagParser& flags, const std::string& file, const AnalysisCo
     const Status& s = report.status();
     const bool input_error =
         s.code() == StatusCode::kInvalidArgument && s.message().find("points") != std::string::npos;
-    return PrintError("analyze", ServerError(connection, s), ExitCodeFor(s, input_error));
+    return PrintError("analyze", ServerError(connection, s), flags::ExitCodeFor(s, input_error));
   }
   if (!flags.Has("quiet")) {
     std::string servers;
@@ -90,13 +90,13 @@ int RunFanOut(const FlagParser& flags, const std::string& file, const AnalysisCo
   if (Status s = EmitAnalyzeOutputs(flags, file, config, response); !s.ok()) {
     return Fail(s, false);
   }
-  return kExitOk;
+  return flags::kExitOk;
 }
 
 }  // namespace
 
 std::string RemoteAnalyzeHelp() {
-  FlagParser f;
+  flags::FlagParser f;
   DeclareFlags(f);
   return "usage: grasp_client analyze FILE --server HOST:PORT [flags]\n"
          "Reads the scan FILE (.pcd, .ply, .xyz/.txt/.csv/.asc) here and has a grasp_server\n"
@@ -110,12 +110,12 @@ std::string RemoteAnalyzeHelp() {
 }
 
 int RunRemoteAnalyze(const std::vector<std::string>& args) {
-  FlagParser flags;
+  flags::FlagParser flags;
   DeclareFlags(flags);
   if (Status s = flags.Parse(args); !s.ok()) return Fail(s, false);
   if (flags.Has("help")) {
     std::fputs(RemoteAnalyzeHelp().c_str(), stdout);
-    return kExitOk;
+    return flags::kExitOk;
   }
   if (flags.positional().size() != 1) {
     return Fail(InvalidArgument("expected exactly one input FILE (see --help)"), false);
@@ -178,13 +178,13 @@ int RunRemoteAnalyze(const std::vector<std::string>& args) {
     // As --local: a cloud too small after cropping is a fact about the input.
     const bool input_error =
         s.code() == StatusCode::kInvalidArgument && s.message().find("points") != std::string::npos;
-    return PrintError("analyze", ServerError(*connection, s), ExitCodeFor(s, input_error));
+    return PrintError("analyze", ServerError(*connection, s), flags::ExitCodeFor(s, input_error));
   }
 
   if (Status s = EmitAnalyzeOutputs(flags, file, *config, *response); !s.ok()) {
     return Fail(s, false);
   }
-  return kExitOk;
+  return flags::kExitOk;
 }
 
 }  // namespace clawplan::cli

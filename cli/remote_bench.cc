@@ -6,15 +6,16 @@
 #include <cstdio>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "api/request_codec.h"
 #include "clawplan/client/planner_client.h"
 #include "clawplan/synth/synthetic_wall.h"
 #include "cli/analysis_flags.h"
-#include "cli/exit_codes.h"
 #include "cli/remote_analyze.h"
 #include "cli/remote_common.h"
+#include "flags/exit_codes.h"
 #include "flags/flag_values.h"
 
 namespace clawplan::cli {
@@ -25,7 +26,7 @@ using Clock = std::chrono::steady_clock;
 constexpr double kDefaultDeadlineS = 300;
 constexpr int kDefaultAttempts = 1;
 
-void DeclareFlags(FlagParser& f) {
+void DeclareFlags(flags::FlagParser& f) {
   AddConnectionFlags(f, kDefaultDeadlineS, kDefaultAttempts);
   f.AddValue("clients", "N", "concurrent client threads, each with its own connection (default 4)");
   f.AddValue("requests", "M", "requests per client (default 10)");
@@ -40,7 +41,7 @@ void DeclareFlags(FlagParser& f) {
 }
 
 std::string Help() {
-  FlagParser f;
+  flags::FlagParser f;
   DeclareFlags(f);
   return "usage: grasp_client bench --server HOST:PORT [--clients N] [--requests M | --duration-s "
          "S]\n"
@@ -65,118 +66,139 @@ struct Outcome {
   double seconds = 0;
 };
 
-}  // namespace
+// An exit code to return now, or none to go on.
+using EarlyExit = std::optional<int>;
 
-int RunBenchCommand(const std::vector<std::string>& args) {
-  FlagParser flags;
-  DeclareFlags(flags);
-  if (Status s = flags.Parse(args); !s.ok())
-    return PrintError("bench", s.message(), ExitCodeFor(s));
-  if (flags.Has("help")) {
-    std::fputs(Help().c_str(), stdout);
-    return kExitOk;
-  }
+// What the flags ask for.
+struct BenchArgs {
+  client::ClientOptions connection;
+  std::size_t clients = 4, requests = 10, points = 10'000, seed = 1;
+  double duration_s = 0;  // > 0: a soak run instead of `requests`
+  AnalysisConfig config;
+};
+
+// The bench's arguments from the parsed flags (an error is printed and its
+// exit code returned).
+EarlyExit ParseBenchArgs(const flags::FlagParser& flags, BenchArgs& args) {
   if (!flags.positional().empty()) {
-    return PrintError("bench", "unexpected argument '" + flags.positional()[0] + "'", kExitUsage);
+    return PrintError("bench", "unexpected argument '" + flags.positional()[0] + "'",
+                      flags::kExitUsage);
   }
   Result<client::ClientOptions> connection =
       ParseConnectionFlags(flags, kDefaultDeadlineS, kDefaultAttempts);
   if (!connection.ok()) {
-    return PrintError("bench", connection.status().message(), ExitCodeFor(connection.status()));
+    return PrintError("bench", connection.status().message(),
+                      flags::ExitCodeFor(connection.status()));
   }
-  std::size_t clients = 4, requests = 10, points = 10'000, seed = 1;
+  args.connection = *connection;
   struct CountFlag {
     const char* name;
     std::size_t* value;
     std::size_t min, max;
   };
-  for (const CountFlag& c :
-       {CountFlag{"clients", &clients, 1, 1024}, CountFlag{"requests", &requests, 1, 10'000'000},
-        CountFlag{"points", &points, 4, 100'000'000},
-        CountFlag{"seed", &seed, 0, std::size_t{1} << 62}}) {
+  for (const CountFlag& c : {CountFlag{"clients", &args.clients, 1, 1024},
+                             CountFlag{"requests", &args.requests, 1, 10'000'000},
+                             CountFlag{"points", &args.points, 4, 100'000'000},
+                             CountFlag{"seed", &args.seed, 0, std::size_t{1} << 62}}) {
     if (auto v = flags.Get(c.name)) {
-      Result<std::size_t> n = ParseCountFlag(c.name, *v, c.min, c.max);
-      if (!n.ok()) return PrintError("bench", n.status().message(), kExitUsage);
+      Result<std::size_t> n = flags::ParseCountFlag(c.name, *v, c.min, c.max);
+      if (!n.ok()) return PrintError("bench", n.status().message(), flags::kExitUsage);
       *c.value = *n;
     }
   }
-  double duration_s = 0;
   if (auto v = flags.Get("duration-s")) {
     if (flags.Has("requests")) {
-      return PrintError("bench", "give --requests or --duration-s, not both", kExitUsage);
+      return PrintError("bench", "give --requests or --duration-s, not both", flags::kExitUsage);
     }
-    Result<std::size_t> n = ParseCountFlag("duration-s", *v, 1, 7 * 24 * 3600);
-    if (!n.ok()) return PrintError("bench", n.status().message(), kExitUsage);
-    duration_s = static_cast<double>(*n);
+    Result<std::size_t> n = flags::ParseCountFlag("duration-s", *v, 1, 7 * 24 * 3600);
+    if (!n.ok()) return PrintError("bench", n.status().message(), flags::kExitUsage);
+    args.duration_s = static_cast<double>(*n);
   }
   Result<AnalysisConfig> config = ParseAnalysisFlags(flags);
-  if (!config.ok()) return PrintError("bench", config.status().message(), kExitUsage);
+  if (!config.ok()) return PrintError("bench", config.status().message(), flags::kExitUsage);
+  args.config = *config;
+  return std::nullopt;
+}
 
-  RoughWallOptions wall_options;
-  wall_options.nx = wall_options.ny =
-      std::max<std::size_t>(2, static_cast<std::size_t>(std::llround(std::sqrt(double(points)))));
-  wall_options.seed = seed;
-  const PointPatch wall = MakeGaussianRoughWall(wall_options);
-  if (wall.empty()) return PrintError("bench", "--points: " + wall.source, kExitUsage);
-  const grasp::v1::AnalyzeRequest request = api::EncodeAnalyzeRequest(
-      wall, config->analysis, grasp::v1::ResultDetail(), flags.Has("float"));
-
-  // One connection to fail early (and name the server's configuration).
+// One connection to fail early and name the server's configuration; prints
+// the bench's first line.
+EarlyExit ProbeServer(const BenchArgs& args, const RoughWallOptions& wall_options,
+                      const PointPatch& wall) {
   Result<std::unique_ptr<client::PlannerClient>> probe =
-      client::PlannerClient::Connect(*connection);
+      client::PlannerClient::Connect(args.connection);
   if (!probe.ok())
-    return PrintError("bench", probe.status().message(), ExitCodeFor(probe.status()));
+    return PrintError("bench", probe.status().message(), flags::ExitCodeFor(probe.status()));
   Result<grasp::v1::ServerInfo> info = (*probe)->GetServerInfo();
   if (!info.ok()) {
-    return PrintError("bench", ServerError(*connection, info.status()), ExitCodeFor(info.status()));
+    return PrintError("bench", ServerError(args.connection, info.status()),
+                      flags::ExitCodeFor(info.status()));
   }
   const std::string how_many =
-      duration_s > 0 ? "requests for " + std::to_string(std::llround(duration_s)) + " s"
-                     : std::to_string(requests) + " requests";
+      args.duration_s > 0 ? "requests for " + std::to_string(std::llround(args.duration_s)) + " s"
+                          : std::to_string(args.requests) + " requests";
   std::printf(
       "bench: %zu clients x %s, %zu points each (%zu x %zu rough wall), "
       "server %s (%u workers, queue %u)\n",
-      clients, how_many.c_str(), wall.size(), wall_options.nx, wall_options.ny,
-      connection->address.c_str(), info->worker_threads(), info->queue_capacity());
+      args.clients, how_many.c_str(), wall.size(), wall_options.nx, wall_options.ny,
+      args.connection.address.c_str(), info->worker_threads(), info->queue_capacity());
   std::fflush(stdout);
+  return std::nullopt;
+}
 
-  std::vector<std::vector<Outcome>> outcomes(clients);
-  std::vector<client::ClientStats> stats(clients);
-  std::vector<Status> first_errors(clients);
+// What the client threads saw.
+struct BenchRun {
+  std::vector<std::vector<Outcome>> outcomes;  // per client, in order
+  std::vector<client::ClientStats> stats;      // per client
+  std::vector<Status> first_errors;            // per client; OK: none
+  double wall_s = 0;                           // the whole run
+};
+
+// args.clients threads, each with its own connection, sending `request`
+// args.requests times (or until args.duration_s has passed).
+BenchRun RunClients(const BenchArgs& args, const grasp::v1::AnalyzeRequest& request) {
+  BenchRun run;
+  run.outcomes.resize(args.clients);
+  run.stats.resize(args.clients);
+  run.first_errors.resize(args.clients);
   std::vector<std::thread> threads;
   const Clock::time_point start = Clock::now();
   const Clock::time_point until = start + std::chrono::duration_cast<Clock::duration>(
-                                              std::chrono::duration<double>(duration_s));
-  for (std::size_t c = 0; c < clients; ++c) {
+                                              std::chrono::duration<double>(args.duration_s));
+  for (std::size_t c = 0; c < args.clients; ++c) {
     threads.emplace_back([&, c] {
       Result<std::unique_ptr<client::PlannerClient>> client =
-          client::PlannerClient::Connect(*connection);
+          client::PlannerClient::Connect(args.connection);
       if (!client.ok()) {
-        first_errors[c] = client.status();
+        run.first_errors[c] = client.status();
         return;
       }
       const grasp::v1::AnalyzeRequest own = request;  // no sharing between threads
-      if (duration_s == 0) outcomes[c].reserve(requests);
-      for (std::size_t r = 0; duration_s > 0 ? Clock::now() < until : r < requests; ++r) {
+      if (args.duration_s == 0) run.outcomes[c].reserve(args.requests);
+      for (std::size_t r = 0; args.duration_s > 0 ? Clock::now() < until : r < args.requests; ++r) {
         const Clock::time_point t0 = Clock::now();
         Result<grasp::v1::AnalyzeResponse> response = (*client)->Analyze(own);
         Outcome o;
         o.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
         o.code = response.ok() ? StatusCode::kOk : response.status().code();
-        if (!response.ok() && first_errors[c].ok()) first_errors[c] = response.status();
-        outcomes[c].push_back(o);
+        if (!response.ok() && run.first_errors[c].ok()) run.first_errors[c] = response.status();
+        run.outcomes[c].push_back(o);
       }
-      stats[c] = (*client)->stats();
+      run.stats[c] = (*client)->stats();
     });
   }
   for (std::thread& t : threads) t.join();
-  const double wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+  run.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+  return run;
+}
 
+// Throughput, latency percentiles of the OK answers and answers per status
+// (with how fast refusals came back). Returns the number of OK answers.
+std::size_t PrintLatencies(const BenchRun& run, std::size_t points_per_request) {
   std::vector<double> ok_latencies;
   std::map<StatusCode, std::size_t> counts;
   std::map<StatusCode, std::vector<double>> failed_latencies;
   std::size_t total = 0;
-  for (const auto& per_client : outcomes) {
+  for (const auto& per_client : run.outcomes) {
     for (const Outcome& o : per_client) {
       ++total;
       ++counts[o.code];
@@ -189,9 +211,10 @@ int RunBenchCommand(const std::vector<std::string>& args) {
   }
   std::sort(ok_latencies.begin(), ok_latencies.end());
   const std::size_t ok = ok_latencies.size();
+  const double wall_s = run.wall_s;
   std::printf("  %zu requests in %.3f s: throughput %.2f requests/s (%.4g points/s analysed)\n",
               total, wall_s, wall_s > 0 ? ok / wall_s : 0.0,
-              wall_s > 0 ? double(ok) * double(wall.size()) / wall_s : 0.0);
+              wall_s > 0 ? double(ok) * double(points_per_request) / wall_s : 0.0);
   if (ok > 0) {
     double sum = 0;
     for (double v : ok_latencies) sum += v;
@@ -212,6 +235,11 @@ int RunBenchCommand(const std::vector<std::string>& args) {
     std::printf("  status %s: %zu (answered in p50 %.4f s, p99 %.4f s)\n", StatusCodeName(code), n,
                 Percentile(lat, 50), Percentile(lat, 99));
   }
+  return ok;
+}
+
+// The clients' attempts and retries, summed.
+void PrintAttempts(const std::vector<client::ClientStats>& stats) {
   client::ClientStats sum;
   for (const client::ClientStats& s : stats) {
     sum.attempts += s.attempts;
@@ -222,17 +250,46 @@ int RunBenchCommand(const std::vector<std::string>& args) {
               static_cast<unsigned long long>(sum.attempts),
               static_cast<unsigned long long>(sum.retries_unavailable),
               static_cast<unsigned long long>(sum.retries_resource_exhausted));
+}
+
+}  // namespace
+
+int RunBenchCommand(const std::vector<std::string>& args) {
+  flags::FlagParser flags;
+  DeclareFlags(flags);
+  if (Status s = flags.Parse(args); !s.ok())
+    return PrintError("bench", s.message(), flags::ExitCodeFor(s));
+  if (flags.Has("help")) {
+    std::fputs(Help().c_str(), stdout);
+    return flags::kExitOk;
+  }
+  BenchArgs bench;
+  if (EarlyExit e = ParseBenchArgs(flags, bench)) return *e;
+
+  RoughWallOptions wall_options;
+  wall_options.nx = wall_options.ny = std::max<std::size_t>(
+      2, static_cast<std::size_t>(std::llround(std::sqrt(double(bench.points)))));
+  wall_options.seed = bench.seed;
+  const PointPatch wall = MakeGaussianRoughWall(wall_options);
+  if (wall.empty()) return PrintError("bench", "--points: " + wall.source, flags::kExitUsage);
+  const grasp::v1::AnalyzeRequest request = api::EncodeAnalyzeRequest(
+      wall, bench.config.analysis, grasp::v1::ResultDetail(), flags.Has("float"));
+  if (EarlyExit e = ProbeServer(bench, wall_options, wall)) return *e;
+
+  const BenchRun run = RunClients(bench, request);
+  const std::size_t ok = PrintLatencies(run, wall.size());
+  PrintAttempts(run.stats);
   if (ok == 0) {
-    for (const Status& s : first_errors) {
+    for (const Status& s : run.first_errors) {
       if (!s.ok()) {
         return PrintError("bench",
-                          "no request succeeded; first error: " + ServerError(*connection, s),
-                          ExitCodeFor(s));
+                          "no request succeeded; first error: " + ServerError(bench.connection, s),
+                          flags::ExitCodeFor(s));
       }
     }
-    return PrintError("bench", "no request succeeded", kExitInternal);
+    return PrintError("bench", "no request succeeded", flags::kExitInternal);
   }
-  return kExitOk;
+  return flags::kExitOk;
 }
 
 }  // namespace clawplan::cli

@@ -19,7 +19,7 @@ std::string Seconds(double s) {
 
 }  // namespace
 
-void AddConnectionFlags(FlagParser& f, double default_deadline_s, int default_attempts) {
+void AddConnectionFlags(flags::FlagParser& f, double default_deadline_s, int default_attempts) {
   f.AddValue("server", "HOST:PORT", "address of the grasp_server");
   f.AddValue("token", "T", "bearer token (sent as 'authorization: Bearer T')");
   f.AddValue("token-file", "F", "read the bearer token from file F (first line)");
@@ -38,7 +38,8 @@ void AddConnectionFlags(FlagParser& f, double default_deadline_s, int default_at
                  std::to_string(default_attempts) + ")");
 }
 
-Result<client::ClientOptions> ParseConnectionFlags(const FlagParser& f, double default_deadline_s,
+Result<client::ClientOptions> ParseConnectionFlags(const flags::FlagParser& f,
+                                                   double default_deadline_s,
                                                    int default_attempts) {
   client::ClientOptions o;
   const std::optional<std::string> server = f.Get("server");
@@ -81,7 +82,7 @@ Result<client::ClientOptions> ParseConnectionFlags(const FlagParser& f, double d
   if (deadline_s > 0 && o.deadline.count() == 0) o.deadline = std::chrono::milliseconds(1);
   o.max_attempts = default_attempts;
   if (auto v = f.Get("attempts")) {
-    Result<std::size_t> n = ParseCountFlag("attempts", *v, 1, 1000);
+    Result<std::size_t> n = flags::ParseCountFlag("attempts", *v, 1, 1000);
     if (!n.ok()) return n.status();
     o.max_attempts = static_cast<int>(*n);
   }

@@ -15,12 +15,12 @@ namespace clawplan::cli {
 // Declares --server, --token, --token-file, --tls, --tls-ca, --tls-cert,
 // --tls-key, --tls-server-name, --deadline-s, --attempts. The defaults of
 // the last two are given, as they differ between commands.
-void AddConnectionFlags(FlagParser& flags, double default_deadline_s, int default_attempts);
+void AddConnectionFlags(flags::FlagParser& flags, double default_deadline_s, int default_attempts);
 
 // INVALID_ARGUMENT naming the flag: --server missing or empty, a bad
 // number, --tls-cert without --tls-key; NOT_FOUND / UNAVAILABLE for a
 // --token-file that cannot be read.
-Result<client::ClientOptions> ParseConnectionFlags(const FlagParser& flags,
+Result<client::ClientOptions> ParseConnectionFlags(const flags::FlagParser& flags,
                                                    double default_deadline_s, int default_attempts);
 
 // `message` with line breaks turned into spaces (errors are one line).

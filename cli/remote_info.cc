@@ -5,8 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include "clawplan/client/planner_client.h"
-#include "cli/exit_codes.h"
 #include "cli/remote_common.h"
+#include "flags/exit_codes.h"
 
 namespace clawplan::cli {
 namespace {
@@ -14,14 +14,14 @@ namespace {
 constexpr double kDefaultDeadlineS = 10;
 constexpr int kDefaultAttempts = 4;
 
-void DeclareFlags(FlagParser& f, bool info) {
+void DeclareFlags(flags::FlagParser& f, bool info) {
   AddConnectionFlags(f, kDefaultDeadlineS, kDefaultAttempts);
   if (info) f.AddSwitch("json", "print the answer as JSON");
   f.AddSwitch("help", "show this help");
 }
 
 std::string Help(const char* command, bool info) {
-  FlagParser f;
+  flags::FlagParser f;
   DeclareFlags(f, info);
   return std::string("usage: grasp_client ") + command + " --server HOST:PORT [flags]\n" +
          (info ? "Prints the server's version, limits and default parameters.\n"
@@ -32,12 +32,13 @@ std::string Help(const char* command, bool info) {
 // Parses the flags and connects; on failure prints the error and sets
 // `exit_code`.
 std::unique_ptr<client::PlannerClient> Open(const char* command, bool info,
-                                            const std::vector<std::string>& args, FlagParser& flags,
+                                            const std::vector<std::string>& args,
+                                            flags::FlagParser& flags,
                                             client::ClientOptions& options, int& exit_code) {
   DeclareFlags(flags, info);
-  exit_code = kExitOk;
+  exit_code = flags::kExitOk;
   if (Status s = flags.Parse(args); !s.ok()) {
-    exit_code = PrintError(command, s.message(), ExitCodeFor(s));
+    exit_code = PrintError(command, s.message(), flags::ExitCodeFor(s));
     return nullptr;
   }
   if (flags.Has("help")) {
@@ -45,20 +46,20 @@ std::unique_ptr<client::PlannerClient> Open(const char* command, bool info,
     return nullptr;
   }
   if (!flags.positional().empty()) {
-    exit_code =
-        PrintError(command, "unexpected argument '" + flags.positional()[0] + "'", kExitUsage);
+    exit_code = PrintError(command, "unexpected argument '" + flags.positional()[0] + "'",
+                           flags::kExitUsage);
     return nullptr;
   }
   Result<client::ClientOptions> o =
       ParseConnectionFlags(flags, kDefaultDeadlineS, kDefaultAttempts);
   if (!o.ok()) {
-    exit_code = PrintError(command, o.status().message(), ExitCodeFor(o.status()));
+    exit_code = PrintError(command, o.status().message(), flags::ExitCodeFor(o.status()));
     return nullptr;
   }
   options = *o;
   Result<std::unique_ptr<client::PlannerClient>> c = client::PlannerClient::Connect(options);
   if (!c.ok()) {
-    exit_code = PrintError(command, c.status().message(), ExitCodeFor(c.status()));
+    exit_code = PrintError(command, c.status().message(), flags::ExitCodeFor(c.status()));
     return nullptr;
   }
   return std::move(c).value();
@@ -73,14 +74,15 @@ std::string Vec(const grasp::v1::Vec3& v) {
 }  // namespace
 
 int RunInfoCommand(const std::vector<std::string>& args) {
-  FlagParser flags;
+  flags::FlagParser flags;
   client::ClientOptions options;
-  int exit_code = kExitOk;
+  int exit_code = flags::kExitOk;
   std::unique_ptr<client::PlannerClient> c = Open("info", true, args, flags, options, exit_code);
   if (!c) return exit_code;
   Result<grasp::v1::ServerInfo> info = c->GetServerInfo();
   if (!info.ok()) {
-    return PrintError("info", ServerError(options, info.status()), ExitCodeFor(info.status()));
+    return PrintError("info", ServerError(options, info.status()),
+                      flags::ExitCodeFor(info.status()));
   }
   const grasp::v1::DiscriminatorParams& d = info->defaults();
   if (flags.Has("json")) {
@@ -103,7 +105,7 @@ int RunInfoCommand(const std::vector<std::string>& args) {
                                   {"include_boundary", d.include_boundary()},
                                   {"tolerance", d.tolerance()}}}};
     std::printf("%s\n", doc.dump(1).c_str());
-    return kExitOk;
+    return flags::kExitOk;
   }
   std::printf("grasp_server %s at %s\n", info->version().c_str(), options.address.c_str());
   std::printf("  workers %u, queue %u\n", info->worker_threads(), info->queue_capacity());
@@ -121,25 +123,25 @@ int RunInfoCommand(const std::vector<std::string>& args) {
       "tolerance %g\n",
       d.hook_radius_m() * 1e6, d.theta_min_deg(), directions.c_str(),
       d.include_boundary() ? "yes" : "no", d.tolerance());
-  return kExitOk;
+  return flags::kExitOk;
 }
 
 int RunHealthCommand(const std::vector<std::string>& args) {
-  FlagParser flags;
+  flags::FlagParser flags;
   client::ClientOptions options;
-  int exit_code = kExitOk;
+  int exit_code = flags::kExitOk;
   std::unique_ptr<client::PlannerClient> c = Open("health", false, args, flags, options, exit_code);
   if (!c) return exit_code;
   Result<bool> serving = c->CheckHealth();
   if (!serving.ok()) {
-    return PrintError("health", ServerError(options, serving.status()), kExitUnavailable);
+    return PrintError("health", ServerError(options, serving.status()), flags::kExitUnavailable);
   }
   if (!*serving) {
     std::printf("NOT_SERVING\n");
-    return kExitUnavailable;
+    return flags::kExitUnavailable;
   }
   std::printf("SERVING\n");
-  return kExitOk;
+  return flags::kExitOk;
 }
 
 }  // namespace clawplan::cli

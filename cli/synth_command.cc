@@ -4,14 +4,14 @@
 
 #include "clawplan/io/scan_reader.h"
 #include "clawplan/synth/synthetic_wall.h"
-#include "cli/exit_codes.h"
+#include "flags/exit_codes.h"
 #include "flags/flag_parser.h"
 #include "flags/flag_values.h"
 
 namespace clawplan::cli {
 namespace {
 
-void DeclareFlags(FlagParser& f) {
+void DeclareFlags(flags::FlagParser& f) {
   f.AddValue("nx", "N", "grid columns (default 100)");
   f.AddValue("ny", "N", "grid rows (default 100)");
   f.AddValue("spacing", "LEN", "grid spacing (default 4um, the paper's resampling)");
@@ -24,24 +24,24 @@ void DeclareFlags(FlagParser& f) {
 
 int Fail(const Status& s) {
   std::fprintf(stderr, "grasp_client synth: %s\n", s.message().c_str());
-  return ExitCodeFor(s);
+  return flags::ExitCodeFor(s);
 }
 
 }  // namespace
 
 int RunSynthCommand(const std::vector<std::string>& args) {
-  FlagParser f;
+  flags::FlagParser f;
   DeclareFlags(f);
   if (Status s = f.Parse(args); !s.ok()) return Fail(s);
   if (f.Has("help")) {
     std::printf("usage: grasp_client synth OUT.xyz [flags]\nflags:\n%s", f.Help().c_str());
-    return kExitOk;
+    return flags::kExitOk;
   }
   if (f.positional().size() != 1) return Fail(InvalidArgument("expected one OUT.xyz"));
   RoughWallOptions o;
   auto count = [&](const char* name, std::size_t& out) -> Status {
     if (auto v = f.Get(name)) {
-      Result<std::size_t> n = ParseCountFlag(name, *v, 1, 100'000);
+      Result<std::size_t> n = flags::ParseCountFlag(name, *v, 1, 100'000);
       if (!n.ok()) return n.status();
       out = *n;
     }
@@ -49,7 +49,7 @@ int RunSynthCommand(const std::vector<std::string>& args) {
   };
   auto length = [&](const char* name, double& out) -> Status {
     if (auto v = f.Get(name)) {
-      Result<double> l = ParseLengthFlag(name, *v);
+      Result<double> l = flags::ParseLengthFlag(name, *v);
       if (!l.ok()) return l.status();
       out = *l;
     }
@@ -69,7 +69,7 @@ int RunSynthCommand(const std::vector<std::string>& args) {
   std::printf("wrote %s: %zu x %zu points at %.4g um, RMS %.4g um, correlation %.4g um, seed %zu\n",
               f.positional()[0].c_str(), o.nx, o.ny, o.spacing_m * 1e6, o.rms_height_m * 1e6,
               o.correlation_length_m * 1e6, seed);
-  return kExitOk;
+  return flags::kExitOk;
 }
 
 }  // namespace clawplan::cli

@@ -32,7 +32,7 @@ clawplan_core_library(resample
 clawplan_core_library(discriminator
   SOURCES discriminator/contact_finder.cc discriminator/discriminator_3d.cc
           discriminator/discriminator_options.cc discriminator/grasp_evaluation.cc
-          discriminator/radius_grid.cc
+          discriminator/point_validation.cc discriminator/radius_grid.cc
   DEPENDS geometry patch base EXTERNAL Threads::Threads)
 clawplan_core_library(profile
   SOURCES profile/profile.cc profile/datum_interpolation.cc profile/discriminator_2d.cc
@@ -47,7 +47,8 @@ clawplan_core_library(pipeline SOURCES pipeline/analysis.cc
 clawplan_core_library(tiling SOURCES tiling/tile_layout.cc tiling/tiled_discriminator.cc
   DEPENDS discriminator patch base EXTERNAL Threads::Threads)
 clawplan_core_library(claw
-  SOURCES claw/claw_model.cc claw/holding_force.cc claw/hook_sweep.cc claw/pose_planner.cc
+  SOURCES claw/claw_model.cc claw/holding_force.cc claw/hook_sweep.cc claw/pose_coverage.cc
+          claw/pose_evaluation.cc claw/pose_planner.cc claw/pose_ranking.cc
   DEPENDS discriminator patch base EXTERNAL Threads::Threads)
 # Claw model files (JSON): its own library so that the rest of the core does
 # not depend on a JSON library.

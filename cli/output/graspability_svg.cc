@@ -259,77 +259,112 @@ Status WriteAll(const std::string& path, const std::string& bytes) {
   return Status();
 }
 
-// The <g id="poses"> group (see the header), worst rank first so that the
-// best is drawn on top. `sx`, `sy` map point coordinates to px.
-template <typename SX, typename SY>
-std::string DrawPoses(const std::vector<DrawnPose>& poses, const SX& sx, const SY& sy, double scale,
-                      double xr, double yr) {
-  std::vector<const DrawnPose*> order;
-  for (const DrawnPose& p : poses) order.push_back(&p);
-  std::stable_sort(order.begin(), order.end(),
-                   [](const DrawnPose* a, const DrawnPose* b) { return a->rank > b->rank; });
-  auto point = [&](std::string& d, char op, double x, double y) {
-    d.push_back(op);
-    AppendTenths(d, sx(x));
-    d.push_back(' ');
-    AppendTenths(d, sy(y));
-  };
-  std::string out = "<g id=\"poses\" fill=\"none\" stroke-linecap=\"round\">\n";
-  for (const DrawnPose* pose : order) {
-    const double cx = pose->centre.x(), cy = pose->centre.y();
-    // Arm length: the farthest hook rest position, else 5% of the view.
-    double arm = 0;
-    for (const auto& path : pose->hook_paths) {
-      arm = std::max(arm, std::hypot(path.first.x() - cx, path.first.y() - cy));
-    }
-    if (!(arm > 0)) arm = 0.05 * std::max(xr, yr);
-    const double c = std::cos(pose->yaw_rad), s = std::sin(pose->yaw_rad);
-    std::string cross;
-    point(cross, 'M', cx - arm * c, cy - arm * s);
-    point(cross, 'L', cx + arm * c, cy + arm * s);
-    point(cross, 'M', cx + arm * s, cy - arm * c);
-    point(cross, 'L', cx - arm * s, cy + arm * c);
-    std::string hooks;
-    for (const auto& [a, b] : pose->hook_paths) {
-      point(hooks, 'M', a.x(), a.y());
-      point(hooks, 'L', b.x(), b.y());
-    }
-    std::string catches;
-    for (const Eigen::Vector3d& q : pose->catches) {
-      point(catches, 'M', q.x(), q.y());
-      catches += "h0";
-    }
-    const std::string rank = std::to_string(pose->rank);
-    out += "<g id=\"pose-" + rank + "\" class=\"pose\">\n";
-    out += "<path stroke=\"#ffffff\" stroke-width=\"4\" d=\"" + cross + "\"/>\n";
-    out += "<path class=\"claw-cross\" stroke=\"#000000\" stroke-width=\"1.5\" d=\"" + cross +
-           "\"/>\n";
-    if (!hooks.empty()) {
-      out += "<path class=\"hook-paths\" stroke=\"#1f50ff\" stroke-width=\"1.2\" d=\"" + hooks +
-             "\"/>\n";
-    }
-    if (!catches.empty()) {
-      out += "<path stroke=\"#000000\" stroke-width=\"6\" d=\"" + catches + "\"/>\n";
-      out +=
-          "<path class=\"catches\" stroke=\"#00ff00\" stroke-width=\"4\" d=\"" + catches + "\"/>\n";
-    }
-    const double label_r = std::max(arm * scale * 0.25, 6.0);  // px
-    out += "<text class=\"pose-label\" x=\"" + Tenths(sx(cx) + label_r) + "\" y=\"" +
-           Tenths(sy(cy) - label_r) +
-           "\" font-size=\"12\" font-weight=\"bold\" fill=\"#000000\" stroke=\"#ffffff\" "
-           "stroke-width=\"0.6\">#" +
-           rank + "</text>\n";
-    out += "</g>\n";
+// Where the plot goes: the mapping of point coordinates (metres, relative
+// to the patch's origin) to px, y up. A patch that is flat in x or y (a line
+// of points, one point) still gets a plot of sensible proportions.
+struct PlotView {
+  double width = 0;               // px, the drawing's
+  double xr_eff = 0, yr_eff = 0;  // metres shown along x and y
+  double scale = 0;               // px per metre
+  double content_w = 0, content_h = 0;
+  double left = 0, top = 0;  // px of (x0, y1)
+  double x0 = 0, y1 = 0;     // relative x at `left`, relative y at `top`
+
+  double X(double x) const { return left + (x - x0) * scale; }
+  double Y(double y) const { return top + (y1 - y) * scale; }  // y up
+};
+
+PlotView MakePlotView(const BoundingBox& box, double width) {
+  PlotView v;
+  v.width = width;
+  const double xr = box.max.x() - box.min.x(), yr = box.max.y() - box.min.y();
+  v.xr_eff = std::max(xr, 0.05 * yr);
+  v.yr_eff = std::max(yr, 0.05 * xr);
+  if (!(v.xr_eff > 0) || !(v.yr_eff > 0)) v.xr_eff = v.yr_eff = 1e-3;
+  const double plot_w = width - 2 * (kMargin + kFramePad);
+  v.scale = std::min(plot_w / v.xr_eff, 1.5 * width / v.yr_eff);
+  v.content_w = v.xr_eff * v.scale;
+  v.content_h = v.yr_eff * v.scale;
+  v.left = kMargin + kFramePad + (plot_w - v.content_w) / 2;
+  v.top = kPlotTop + kFramePad;
+  v.x0 = box.min.x() - (v.xr_eff - xr) / 2;
+  v.y1 = box.max.y() + (v.yr_eff - yr) / 2;
+  return v;
+}
+
+// Appends "OP x y" for the point (x, y) in px.
+void AppendPoint(std::string& d, const PlotView& view, char op, double x, double y) {
+  d.push_back(op);
+  AppendTenths(d, view.X(x));
+  d.push_back(' ');
+  AppendTenths(d, view.Y(y));
+}
+
+// One <g id="pose-RANK"> group (see the header).
+std::string DrawPose(const DrawnPose& pose, const PlotView& view) {
+  const double cx = pose.centre.x(), cy = pose.centre.y();
+  // Arm length: the farthest hook rest position, else 5% of the view.
+  double arm = 0;
+  for (const auto& path : pose.hook_paths) {
+    arm = std::max(arm, std::hypot(path.first.x() - cx, path.first.y() - cy));
   }
+  if (!(arm > 0)) arm = 0.05 * std::max(view.xr_eff, view.yr_eff);
+  const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad);
+  std::string cross;
+  AppendPoint(cross, view, 'M', cx - arm * c, cy - arm * s);
+  AppendPoint(cross, view, 'L', cx + arm * c, cy + arm * s);
+  AppendPoint(cross, view, 'M', cx + arm * s, cy - arm * c);
+  AppendPoint(cross, view, 'L', cx - arm * s, cy + arm * c);
+  std::string hooks;
+  for (const auto& [a, b] : pose.hook_paths) {
+    AppendPoint(hooks, view, 'M', a.x(), a.y());
+    AppendPoint(hooks, view, 'L', b.x(), b.y());
+  }
+  std::string catches;
+  for (const Eigen::Vector3d& q : pose.catches) {
+    AppendPoint(catches, view, 'M', q.x(), q.y());
+    catches += "h0";
+  }
+  const std::string rank = std::to_string(pose.rank);
+  std::string out = "<g id=\"pose-" + rank + "\" class=\"pose\">\n";
+  out += "<path stroke=\"#ffffff\" stroke-width=\"4\" d=\"" + cross + "\"/>\n";
+  out +=
+      "<path class=\"claw-cross\" stroke=\"#000000\" stroke-width=\"1.5\" d=\"" + cross + "\"/>\n";
+  if (!hooks.empty()) {
+    out += "<path class=\"hook-paths\" stroke=\"#1f50ff\" stroke-width=\"1.2\" d=\"" + hooks +
+           "\"/>\n";
+  }
+  if (!catches.empty()) {
+    out += "<path stroke=\"#000000\" stroke-width=\"6\" d=\"" + catches + "\"/>\n";
+    out +=
+        "<path class=\"catches\" stroke=\"#00ff00\" stroke-width=\"4\" d=\"" + catches + "\"/>\n";
+  }
+  const double label_r = std::max(arm * view.scale * 0.25, 6.0);  // px
+  out += "<text class=\"pose-label\" x=\"" + Tenths(view.X(cx) + label_r) + "\" y=\"" +
+         Tenths(view.Y(cy) - label_r) +
+         "\" font-size=\"12\" font-weight=\"bold\" fill=\"#000000\" stroke=\"#ffffff\" "
+         "stroke-width=\"0.6\">#" +
+         rank + "</text>\n";
   out += "</g>\n";
   return out;
 }
 
-}  // namespace
+// The <g id="poses"> group (see the header), worst rank first so that the
+// best is drawn on top.
+std::string DrawPoses(const std::vector<DrawnPose>& poses, const PlotView& view) {
+  std::vector<const DrawnPose*> order;
+  for (const DrawnPose& p : poses) order.push_back(&p);
+  std::stable_sort(order.begin(), order.end(),
+                   [](const DrawnPose* a, const DrawnPose* b) { return a->rank > b->rank; });
+  std::string out = "<g id=\"poses\" fill=\"none\" stroke-linecap=\"round\">\n";
+  for (const DrawnPose* pose : order) out += DrawPose(*pose, view);
+  out += "</g>\n";
+  return out;
+}
 
-Result<std::string> RenderGraspabilitySvg(const PointPatch& analysed,
-                                          const std::vector<DirectionPoints>& directions,
-                                          const SvgOptions& options, const std::string& name) {
+// The INVALID_ARGUMENT errors of RenderGraspabilitySvg (see the header).
+Status ValidateSvgInput(const PointPatch& analysed, const std::vector<DirectionPoints>& directions,
+                        const SvgOptions& options, const std::string& name) {
   CLAWPLAN_RETURN_IF_ERROR(ValidateGraspableSets(name, analysed, directions));
   if (!(options.width_px >= kMinWidth && options.width_px <= kMaxWidth)) {
     return InvalidArgument(name + ": width_px must be in [200, 20000] (got " +
@@ -347,69 +382,68 @@ Result<std::string> RenderGraspabilitySvg(const PointPatch& analysed,
                              " has a non-finite coordinate or yaw");
     }
   }
-  const std::size_t n = analysed.size();
-  const double width = std::round(options.width_px);
+  return Status();
+}
 
-  // Geometry of the view. A patch that is flat in x or y (a line of points,
-  // one point) still gets a plot of sensible proportions.
-  const BoundingBox box = ComputeBoundingBox(analysed.points);
-  const double xr = box.max.x() - box.min.x(), yr = box.max.y() - box.min.y();
-  double xr_eff = std::max(xr, 0.05 * yr), yr_eff = std::max(yr, 0.05 * xr);
-  if (!(xr_eff > 0) || !(yr_eff > 0)) xr_eff = yr_eff = 1e-3;
-  const double plot_w = width - 2 * (kMargin + kFramePad);
-  const double scale = std::min(plot_w / xr_eff, 1.5 * width / yr_eff);  // px per metre
-  const double content_w = xr_eff * scale, content_h = yr_eff * scale;
-  const double left = kMargin + kFramePad + (plot_w - content_w) / 2;
-  const double top = kPlotTop + kFramePad;
-  const double x0 = box.min.x() - (xr_eff - xr) / 2;  // relative x at `left`
-  const double y1 = box.max.y() + (yr_eff - yr) / 2;  // relative y at `top`
-  auto sx = [&](double x) { return left + (x - x0) * scale; };
-  auto sy = [&](double y) { return top + (y1 - y) * scale; };  // y up
+// Which points get a height dot (every `stride`-th; stride 0: none) and the
+// sizes of dots and markers that follow from their density.
+struct DotLayout {
+  std::size_t stride = 0, dots = 0;
+  double dot_radius = 0, marker_size = 0;  // px
+};
 
-  // Height dots: every dot_stride-th point.
-  std::size_t dot_stride = 0, dots = 0;
-  if (options.max_dots > 0) {
-    dot_stride = n > options.max_dots ? (n + options.max_dots - 1) / options.max_dots : 1;
-    dots = (n + dot_stride - 1) / dot_stride;
+DotLayout MakeDotLayout(std::size_t n, std::size_t max_dots, const PlotView& view) {
+  DotLayout l;
+  if (max_dots > 0) {
+    l.stride = n > max_dots ? (n + max_dots - 1) / max_dots : 1;
+    l.dots = (n + l.stride - 1) / l.stride;
   }
   // Typical distance between drawn dots, px.
   const double spacing =
-      scale * std::sqrt(xr_eff * yr_eff / static_cast<double>(std::max<std::size_t>(dots, 1)));
-  const double dot_radius = std::clamp(0.6 * spacing, 0.3, 4.0);
-  const double marker_size = std::clamp(1.2 * spacing, 2.5, 8.0);
+      view.scale *
+      std::sqrt(view.xr_eff * view.yr_eff / static_cast<double>(std::max<std::size_t>(l.dots, 1)));
+  l.dot_radius = std::clamp(0.6 * spacing, 0.3, 4.0);
+  l.marker_size = std::clamp(1.2 * spacing, 2.5, 8.0);
+  return l;
+}
 
-  const double zmin = box.min.z(), zmax = box.max.z(), zr = zmax - zmin;
+// The background, title, subtitle and the plot's frame.
+void AppendTitleAndFrame(std::string& body, const PointPatch& analysed, const SvgOptions& options,
+                         const PlotView& view) {
+  body += "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
+  const std::string title = options.title.empty() ? "Graspable points" : options.title;
+  body += "<text x=\"" + Tenths(kMargin) + "\" y=\"28\" font-size=\"18\" font-weight=\"bold\">" +
+          XmlText(title) + "</text>\n";
+  std::string subtitle =
+      std::to_string(analysed.size()) + " points analysed, top view (x right, y up)";
+  if (!analysed.source.empty()) subtitle = analysed.source + ": " + subtitle;
+  body += "<text x=\"" + Tenths(kMargin) + "\" y=\"48\" font-size=\"12\" fill=\"#444444\">" +
+          XmlText(subtitle) + "</text>\n";
+  body += "<rect x=\"" + Tenths(view.left - kFramePad) + "\" y=\"" + Tenths(kPlotTop) +
+          "\" width=\"" + Tenths(view.content_w + 2 * kFramePad) + "\" height=\"" +
+          Tenths(view.content_h + 2 * kFramePad) +
+          "\" fill=\"none\" stroke=\"#888888\" stroke-width=\"0.5\"/>\n";
+}
+
+// The <g id="heights"> group: one path of dots per height bucket.
+void AppendHeightDots(std::string& body, const PointPatch& analysed, const BoundingBox& box,
+                      const PlotView& view, const DotLayout& layout) {
+  const double zmin = box.min.z(), zr = box.max.z() - zmin;
   std::vector<std::string> buckets(kHeightBuckets);
-  for (std::size_t i = 0; dot_stride > 0 && i < n; i += dot_stride) {
+  for (std::size_t i = 0; layout.stride > 0 && i < analysed.size(); i += layout.stride) {
     const Eigen::Vector3d& p = analysed.points[i];
     const int b = zr > 0 ? std::min(kHeightBuckets - 1,
                                     static_cast<int>((p.z() - zmin) / zr * kHeightBuckets))
                          : kHeightBuckets / 2;
     std::string& d = buckets[b];
     d.push_back('M');
-    AppendTenths(d, sx(p.x()));
+    AppendTenths(d, view.X(p.x()));
     d.push_back(' ');
-    AppendTenths(d, sy(p.y()));
+    AppendTenths(d, view.Y(p.y()));
     d += "h0";
   }
-
-  std::string body;
-  body.reserve(dots * 14 + 4096);
-  body += "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
-  const std::string title = options.title.empty() ? "Graspable points" : options.title;
-  body += "<text x=\"" + Tenths(kMargin) + "\" y=\"28\" font-size=\"18\" font-weight=\"bold\">" +
-          XmlText(title) + "</text>\n";
-  std::string subtitle = std::to_string(n) + " points analysed, top view (x right, y up)";
-  if (!analysed.source.empty()) subtitle = analysed.source + ": " + subtitle;
-  body += "<text x=\"" + Tenths(kMargin) + "\" y=\"48\" font-size=\"12\" fill=\"#444444\">" +
-          XmlText(subtitle) + "</text>\n";
-  const double frame_bottom = top + content_h + kFramePad;
-  body += "<rect x=\"" + Tenths(left - kFramePad) + "\" y=\"" + Tenths(kPlotTop) + "\" width=\"" +
-          Tenths(content_w + 2 * kFramePad) + "\" height=\"" + Tenths(content_h + 2 * kFramePad) +
-          "\" fill=\"none\" stroke=\"#888888\" stroke-width=\"0.5\"/>\n";
-
   body += "<g id=\"heights\" fill=\"none\" stroke-linecap=\"round\" stroke-width=\"" +
-          Fixed(2 * dot_radius, 2) + "\">\n";
+          Fixed(2 * layout.dot_radius, 2) + "\">\n";
   for (int b = 0; b < kHeightBuckets; ++b) {
     if (buckets[b].empty()) continue;
     const Rgb c = RampColour((b + 0.5) / kHeightBuckets);
@@ -417,17 +451,26 @@ Result<std::string> RenderGraspabilitySvg(const PointPatch& analysed,
     std::string().swap(buckets[b]);
   }
   body += "</g>\n";
+}
 
-  // Markers, one path per direction.
-  std::vector<std::string> legend_lines;  // already escaped
-  std::vector<MarkerShape> legend_shapes;
+// One legend entry per direction: its marker and its (escaped) line.
+struct LegendEntry {
+  MarkerShape shape;
+  std::string line;
+};
+
+// The <g id="graspable"> group: one marker path per direction. Returns the
+// legend entries.
+std::vector<LegendEntry> AppendMarkers(std::string& body, const PointPatch& analysed,
+                                       const std::vector<DirectionPoints>& directions,
+                                       std::size_t cap, const PlotView& view, double marker_size) {
+  std::vector<LegendEntry> legend;
   body += "<g id=\"graspable\" stroke-width=\"0.4\" stroke-linejoin=\"round\">\n";
   for (std::size_t k = 0; k < directions.size(); ++k) {
     std::vector<std::uint32_t> idx = directions[k].point_indices;
     std::sort(idx.begin(), idx.end());
     idx.erase(std::unique(idx.begin(), idx.end()), idx.end());
     const std::size_t count = idx.size();
-    const std::size_t cap = options.max_markers_per_direction;
     const std::size_t stride = count > cap ? (count + cap - 1) / cap : 1;
     const MarkerShape shape = ShapeFor(directions[k].direction, marker_size);
     const Rgb colour = DirectionColour(k);
@@ -436,7 +479,7 @@ Result<std::string> RenderGraspabilitySvg(const PointPatch& analysed,
     std::size_t drawn = 0;
     for (std::size_t j = 0; j < count; j += stride, ++drawn) {
       const Eigen::Vector3d& p = analysed.points[idx[j]];
-      AppendMarker(d, shape, sx(p.x()), sy(p.y()));
+      AppendMarker(d, shape, view.X(p.x()), view.Y(p.y()));
     }
     body += "<path id=\"markers-" + std::to_string(k) + "\" fill=\"" + Hex(colour) +
             "\" stroke=\"" + MarkerStroke(colour) + "\" d=\"" + d + "\"/>\n";
@@ -445,92 +488,99 @@ Result<std::string> RenderGraspabilitySvg(const PointPatch& analysed,
     if (stride > 1) {
       line += " (every " + Ordinal(stride) + " shown: " + std::to_string(drawn) + " markers)";
     }
-    legend_lines.push_back(XmlText(line));
-    legend_shapes.push_back(shape);
+    legend.push_back({shape, XmlText(line)});
   }
   body += "</g>\n";
+  return legend;
+}
 
-  if (!options.poses.empty()) {
-    body += DrawPoses(options.poses, sx, sy, scale, xr_eff, yr_eff);
-  }
+// The scale bar at height y (px), about a quarter of the view's width.
+void AppendScaleBar(std::string& body, double y, const PlotView& view) {
+  const double len = NiceLength(0.25 * view.xr_eff);
+  const double px = len * view.scale;
+  body += "<g id=\"scale-bar\" stroke=\"#000000\" stroke-width=\"1.5\"><path d=\"M" +
+          Tenths(kMargin) + " " + Tenths(y - 4) + "v4h" + Tenths(px) +
+          "v-4\" fill=\"none\"/></g>\n";
+  body += "<text x=\"" + Tenths(kMargin + px + 8) + "\" y=\"" + Tenths(y + 1) +
+          "\" font-size=\"12\">" + XmlText(LengthLabel(len)) + "</text>\n";
+}
 
-  // Below the plot: scale bar, colour bar, notes, legend.
-  double y = frame_bottom + 26;
-  {
-    const double len = NiceLength(0.25 * xr_eff);
-    const double px = len * scale;
-    const std::string ys = Tenths(y);
-    body += "<g id=\"scale-bar\" stroke=\"#000000\" stroke-width=\"1.5\"><path d=\"M" +
-            Tenths(kMargin) + " " + Tenths(y - 4) + "v4h" + Tenths(px) +
-            "v-4\" fill=\"none\"/></g>\n";
-    body += "<text x=\"" + Tenths(kMargin + px + 8) + "\" y=\"" + Tenths(y + 1) +
-            "\" font-size=\"12\">" + XmlText(LengthLabel(len)) + "</text>\n";
-  }
-  y += 22;
-  {
-    const double bar_x = kMargin + 80, bar_w = 240;
-    body += "<text x=\"" + Tenths(kMargin) + "\" y=\"" + Tenths(y + 10) +
-            "\" font-size=\"12\">height z</text>\n";
-    const double zabs_min = analysed.origin.z() + zmin, zabs_max = analysed.origin.z() + zmax;
-    if (zr > 0) {
-      body += "<defs><linearGradient id=\"zramp\" x1=\"0\" x2=\"1\" y1=\"0\" y2=\"0\">";
-      for (std::size_t i = 0; i < kRamp.size(); ++i) {
-        const double t = static_cast<double>(i) / (kRamp.size() - 1);
-        body += "<stop offset=\"" + Fixed(t, 2) + "\" stop-color=\"" + Hex(RampColour(t)) + "\"/>";
-      }
-      body += "</linearGradient></defs>\n";
-      body += "<rect x=\"" + Tenths(bar_x) + "\" y=\"" + Tenths(y) + "\" width=\"" + Tenths(bar_w) +
-              "\" height=\"12\" fill=\"url(#zramp)\"/>\n";
-      body += "<text id=\"z-min\" x=\"" + Tenths(bar_x) + "\" y=\"" + Tenths(y + 26) +
-              "\" font-size=\"11\">" + XmlText(Micrometres(zabs_min)) + "</text>\n";
-      body += "<text id=\"z-max\" x=\"" + Tenths(bar_x + bar_w) + "\" y=\"" + Tenths(y + 26) +
-              "\" font-size=\"11\" text-anchor=\"end\">" + XmlText(Micrometres(zabs_max)) +
-              "</text>\n";
-    } else {
-      body += "<rect x=\"" + Tenths(bar_x) + "\" y=\"" + Tenths(y) +
-              "\" width=\"12\" height=\"12\" fill=\"" + Hex(RampColour(0.5)) + "\"/>\n";
-      body += "<text id=\"z-min\" x=\"" + Tenths(bar_x + 20) + "\" y=\"" + Tenths(y + 10) +
-              "\" font-size=\"11\">" + XmlText("z = " + Micrometres(zabs_min) + " (flat)") +
-              "</text>\n";
+// The colour bar of absolute heights at y (px), or a single swatch for a
+// flat patch.
+void AppendColourBar(std::string& body, double y, const PointPatch& analysed,
+                     const BoundingBox& box) {
+  const double zmin = box.min.z(), zmax = box.max.z(), zr = zmax - zmin;
+  const double bar_x = kMargin + 80, bar_w = 240;
+  body += "<text x=\"" + Tenths(kMargin) + "\" y=\"" + Tenths(y + 10) +
+          "\" font-size=\"12\">height z</text>\n";
+  const double zabs_min = analysed.origin.z() + zmin, zabs_max = analysed.origin.z() + zmax;
+  if (zr > 0) {
+    body += "<defs><linearGradient id=\"zramp\" x1=\"0\" x2=\"1\" y1=\"0\" y2=\"0\">";
+    for (std::size_t i = 0; i < kRamp.size(); ++i) {
+      const double t = static_cast<double>(i) / (kRamp.size() - 1);
+      body += "<stop offset=\"" + Fixed(t, 2) + "\" stop-color=\"" + Hex(RampColour(t)) + "\"/>";
     }
+    body += "</linearGradient></defs>\n";
+    body += "<rect x=\"" + Tenths(bar_x) + "\" y=\"" + Tenths(y) + "\" width=\"" + Tenths(bar_w) +
+            "\" height=\"12\" fill=\"url(#zramp)\"/>\n";
+    body += "<text id=\"z-min\" x=\"" + Tenths(bar_x) + "\" y=\"" + Tenths(y + 26) +
+            "\" font-size=\"11\">" + XmlText(Micrometres(zabs_min)) + "</text>\n";
+    body += "<text id=\"z-max\" x=\"" + Tenths(bar_x + bar_w) + "\" y=\"" + Tenths(y + 26) +
+            "\" font-size=\"11\" text-anchor=\"end\">" + XmlText(Micrometres(zabs_max)) +
+            "</text>\n";
+  } else {
+    body += "<rect x=\"" + Tenths(bar_x) + "\" y=\"" + Tenths(y) +
+            "\" width=\"12\" height=\"12\" fill=\"" + Hex(RampColour(0.5)) + "\"/>\n";
+    body += "<text id=\"z-min\" x=\"" + Tenths(bar_x + 20) + "\" y=\"" + Tenths(y + 10) +
+            "\" font-size=\"11\">" + XmlText("z = " + Micrometres(zabs_min) + " (flat)") +
+            "</text>\n";
   }
-  y += 46;
-  {
-    std::string note;
-    if (dot_stride == 0) {
-      note = "height dots: none drawn";
-    } else if (dot_stride == 1) {
-      note = "height dots: all " + std::to_string(n) + " points";
-    } else {
-      note = "height dots: every " + Ordinal(dot_stride) + " of " + std::to_string(n) +
-             " points (" + std::to_string(dots) + " shown)";
-    }
-    body += "<text x=\"" + Tenths(kMargin) + "\" y=\"" + Tenths(y) +
-            "\" font-size=\"12\" fill=\"#444444\">" + XmlText(note) + "</text>\n";
+}
+
+// The note on how many height dots are drawn, at y (px).
+void AppendDotNote(std::string& body, double y, std::size_t n, const DotLayout& layout) {
+  std::string note;
+  if (layout.stride == 0) {
+    note = "height dots: none drawn";
+  } else if (layout.stride == 1) {
+    note = "height dots: all " + std::to_string(n) + " points";
+  } else {
+    note = "height dots: every " + Ordinal(layout.stride) + " of " + std::to_string(n) +
+           " points (" + std::to_string(layout.dots) + " shown)";
   }
+  body += "<text x=\"" + Tenths(kMargin) + "\" y=\"" + Tenths(y) +
+          "\" font-size=\"12\" fill=\"#444444\">" + XmlText(note) + "</text>\n";
+}
+
+// The <g id="legend"> group below y (px), one line per direction, then the
+// poses' line when there are poses. Returns the y of the last line.
+double AppendLegend(std::string& body, double y, const std::vector<LegendEntry>& legend,
+                    std::size_t n_poses) {
   body += "<g id=\"legend\" stroke-width=\"0.4\" stroke-linejoin=\"round\">\n";
-  for (std::size_t k = 0; k < legend_lines.size(); ++k) {
+  for (std::size_t k = 0; k < legend.size(); ++k) {
     y += 20;
     const Rgb colour = DirectionColour(k);
     std::string d;
-    AppendMarker(d, legend_shapes[k], kMargin + 6, y - 4);
+    AppendMarker(d, legend[k].shape, kMargin + 6, y - 4);
     body += "<path fill=\"" + Hex(colour) + "\" stroke=\"" + MarkerStroke(colour) + "\" d=\"" + d +
             "\"/>\n";
     body += "<text x=\"" + Tenths(kMargin + 20) + "\" y=\"" + Tenths(y) +
-            "\" font-size=\"12\" stroke=\"none\">" + legend_lines[k] + "</text>\n";
+            "\" font-size=\"12\" stroke=\"none\">" + legend[k].line + "</text>\n";
   }
   body += "</g>\n";
-  if (!options.poses.empty()) {
+  if (n_poses > 0) {
     y += 20;
-    const std::size_t n_poses = options.poses.size();
     body += "<text id=\"poses-legend\" x=\"" + Tenths(kMargin) + "\" y=\"" + Tenths(y) +
             "\" font-size=\"12\">" +
             XmlText("claw poses: " + std::to_string(n_poses) + " drawn (cross: claw axes, " +
                     "blue: hook paths, green dots: catches)") +
             "</text>\n";
   }
-  const double height = std::ceil(y + kMargin);
+  return y;
+}
 
+// The <svg> element around `body`.
+std::string WrapSvg(double width, double height, const std::string& body) {
   std::string svg;
   svg.reserve(body.size() + 256);
   svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + Tenths(width) + "\" height=\"" +
@@ -539,6 +589,35 @@ Result<std::string> RenderGraspabilitySvg(const PointPatch& analysed,
   svg += body;
   svg += "</svg>\n";
   return svg;
+}
+
+}  // namespace
+
+Result<std::string> RenderGraspabilitySvg(const PointPatch& analysed,
+                                          const std::vector<DirectionPoints>& directions,
+                                          const SvgOptions& options, const std::string& name) {
+  CLAWPLAN_RETURN_IF_ERROR(ValidateSvgInput(analysed, directions, options, name));
+  const BoundingBox box = ComputeBoundingBox(analysed.points);
+  const PlotView view = MakePlotView(box, std::round(options.width_px));
+  const DotLayout layout = MakeDotLayout(analysed.size(), options.max_dots, view);
+
+  std::string body;
+  body.reserve(layout.dots * 14 + 4096);
+  AppendTitleAndFrame(body, analysed, options, view);
+  AppendHeightDots(body, analysed, box, view, layout);
+  const std::vector<LegendEntry> legend = AppendMarkers(
+      body, analysed, directions, options.max_markers_per_direction, view, layout.marker_size);
+  if (!options.poses.empty()) body += DrawPoses(options.poses, view);
+
+  // Below the plot: scale bar, colour bar, notes, legend.
+  double y = view.top + view.content_h + kFramePad + 26;
+  AppendScaleBar(body, y, view);
+  y += 22;
+  AppendColourBar(body, y, analysed, box);
+  y += 46;
+  AppendDotNote(body, y, analysed.size(), layout);
+  y = AppendLegend(body, y, legend, options.poses.size());
+  return WrapSvg(view.width, std::ceil(y + kMargin), body);
 }
 
 Status WriteGraspabilitySvg(const std::string& path, const PointPatch& analysed,

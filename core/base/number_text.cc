@@ -15,6 +15,13 @@ std::string NumberText(double v) {
   return std::string(buf, end);
 }
 
+std::string NumberTextDigits(double v, int significant_digits) {
+  // Sign, up to 40 digits, point and exponent: any precision a message uses.
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*g", significant_digits, v);
+  return buf;
+}
+
 std::string MicrometreText(double metres) {
   char buf[48];
   std::snprintf(buf, sizeof buf, "%g \xC2\xB5m", metres * 1e6);

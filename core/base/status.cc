@@ -1,5 +1,7 @@
 #include "clawplan/status.h"
 
+#include "clawplan/number_text.h"
+
 namespace clawplan {
 
 const char* StatusCodeName(StatusCode code) {
@@ -37,6 +39,14 @@ const char* StatusCodeName(StatusCode code) {
 std::string Status::ToString() const {
   if (ok()) return "OK";
   return std::string(StatusCodeName(code_)) + ": " + message_;
+}
+
+Status FieldOutOfRange(const std::string& field, const std::string& rule, const std::string& got) {
+  return InvalidArgument(field + " must be " + rule + " (got " + got + ")");
+}
+
+Status FieldOutOfRange(const std::string& field, const std::string& rule, double got) {
+  return FieldOutOfRange(field, rule, NumberText(got));
 }
 
 }  // namespace clawplan

@@ -1,6 +1,7 @@
 #include "clawplan/units.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -29,7 +30,16 @@ double MetresPer(LengthUnit unit) {
 
 double RadToDegRoundTrip(double rad) {
   const double guess = RadToDeg(rad);
-  if (DegToRad(guess) == rad) return guess;
+  if (!std::isfinite(guess)) return guess;
+  // Several doubles near `guess` may convert back to `rad`; the one with the
+  // fewest significant digits is what a person typed ("30", never
+  // "29.999999999999996"), so reports echo the value as it was given.
+  char text[32];
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(text, sizeof text, "%.*g", digits, guess);
+    const double shortest = std::strtod(text, nullptr);
+    if (DegToRad(shortest) == rad) return shortest;
+  }
   double up = guess, down = guess;
   for (int i = 0; i < 8; ++i) {
     up = std::nextafter(up, HUGE_VAL);

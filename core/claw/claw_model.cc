@@ -2,7 +2,8 @@
 
 #include <cmath>
 #include <numbers>
-#include <sstream>
+
+#include "clawplan/number_text.h"
 
 namespace clawplan {
 
@@ -36,16 +37,8 @@ ClawModel PaperClawModel() { return ClawModel(); }
 
 namespace {
 
-std::string Num(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
-
-Status Bad(const std::string& field, const std::string& rule, double got) {
-  return InvalidArgument(field + " must be " + rule + " (got " + Num(got) + ")");
-}
+// The claw model's messages quote values with 17 significant digits.
+constexpr int kMessageDigits = 17;
 
 }  // namespace
 
@@ -61,30 +54,41 @@ Status ValidateClawModel(const ClawModel& m) {
       return InvalidArgument(p + "drag_direction must be finite and non-zero");
     }
     if (c.hook_count < 1 || c.hook_count > 10000) {
-      return Bad(p + "hook_count", "in [1, 10000]", c.hook_count);
+      return FieldOutOfRange(p + "hook_count", "in [1, 10000]",
+                             NumberTextDigits(c.hook_count, kMessageDigits));
     }
     if (!std::isfinite(c.hook_spacing_m) || c.hook_spacing_m < 0 ||
         (c.hook_count > 1 && !(c.hook_spacing_m > 0))) {
-      return Bad(p + "hook_spacing_m", "finite and > 0", c.hook_spacing_m);
+      return FieldOutOfRange(p + "hook_spacing_m", "finite and > 0",
+                             NumberTextDigits(c.hook_spacing_m, kMessageDigits));
     }
   }
   auto positive = [](double v) { return std::isfinite(v) && v > 0; };
   if (!positive(m.hook_tip_radius_m)) {
-    return Bad("hook_tip_radius_m", "finite and > 0", m.hook_tip_radius_m);
+    return FieldOutOfRange("hook_tip_radius_m", "finite and > 0",
+                           NumberTextDigits(m.hook_tip_radius_m, kMessageDigits));
   }
-  if (!positive(m.stroke_m)) return Bad("stroke_m", "finite and > 0", m.stroke_m);
+  if (!positive(m.stroke_m))
+    return FieldOutOfRange("stroke_m", "finite and > 0",
+                           NumberTextDigits(m.stroke_m, kMessageDigits));
   if (!positive(m.driving_force_n)) {
-    return Bad("driving_force_n", "finite and > 0", m.driving_force_n);
+    return FieldOutOfRange("driving_force_n", "finite and > 0",
+                           NumberTextDigits(m.driving_force_n, kMessageDigits));
   }
-  if (!positive(m.mass_kg)) return Bad("mass_kg", "finite and > 0", m.mass_kg);
+  if (!positive(m.mass_kg))
+    return FieldOutOfRange("mass_kg", "finite and > 0",
+                           NumberTextDigits(m.mass_kg, kMessageDigits));
   if (!std::isfinite(m.friction_coefficient) || m.friction_coefficient < 0) {
-    return Bad("friction_coefficient", "finite and >= 0", m.friction_coefficient);
+    return FieldOutOfRange("friction_coefficient", "finite and >= 0",
+                           NumberTextDigits(m.friction_coefficient, kMessageDigits));
   }
   if (!(m.theta_min_rad >= 0 && m.theta_min_rad < std::numbers::pi / 2)) {
-    return Bad("theta_min_rad", "in [0, pi/2)", m.theta_min_rad);
+    return FieldOutOfRange("theta_min_rad", "in [0, pi/2)",
+                           NumberTextDigits(m.theta_min_rad, kMessageDigits));
   }
   if (!(m.grasp_force_angle_rad >= 0 && m.grasp_force_angle_rad <= std::numbers::pi / 2)) {
-    return Bad("grasp_force_angle_rad", "in [0, pi/2]", m.grasp_force_angle_rad);
+    return FieldOutOfRange("grasp_force_angle_rad", "in [0, pi/2]",
+                           NumberTextDigits(m.grasp_force_angle_rad, kMessageDigits));
   }
   return Status::Ok();
 }

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "clawplan/number_text.h"
 #include "clawplan/units.h"
 
 namespace clawplan {
@@ -16,12 +17,8 @@ namespace {
 
 using Json = nlohmann::json;
 
-std::string Num(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
+// Claw file messages quote values with 17 significant digits.
+constexpr int kMessageDigits = 17;
 
 std::string KnownList(std::initializer_list<const char*> known) {
   std::string s;
@@ -71,7 +68,7 @@ Status ReadPositive(const std::string& prefix, const std::string& path, const Js
   CLAWPLAN_RETURN_IF_ERROR(ReadNumber(prefix, path, object, key, &v));
   if (strict ? !(v > 0) : !(v >= 0)) {
     return InvalidArgument(prefix + path + key + ": must be " + (strict ? "> 0" : ">= 0") +
-                           " (got " + Num(v) + ")");
+                           " (got " + NumberTextDigits(v, kMessageDigits) + ")");
   }
   *out = v;
   return Status::Ok();
@@ -85,8 +82,9 @@ Status ReadDegrees(const std::string& prefix, const Json& object, const char* ke
   double deg = 0;
   CLAWPLAN_RETURN_IF_ERROR(ReadNumber(prefix, "", object, key, &deg));
   if (!(deg >= 0 && (max_included ? deg <= max_deg : deg < max_deg))) {
-    return InvalidArgument(prefix + key + ": must be in [0, " + Num(max_deg) +
-                           (max_included ? "]" : ")") + " degrees (got " + Num(deg) + ")");
+    return InvalidArgument(prefix + key + ": must be in [0, " +
+                           NumberTextDigits(max_deg, kMessageDigits) + (max_included ? "]" : ")") +
+                           " degrees (got " + NumberTextDigits(deg, kMessageDigits) + ")");
   }
   *out_rad = DegToRad(deg);
   return Status::Ok();

@@ -48,7 +48,7 @@ HookSweepIndex::HookSweepIndex(const DirectionResult& grasp, const Eigen::Vector
   // may grow: targets spread far wider than the tolerance (coordinates up
   // to the core's 1e50 m) would otherwise need an unbounded bin count, and
   // a double bin number beyond long long's range is undefined behaviour
-  // (found by tests/fuzz/plan_grasp_request_fuzzer).
+  // (a rest position far from every target would produce one).
   const double max_bins = 4.0 * static_cast<double>(all.size()) + 16;
   if (!((l_max - l_min_) / bin_width_ < max_bins - 1))
     bin_width_ = (l_max - l_min_) / (max_bins - 2);

@@ -27,6 +27,7 @@
 
 #include "clawplan/discriminator/discriminator_3d.h"
 #include "discriminator/parallel_chunks.h"
+#include "discriminator/point_validation.h"
 #include "discriminator/radius_grid.h"
 #include "geometry/orient2d.h"
 
@@ -256,8 +257,7 @@ class ContactFinder {
   // A scaled squared distance as a ring index, saturated at kRings. A far
   // candidate's d2 can be huge or +Inf (coordinates near 1e300 are finite
   // but their squared differences overflow), and converting a double that
-  // is out of int's range to int is undefined behaviour (found by
-  // tests/fuzz/analyze_request_fuzzer).
+  // is out of int's range to int is undefined behaviour.
   static int RingIndex(double scaled) {
     return scaled < kRings ? static_cast<int>(scaled) : kRings;
   }
@@ -478,31 +478,14 @@ class ContactFinder {
 
 Result<ContactSet> FindContacts(PointsView points, const DiscriminatorOptions& options) {
   CLAWPLAN_RETURN_IF_ERROR(ValidateDiscriminatorOptions(options));
-  if (points.size() >= kNone) {
-    return InvalidArgument("too many points: " + std::to_string(points.size()) +
-                           " (at most 4294967294)");
-  }
-  // Finite is not enough: the geometry squares distances (and multiplies
-  // squares), so coordinates or a radius near 1e300 overflow to Inf/NaN,
-  // which made the radius grid loop forever and its cell conversions
-  // undefined (found by tests/fuzz/analyze_request_fuzzer). No scan is
-  // within orders of magnitude of kMaxMagnitudeM.
-  constexpr double kMaxMagnitudeM = 1e50;
-  if (!(options.hook_radius_m <= kMaxMagnitudeM)) {
+  // The radius is squared like the coordinates (point_validation.h).
+  if (!(options.hook_radius_m <= kMaxCoordinateMagnitudeM)) {
     return InvalidArgument("hook radius " + std::to_string(options.hook_radius_m) +
                            " m is beyond the supported magnitude of 1e50 m");
   }
+  CLAWPLAN_RETURN_IF_ERROR(ValidateDiscriminatorPoints(points));
   std::vector<Vec> copy(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    copy[i] = points[i];
-    if (!copy[i].allFinite()) {
-      return InvalidArgument("point " + std::to_string(i) + " has a non-finite coordinate");
-    }
-    if (!(copy[i].cwiseAbs().maxCoeff() <= kMaxMagnitudeM)) {
-      return InvalidArgument("point " + std::to_string(i) +
-                             " has a coordinate beyond the supported magnitude of 1e50 m");
-    }
-  }
+  for (std::size_t i = 0; i < points.size(); ++i) copy[i] = points[i];
   ContactFinder finder(std::move(copy), options);
   return finder.Run();
 }

@@ -64,8 +64,7 @@ Result<WallFrame> EstimateWallFrame(const PointPatch& patch, const WallFrameOpti
 
   // Finite points far apart (near 1e300) overflow the covariance (or its
   // centroid); that is bad input, not the INTERNAL error the failing
-  // eigen-decomposition would report (found by
-  // tests/fuzz/analyze_request_fuzzer).
+  // eigen-decomposition would report.
   if (!cov.allFinite() || !centroid.allFinite()) {
     return InvalidArgument(
         "wall frame: the points' covariance overflows (coordinates too large to fit a plane)" +

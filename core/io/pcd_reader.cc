@@ -111,11 +111,50 @@ class PcdParser {
     return Status(code, ScanLocation(name_, line) + ": " + message);
   }
 
+  // The header lines as read, before they are checked against each other.
+  struct HeaderLines {
+    std::vector<std::string> sizes, types, counts;
+    std::size_t size_line = 0, type_line = 0, count_line = 0, fields_line = 0;  // 0: none
+    bool seen_version = false, seen_viewpoint = false;
+    bool has_width = false, has_height = false, has_points = false;
+    bool has_data = false;
+  };
+
+  // The header up to the DATA line, checked: fields, point count and grid.
   Status ParseHeader(Header* h);
-  Status ValidateFields(Header* h, const std::vector<std::string>& sizes,
-                        const std::vector<std::string>& types,
-                        const std::vector<std::string>& counts, std::size_t size_line,
-                        std::size_t type_line, std::size_t count_line);
+  // One header line (tokens `tok`, not a comment) by its keyword; any other
+  // keyword is an error.
+  Status ParseHeaderLine(const std::vector<std::string_view>& tok, std::string_view line,
+                         std::size_t line_no, HeaderLines& raw, Header* h);
+  // INVALID_ARGUMENT "duplicate KEY line".
+  Status Duplicate(std::string_view key, std::size_t line_no) const;
+  // "KEY N" (WIDTH, HEIGHT, POINTS), once, N a non-negative integer.
+  Status ReadSingleUint(const std::vector<std::string_view>& tok, std::size_t line_no,
+                        std::uint64_t* out, bool* seen) const;
+  // "KEY V..." (SIZE, TYPE, COUNT), once, values kept for ValidateFields.
+  Status ReadList(const std::vector<std::string_view>& tok, std::size_t line_no,
+                  std::vector<std::string>* out, std::size_t* where) const;
+  // "VERSION 0.7" (or 0.6, 0.5), once.
+  Status ParseVersion(const std::vector<std::string_view>& tok, std::size_t line_no,
+                      HeaderLines& raw) const;
+  // "FIELDS NAME..." (or COLUMNS), once: h->fields named.
+  Status ParseFieldNames(const std::vector<std::string_view>& tok, std::size_t line_no,
+                         HeaderLines& raw, Header* h) const;
+  // "VIEWPOINT tx ty tz qw qx qy qz", once (checked, not used).
+  Status ParseViewpoint(const std::vector<std::string_view>& tok, std::string_view line,
+                        std::size_t line_no, HeaderLines& raw) const;
+  // "DATA ascii|binary|binary_compressed": h->data; raw.has_data.
+  Status ParseData(const std::vector<std::string_view>& tok, std::size_t line_no, HeaderLines& raw,
+                   Header* h) const;
+  // h->points, h->width and h->height from POINTS, WIDTH and HEIGHT.
+  Status ResolvePointCount(Header* h, const HeaderLines& raw) const;
+  // SIZE, TYPE and COUNT against FIELDS, into h->fields; h->xyz located and
+  // checked.
+  Status ValidateFields(Header* h, const HeaderLines& raw) const;
+  // Field i's SIZE, TYPE and COUNT (those given), checked.
+  Status ApplyFieldLists(std::size_t i, const HeaderLines& raw, Field* field) const;
+  // x, y and z present, each F with COUNT 1.
+  Status CheckCoordinateFields(const Header& h) const;
   Status ReadAscii(const Header& h);
   Status ReadBinary(const Header& h);
   Status ReadCompressed(const Header& h);
@@ -126,14 +165,10 @@ class PcdParser {
 };
 
 Status PcdParser::ParseHeader(Header* h) {
+  HeaderLines raw;
   std::vector<std::string_view> tok;
-  std::vector<std::string> sizes, types, counts;
-  std::size_t size_line = 0, type_line = 0, count_line = 0, fields_line = 0;
-  bool seen_version = false, seen_viewpoint = false;
-  bool has_width = false, has_height = false, has_points = false;
   std::size_t pos = 0;
   std::size_t line_no = 0;
-  bool has_data = false;
   while (pos < bytes_.size()) {
     const std::size_t nl = bytes_.find('\n', pos);
     const std::size_t end = nl == std::string_view::npos ? bytes_.size() : nl;
@@ -147,152 +182,180 @@ Status PcdParser::ParseHeader(Header* h) {
     }
     SplitScanTokens(line, &tok);
     if (tok.empty() || tok[0].front() == '#') continue;
-    const std::string_view key = tok[0];
-    const std::size_t nvalues = tok.size() - 1;
-    auto duplicate = [&]() {
-      return Error(StatusCode::kInvalidArgument, line_no,
-                   "duplicate " + std::string(key) + " line");
-    };
-    auto single_uint = [&](std::uint64_t* out, bool* seen) -> Status {
-      if (*seen) return duplicate();
-      *seen = true;
-      if (nvalues != 1) {
-        return Error(StatusCode::kInvalidArgument, line_no,
-                     std::string(key) + " needs one value, got " + std::to_string(nvalues));
-      }
-      const std::optional<std::uint64_t> v = ParseScanUint(tok[1]);
-      if (!v) {
-        return Error(StatusCode::kInvalidArgument, line_no,
-                     std::string(key) + " value '" + QuoteForMessage(tok[1]) +
-                         "' is not a non-negative integer");
-      }
-      *out = *v;
-      return Status();
-    };
-    auto list = [&](std::vector<std::string>* out, std::size_t* where) -> Status {
-      if (*where != 0) return duplicate();
-      *where = line_no;
-      out->assign(tok.begin() + 1, tok.end());
-      return Status();
-    };
-
-    if (EqualsIgnoreCase(key, "VERSION")) {
-      if (seen_version) return duplicate();
-      seen_version = true;
-      double v = 0;
-      if (nvalues != 1 || !ParseScanNumber(tok[1], false, &v) || v < 0.5 - 1e-9 || v > 0.7 + 1e-9) {
-        return Error(StatusCode::kInvalidArgument, line_no,
-                     "unsupported PCD VERSION '" + QuoteForMessage(nvalues > 0 ? tok[1] : "") +
-                         "' (expected 0.7, or the older 0.6 / 0.5)");
-      }
-    } else if (EqualsIgnoreCase(key, "FIELDS") || EqualsIgnoreCase(key, "COLUMNS")) {
-      if (fields_line != 0) return duplicate();
-      fields_line = line_no;
-      if (nvalues == 0) {
-        return Error(StatusCode::kInvalidArgument, line_no, "FIELDS names no field");
-      }
-      h->fields.clear();
-      for (std::size_t i = 1; i < tok.size(); ++i) {
-        Field f;
-        f.name = std::string(tok[i]);
-        h->fields.push_back(std::move(f));
-      }
-    } else if (EqualsIgnoreCase(key, "SIZE")) {
-      CLAWPLAN_RETURN_IF_ERROR(list(&sizes, &size_line));
-    } else if (EqualsIgnoreCase(key, "TYPE")) {
-      CLAWPLAN_RETURN_IF_ERROR(list(&types, &type_line));
-    } else if (EqualsIgnoreCase(key, "COUNT")) {
-      CLAWPLAN_RETURN_IF_ERROR(list(&counts, &count_line));
-    } else if (EqualsIgnoreCase(key, "WIDTH")) {
-      CLAWPLAN_RETURN_IF_ERROR(single_uint(&h->width, &has_width));
-    } else if (EqualsIgnoreCase(key, "HEIGHT")) {
-      CLAWPLAN_RETURN_IF_ERROR(single_uint(&h->height, &has_height));
-    } else if (EqualsIgnoreCase(key, "POINTS")) {
-      CLAWPLAN_RETURN_IF_ERROR(single_uint(&h->points, &has_points));
-    } else if (EqualsIgnoreCase(key, "VIEWPOINT")) {
-      if (seen_viewpoint) return duplicate();
-      seen_viewpoint = true;
-      bool ok = nvalues == 7;
-      for (std::size_t i = 1; ok && i < tok.size(); ++i) {
-        double v = 0;
-        ok = ParseScanNumber(tok[i], false, &v);
-      }
-      if (!ok) {
-        return Error(StatusCode::kInvalidArgument, line_no,
-                     "VIEWPOINT needs 7 numbers (tx ty tz qw qx qy qz), got '" +
-                         QuoteForMessage(line) + "'");
-      }
-    } else if (EqualsIgnoreCase(key, "DATA")) {
-      if (nvalues != 1) {
-        return Error(StatusCode::kInvalidArgument, line_no,
-                     "DATA needs one value (ascii, binary or binary_compressed)");
-      }
-      if (EqualsIgnoreCase(tok[1], "ascii")) {
-        h->data = DataKind::kAscii;
-      } else if (EqualsIgnoreCase(tok[1], "binary")) {
-        h->data = DataKind::kBinary;
-      } else if (EqualsIgnoreCase(tok[1], "binary_compressed")) {
-        h->data = DataKind::kBinaryCompressed;
-      } else {
-        return Error(StatusCode::kInvalidArgument, line_no,
-                     "unknown DATA kind '" + QuoteForMessage(tok[1]) +
-                         "' (expected ascii, binary or binary_compressed)");
-      }
+    CLAWPLAN_RETURN_IF_ERROR(ParseHeaderLine(tok, line, line_no, raw, h));
+    if (raw.has_data) {
       h->data_offset = pos;
       h->data_line = line_no;
-      has_data = true;
       break;
-    } else {
-      return Error(
-          StatusCode::kInvalidArgument, line_no,
-          "unknown PCD header keyword '" + QuoteForMessage(key) + "' (is this a PCD file?)");
     }
   }
-  if (!has_data) {
+  if (!raw.has_data) {
     return Error(StatusCode::kDataLoss, 0,
                  "the PCD header ends without a DATA line (truncated file?)");
   }
-  if (fields_line == 0) {
+  if (raw.fields_line == 0) {
     return Error(StatusCode::kInvalidArgument, 0, "the PCD header has no FIELDS line");
   }
-  CLAWPLAN_RETURN_IF_ERROR(
-      ValidateFields(h, sizes, types, counts, size_line, type_line, count_line));
+  CLAWPLAN_RETURN_IF_ERROR(ValidateFields(h, raw));
+  return ResolvePointCount(h, raw);
+}
 
-  // Point count and grid shape.
-  if (!has_width && !has_height) {
-    if (!has_points) {
+Status PcdParser::ParseHeaderLine(const std::vector<std::string_view>& tok, std::string_view line,
+                                  std::size_t line_no, HeaderLines& raw, Header* h) {
+  const std::string_view key = tok[0];
+  if (EqualsIgnoreCase(key, "VERSION")) return ParseVersion(tok, line_no, raw);
+  if (EqualsIgnoreCase(key, "FIELDS") || EqualsIgnoreCase(key, "COLUMNS")) {
+    return ParseFieldNames(tok, line_no, raw, h);
+  }
+  if (EqualsIgnoreCase(key, "SIZE")) return ReadList(tok, line_no, &raw.sizes, &raw.size_line);
+  if (EqualsIgnoreCase(key, "TYPE")) return ReadList(tok, line_no, &raw.types, &raw.type_line);
+  if (EqualsIgnoreCase(key, "COUNT")) return ReadList(tok, line_no, &raw.counts, &raw.count_line);
+  if (EqualsIgnoreCase(key, "WIDTH"))
+    return ReadSingleUint(tok, line_no, &h->width, &raw.has_width);
+  if (EqualsIgnoreCase(key, "HEIGHT")) {
+    return ReadSingleUint(tok, line_no, &h->height, &raw.has_height);
+  }
+  if (EqualsIgnoreCase(key, "POINTS")) {
+    return ReadSingleUint(tok, line_no, &h->points, &raw.has_points);
+  }
+  if (EqualsIgnoreCase(key, "VIEWPOINT")) return ParseViewpoint(tok, line, line_no, raw);
+  if (EqualsIgnoreCase(key, "DATA")) return ParseData(tok, line_no, raw, h);
+  return Error(StatusCode::kInvalidArgument, line_no,
+               "unknown PCD header keyword '" + QuoteForMessage(key) + "' (is this a PCD file?)");
+}
+
+Status PcdParser::Duplicate(std::string_view key, std::size_t line_no) const {
+  return Error(StatusCode::kInvalidArgument, line_no, "duplicate " + std::string(key) + " line");
+}
+
+Status PcdParser::ReadSingleUint(const std::vector<std::string_view>& tok, std::size_t line_no,
+                                 std::uint64_t* out, bool* seen) const {
+  const std::string_view key = tok[0];
+  const std::size_t nvalues = tok.size() - 1;
+  if (*seen) return Duplicate(key, line_no);
+  *seen = true;
+  if (nvalues != 1) {
+    return Error(StatusCode::kInvalidArgument, line_no,
+                 std::string(key) + " needs one value, got " + std::to_string(nvalues));
+  }
+  const std::optional<std::uint64_t> v = ParseScanUint(tok[1]);
+  if (!v) {
+    return Error(StatusCode::kInvalidArgument, line_no,
+                 std::string(key) + " value '" + QuoteForMessage(tok[1]) +
+                     "' is not a non-negative integer");
+  }
+  *out = *v;
+  return Status();
+}
+
+Status PcdParser::ReadList(const std::vector<std::string_view>& tok, std::size_t line_no,
+                           std::vector<std::string>* out, std::size_t* where) const {
+  if (*where != 0) return Duplicate(tok[0], line_no);
+  *where = line_no;
+  out->assign(tok.begin() + 1, tok.end());
+  return Status();
+}
+
+Status PcdParser::ParseVersion(const std::vector<std::string_view>& tok, std::size_t line_no,
+                               HeaderLines& raw) const {
+  if (raw.seen_version) return Duplicate(tok[0], line_no);
+  raw.seen_version = true;
+  const std::size_t nvalues = tok.size() - 1;
+  double v = 0;
+  if (nvalues != 1 || !ParseScanNumber(tok[1], false, &v) || v < 0.5 - 1e-9 || v > 0.7 + 1e-9) {
+    return Error(StatusCode::kInvalidArgument, line_no,
+                 "unsupported PCD VERSION '" + QuoteForMessage(nvalues > 0 ? tok[1] : "") +
+                     "' (expected 0.7, or the older 0.6 / 0.5)");
+  }
+  return Status();
+}
+
+Status PcdParser::ParseFieldNames(const std::vector<std::string_view>& tok, std::size_t line_no,
+                                  HeaderLines& raw, Header* h) const {
+  if (raw.fields_line != 0) return Duplicate(tok[0], line_no);
+  raw.fields_line = line_no;
+  if (tok.size() == 1) {
+    return Error(StatusCode::kInvalidArgument, line_no, "FIELDS names no field");
+  }
+  h->fields.clear();
+  for (std::size_t i = 1; i < tok.size(); ++i) {
+    Field f;
+    f.name = std::string(tok[i]);
+    h->fields.push_back(std::move(f));
+  }
+  return Status();
+}
+
+Status PcdParser::ParseViewpoint(const std::vector<std::string_view>& tok, std::string_view line,
+                                 std::size_t line_no, HeaderLines& raw) const {
+  if (raw.seen_viewpoint) return Duplicate(tok[0], line_no);
+  raw.seen_viewpoint = true;
+  bool ok = tok.size() - 1 == 7;
+  for (std::size_t i = 1; ok && i < tok.size(); ++i) {
+    double v = 0;
+    ok = ParseScanNumber(tok[i], false, &v);
+  }
+  if (!ok) {
+    return Error(
+        StatusCode::kInvalidArgument, line_no,
+        "VIEWPOINT needs 7 numbers (tx ty tz qw qx qy qz), got '" + QuoteForMessage(line) + "'");
+  }
+  return Status();
+}
+
+Status PcdParser::ParseData(const std::vector<std::string_view>& tok, std::size_t line_no,
+                            HeaderLines& raw, Header* h) const {
+  if (tok.size() - 1 != 1) {
+    return Error(StatusCode::kInvalidArgument, line_no,
+                 "DATA needs one value (ascii, binary or binary_compressed)");
+  }
+  if (EqualsIgnoreCase(tok[1], "ascii")) {
+    h->data = DataKind::kAscii;
+  } else if (EqualsIgnoreCase(tok[1], "binary")) {
+    h->data = DataKind::kBinary;
+  } else if (EqualsIgnoreCase(tok[1], "binary_compressed")) {
+    h->data = DataKind::kBinaryCompressed;
+  } else {
+    return Error(StatusCode::kInvalidArgument, line_no,
+                 "unknown DATA kind '" + QuoteForMessage(tok[1]) +
+                     "' (expected ascii, binary or binary_compressed)");
+  }
+  raw.has_data = true;
+  return Status();
+}
+
+Status PcdParser::ResolvePointCount(Header* h, const HeaderLines& raw) const {
+  if (!raw.has_width && !raw.has_height) {
+    if (!raw.has_points) {
       return Error(StatusCode::kInvalidArgument, 0,
                    "the PCD header has neither POINTS nor WIDTH / HEIGHT");
     }
     h->width = h->points;
     h->height = 1;
-  } else {
-    if (!has_width) {
-      return Error(StatusCode::kInvalidArgument, 0, "the PCD header has HEIGHT but no WIDTH");
-    }
-    if (!has_height) h->height = 1;
-    std::uint64_t wh = 0;
-    if (__builtin_mul_overflow(h->width, h->height, &wh)) {
-      return Error(StatusCode::kInvalidArgument, 0,
-                   "WIDTH x HEIGHT = " + std::to_string(h->width) + " x " +
-                       std::to_string(h->height) + " overflows");
-    }
-    if (!has_points) {
-      h->points = wh;
-    } else if (h->points != wh) {
-      return Error(StatusCode::kInvalidArgument, 0,
-                   "POINTS " + std::to_string(h->points) +
-                       " differs from WIDTH x HEIGHT = " + std::to_string(h->width) + " x " +
-                       std::to_string(h->height) + " = " + std::to_string(wh));
-    }
+    return Status();
+  }
+  if (!raw.has_width) {
+    return Error(StatusCode::kInvalidArgument, 0, "the PCD header has HEIGHT but no WIDTH");
+  }
+  if (!raw.has_height) h->height = 1;
+  std::uint64_t wh = 0;
+  if (__builtin_mul_overflow(h->width, h->height, &wh)) {
+    return Error(StatusCode::kInvalidArgument, 0,
+                 "WIDTH x HEIGHT = " + std::to_string(h->width) + " x " +
+                     std::to_string(h->height) + " overflows");
+  }
+  if (!raw.has_points) {
+    h->points = wh;
+  } else if (h->points != wh) {
+    return Error(StatusCode::kInvalidArgument, 0,
+                 "POINTS " + std::to_string(h->points) +
+                     " differs from WIDTH x HEIGHT = " + std::to_string(h->width) + " x " +
+                     std::to_string(h->height) + " = " + std::to_string(wh));
   }
   return Status();
 }
 
-Status PcdParser::ValidateFields(Header* h, const std::vector<std::string>& sizes,
-                                 const std::vector<std::string>& types,
-                                 const std::vector<std::string>& counts, std::size_t size_line,
-                                 std::size_t type_line, std::size_t count_line) {
+Status PcdParser::ValidateFields(Header* h, const HeaderLines& raw) const {
   const std::size_t n = h->fields.size();
   auto check_len = [&](const std::vector<std::string>& v, std::size_t line,
                        const char* what) -> Status {
@@ -304,61 +367,71 @@ Status PcdParser::ValidateFields(Header* h, const std::vector<std::string>& size
     }
     return Status();
   };
-  CLAWPLAN_RETURN_IF_ERROR(check_len(sizes, size_line, "SIZE"));
-  CLAWPLAN_RETURN_IF_ERROR(check_len(types, type_line, "TYPE"));
-  CLAWPLAN_RETURN_IF_ERROR(check_len(counts, count_line, "COUNT"));
+  CLAWPLAN_RETURN_IF_ERROR(check_len(raw.sizes, raw.size_line, "SIZE"));
+  CLAWPLAN_RETURN_IF_ERROR(check_len(raw.types, raw.type_line, "TYPE"));
+  CLAWPLAN_RETURN_IF_ERROR(check_len(raw.counts, raw.count_line, "COUNT"));
   for (std::size_t i = 0; i < n; ++i) {
-    Field& f = h->fields[i];
-    if (size_line != 0) {
-      const std::optional<std::uint64_t> s = ParseScanUint(sizes[i]);
-      if (!s || (*s != 1 && *s != 2 && *s != 4 && *s != 8)) {
-        return Error(StatusCode::kInvalidArgument, size_line,
-                     "field '" + QuoteForMessage(f.name) + "' has SIZE '" +
-                         QuoteForMessage(sizes[i]) + "' (expected 1, 2, 4 or 8)");
-      }
-      f.size = *s;
-    }
-    if (type_line != 0) {
-      const std::string& t = types[i];
-      if (t.size() != 1 || (t[0] != 'F' && t[0] != 'I' && t[0] != 'U' && t[0] != 'f' &&
-                            t[0] != 'i' && t[0] != 'u')) {
-        return Error(StatusCode::kInvalidArgument, type_line,
-                     "field '" + QuoteForMessage(f.name) + "' has TYPE '" + QuoteForMessage(t) +
-                         "' (expected F, I or U)");
-      }
-      f.type = static_cast<char>(t[0] >= 'a' ? t[0] - 'a' + 'A' : t[0]);
-    }
-    if (f.type == 'F' && f.size != 4 && f.size != 8) {
-      return Error(StatusCode::kInvalidArgument, size_line,
-                   "field '" + QuoteForMessage(f.name) + "' has TYPE F with SIZE " +
-                       std::to_string(f.size) + " (expected 4 or 8)");
-    }
-    if (count_line != 0) {
-      const std::optional<std::uint64_t> c = ParseScanUint(counts[i]);
-      if (!c || *c == 0 || *c > kMaxCount) {
-        return Error(StatusCode::kInvalidArgument, count_line,
-                     "field '" + QuoteForMessage(f.name) + "' has COUNT '" +
-                         QuoteForMessage(counts[i]) + "' (expected 1 to " +
-                         std::to_string(kMaxCount) + ")");
-      }
-      f.count = *c;
-    }
+    CLAWPLAN_RETURN_IF_ERROR(ApplyFieldLists(i, raw, &h->fields[i]));
     for (int axis = 0; axis < 3; ++axis) {
-      if (f.name != kAxisName[axis]) continue;
+      if (h->fields[i].name != kAxisName[axis]) continue;
       if (h->xyz[axis] >= 0) {
-        return Error(StatusCode::kInvalidArgument, 0,
-                     "FIELDS names '" + f.name + "' twice (" + FieldList(h->fields) + ")");
+        return Error(
+            StatusCode::kInvalidArgument, 0,
+            "FIELDS names '" + h->fields[i].name + "' twice (" + FieldList(h->fields) + ")");
       }
       h->xyz[axis] = static_cast<int>(i);
     }
   }
+  return CheckCoordinateFields(*h);
+}
+
+Status PcdParser::ApplyFieldLists(std::size_t i, const HeaderLines& raw, Field* field) const {
+  Field& f = *field;
+  if (raw.size_line != 0) {
+    const std::optional<std::uint64_t> s = ParseScanUint(raw.sizes[i]);
+    if (!s || (*s != 1 && *s != 2 && *s != 4 && *s != 8)) {
+      return Error(StatusCode::kInvalidArgument, raw.size_line,
+                   "field '" + QuoteForMessage(f.name) + "' has SIZE '" +
+                       QuoteForMessage(raw.sizes[i]) + "' (expected 1, 2, 4 or 8)");
+    }
+    f.size = *s;
+  }
+  if (raw.type_line != 0) {
+    const std::string& t = raw.types[i];
+    if (t.size() != 1 ||
+        (t[0] != 'F' && t[0] != 'I' && t[0] != 'U' && t[0] != 'f' && t[0] != 'i' && t[0] != 'u')) {
+      return Error(StatusCode::kInvalidArgument, raw.type_line,
+                   "field '" + QuoteForMessage(f.name) + "' has TYPE '" + QuoteForMessage(t) +
+                       "' (expected F, I or U)");
+    }
+    f.type = static_cast<char>(t[0] >= 'a' ? t[0] - 'a' + 'A' : t[0]);
+  }
+  if (f.type == 'F' && f.size != 4 && f.size != 8) {
+    return Error(StatusCode::kInvalidArgument, raw.size_line,
+                 "field '" + QuoteForMessage(f.name) + "' has TYPE F with SIZE " +
+                     std::to_string(f.size) + " (expected 4 or 8)");
+  }
+  if (raw.count_line != 0) {
+    const std::optional<std::uint64_t> c = ParseScanUint(raw.counts[i]);
+    if (!c || *c == 0 || *c > kMaxCount) {
+      return Error(StatusCode::kInvalidArgument, raw.count_line,
+                   "field '" + QuoteForMessage(f.name) + "' has COUNT '" +
+                       QuoteForMessage(raw.counts[i]) + "' (expected 1 to " +
+                       std::to_string(kMaxCount) + ")");
+    }
+    f.count = *c;
+  }
+  return Status();
+}
+
+Status PcdParser::CheckCoordinateFields(const Header& h) const {
   for (int axis = 0; axis < 3; ++axis) {
-    if (h->xyz[axis] < 0) {
+    if (h.xyz[axis] < 0) {
       return Error(StatusCode::kInvalidArgument, 0,
                    std::string("missing field '") + kAxisName[axis] +
-                       "': a scan needs x, y and z (FIELDS " + FieldList(h->fields) + ")");
+                       "': a scan needs x, y and z (FIELDS " + FieldList(h.fields) + ")");
     }
-    const Field& f = h->fields[static_cast<std::size_t>(h->xyz[axis])];
+    const Field& f = h.fields[static_cast<std::size_t>(h.xyz[axis])];
     if (f.type != 'F' || f.count != 1) {
       return Error(StatusCode::kInvalidArgument, 0,
                    std::string("field '") + kAxisName[axis] + "' is " + f.type + " " +

@@ -177,7 +177,32 @@ class PlyParser {
   Status Error(StatusCode code, std::size_t line, const std::string& message) const {
     return Status(code, ScanLocation(name_, line) + ": " + message);
   }
+  // What the header has shown so far.
+  struct HeaderState {
+    bool seen_format = false, seen_end = false, seen_vertex = false;
+  };
+
+  // The header up to end_header: format, elements and their properties, the
+  // vertex element's x, y and z; body_offset_ and header_lines_.
   Status ParseHeader();
+  // One header line after "ply" (tokens `tok`, not end_header): a comment,
+  // format, element or property line; any other keyword is an error.
+  Status ParseHeaderLine(const std::vector<std::string_view>& tok, std::string_view line,
+                         std::size_t line_no, HeaderState& state);
+  // "format ascii|binary_little_endian|binary_big_endian 1.0", once.
+  Status ParseFormatLine(const std::vector<std::string_view>& tok, std::string_view line,
+                         std::size_t line_no, HeaderState& state);
+  // "element NAME COUNT", appended to elements_ ("vertex" at most once).
+  Status ParseElementLine(const std::vector<std::string_view>& tok, std::string_view line,
+                          std::size_t line_no, HeaderState& state);
+  // "property TYPE NAME" or "property list COUNT_TYPE ITEM_TYPE NAME", for
+  // the last element.
+  Status ParsePropertyLine(const std::vector<std::string_view>& tok, std::string_view line,
+                           std::size_t line_no);
+  // end_header, a format line and a vertex element were all seen.
+  Status CheckHeaderComplete(const HeaderState& state) const;
+  // xyz_: the vertex properties x, y and z, each once and scalar.
+  Status LocateVertexCoordinates();
   Status ReadAscii();
   Status ReadBinary();
   Status SkipBinaryElement(const Element& e, std::size_t* pos) const;
@@ -196,9 +221,7 @@ class PlyParser {
 Status PlyParser::ParseHeader() {
   std::size_t pos = 0;
   std::size_t line_no = 0;
-  bool seen_format = false;
-  bool seen_end = false;
-  bool seen_vertex = false;
+  HeaderState state;
   std::vector<std::string_view> tok;
   while (pos < bytes_.size()) {
     const std::size_t nl = bytes_.find('\n', pos);
@@ -222,121 +245,151 @@ Status PlyParser::ParseHeader() {
     }
     SplitScanTokens(line, &tok);
     if (tok.empty()) continue;
-    const std::string_view key = tok[0];
-    if (key == "comment" || key == "obj_info") continue;
-    if (key == "format") {
-      if (seen_format) {
-        return Error(StatusCode::kInvalidArgument, line_no, "duplicate format line");
-      }
-      seen_format = true;
-      if (tok.size() != 3) {
-        return Error(StatusCode::kInvalidArgument, line_no,
-                     "malformed format line '" + QuoteForMessage(line) + "'");
-      }
-      if (tok[1] == "ascii") {
-        format_ = Format::kAscii;
-      } else if (tok[1] == "binary_little_endian") {
-        format_ = Format::kBinaryLittleEndian;
-      } else if (tok[1] == "binary_big_endian") {
-        format_ = Format::kBinaryBigEndian;
-      } else {
-        return Error(StatusCode::kInvalidArgument, line_no,
-                     "unknown PLY format '" + QuoteForMessage(tok[1]) +
-                         "' (expected ascii, binary_little_endian or "
-                         "binary_big_endian)");
-      }
-      if (tok[2] != "1.0" && tok[2] != "1") {
-        return Error(StatusCode::kInvalidArgument, line_no,
-                     "unsupported PLY version '" + QuoteForMessage(tok[2]) + "' (expected 1.0)");
-      }
-    } else if (key == "element") {
-      if (tok.size() != 3) {
-        return Error(StatusCode::kInvalidArgument, line_no,
-                     "malformed element line '" + QuoteForMessage(line) +
-                         "' (expected 'element <name> <count>')");
-      }
-      const std::optional<std::uint64_t> count = ParseScanUint(tok[2]);
-      if (!count) {
-        return Error(StatusCode::kInvalidArgument, line_no,
-                     "element '" + QuoteForMessage(tok[1]) + "' has count '" +
-                         QuoteForMessage(tok[2]) + "', not a non-negative integer");
-      }
-      if (tok[1] == "vertex") {
-        if (seen_vertex) {
-          return Error(StatusCode::kInvalidArgument, line_no, "duplicate element 'vertex'");
-        }
-        seen_vertex = true;
-        vertex_ = elements_.size();
-      }
-      Element e;
-      e.name = std::string(tok[1]);
-      e.count = *count;
-      e.line = line_no;
-      elements_.push_back(std::move(e));
-    } else if (key == "property") {
-      if (elements_.empty()) {
-        return Error(StatusCode::kInvalidArgument, line_no,
-                     "property line before any element line");
-      }
-      Property p;
-      if (tok.size() >= 2 && tok[1] == "list") {
-        if (tok.size() != 5) {
-          return Error(StatusCode::kInvalidArgument, line_no,
-                       "malformed property line '" + QuoteForMessage(line) +
-                           "' (expected 'property list <count type> <item "
-                           "type> <name>')");
-        }
-        const std::optional<PlyType> ct = ParseType(tok[2]);
-        const std::optional<PlyType> it = ParseType(tok[3]);
-        if (!ct || !it) {
-          return Error(StatusCode::kInvalidArgument, line_no,
-                       "unknown property type '" + QuoteForMessage(!ct ? tok[2] : tok[3]) + "'");
-        }
-        if (*ct == PlyType::kFloat32 || *ct == PlyType::kFloat64) {
-          return Error(
-              StatusCode::kInvalidArgument, line_no,
-              "list count type must be an integer type, got '" + QuoteForMessage(tok[2]) + "'");
-        }
-        p.is_list = true;
-        p.count_type = *ct;
-        p.type = *it;
-        p.name = std::string(tok[4]);
-        elements_.back().has_list = true;
-      } else {
-        if (tok.size() != 3) {
-          return Error(StatusCode::kInvalidArgument, line_no,
-                       "malformed property line '" + QuoteForMessage(line) +
-                           "' (expected 'property <type> <name>')");
-        }
-        const std::optional<PlyType> t = ParseType(tok[1]);
-        if (!t) {
-          return Error(StatusCode::kInvalidArgument, line_no,
-                       "unknown property type '" + QuoteForMessage(tok[1]) +
-                           "' (expected char, uchar, short, ushort, int, uint, "
-                           "float, double or int8 ... float64)");
-        }
-        p.type = *t;
-        p.name = std::string(tok[2]);
-      }
-      elements_.back().props.push_back(std::move(p));
-    } else if (key == "end_header") {
-      seen_end = true;
+    if (tok[0] == "end_header") {
+      state.seen_end = true;
       break;
-    } else {
-      return Error(StatusCode::kInvalidArgument, line_no,
-                   "unknown PLY header keyword '" + QuoteForMessage(key) + "'");
     }
+    CLAWPLAN_RETURN_IF_ERROR(ParseHeaderLine(tok, line, line_no, state));
   }
-  if (!seen_end) {
+  CLAWPLAN_RETURN_IF_ERROR(CheckHeaderComplete(state));
+  CLAWPLAN_RETURN_IF_ERROR(LocateVertexCoordinates());
+  body_offset_ = pos;
+  header_lines_ = line_no;
+  return Status();
+}
+
+Status PlyParser::ParseHeaderLine(const std::vector<std::string_view>& tok, std::string_view line,
+                                  std::size_t line_no, HeaderState& state) {
+  const std::string_view key = tok[0];
+  if (key == "comment" || key == "obj_info") return Status();
+  if (key == "format") return ParseFormatLine(tok, line, line_no, state);
+  if (key == "element") return ParseElementLine(tok, line, line_no, state);
+  if (key == "property") return ParsePropertyLine(tok, line, line_no);
+  return Error(StatusCode::kInvalidArgument, line_no,
+               "unknown PLY header keyword '" + QuoteForMessage(key) + "'");
+}
+
+Status PlyParser::ParseFormatLine(const std::vector<std::string_view>& tok, std::string_view line,
+                                  std::size_t line_no, HeaderState& state) {
+  if (state.seen_format) {
+    return Error(StatusCode::kInvalidArgument, line_no, "duplicate format line");
+  }
+  state.seen_format = true;
+  if (tok.size() != 3) {
+    return Error(StatusCode::kInvalidArgument, line_no,
+                 "malformed format line '" + QuoteForMessage(line) + "'");
+  }
+  if (tok[1] == "ascii") {
+    format_ = Format::kAscii;
+  } else if (tok[1] == "binary_little_endian") {
+    format_ = Format::kBinaryLittleEndian;
+  } else if (tok[1] == "binary_big_endian") {
+    format_ = Format::kBinaryBigEndian;
+  } else {
+    return Error(StatusCode::kInvalidArgument, line_no,
+                 "unknown PLY format '" + QuoteForMessage(tok[1]) +
+                     "' (expected ascii, binary_little_endian or "
+                     "binary_big_endian)");
+  }
+  if (tok[2] != "1.0" && tok[2] != "1") {
+    return Error(StatusCode::kInvalidArgument, line_no,
+                 "unsupported PLY version '" + QuoteForMessage(tok[2]) + "' (expected 1.0)");
+  }
+  return Status();
+}
+
+Status PlyParser::ParseElementLine(const std::vector<std::string_view>& tok, std::string_view line,
+                                   std::size_t line_no, HeaderState& state) {
+  if (tok.size() != 3) {
+    return Error(StatusCode::kInvalidArgument, line_no,
+                 "malformed element line '" + QuoteForMessage(line) +
+                     "' (expected 'element <name> <count>')");
+  }
+  const std::optional<std::uint64_t> count = ParseScanUint(tok[2]);
+  if (!count) {
+    return Error(StatusCode::kInvalidArgument, line_no,
+                 "element '" + QuoteForMessage(tok[1]) + "' has count '" + QuoteForMessage(tok[2]) +
+                     "', not a non-negative integer");
+  }
+  if (tok[1] == "vertex") {
+    if (state.seen_vertex) {
+      return Error(StatusCode::kInvalidArgument, line_no, "duplicate element 'vertex'");
+    }
+    state.seen_vertex = true;
+    vertex_ = elements_.size();
+  }
+  Element e;
+  e.name = std::string(tok[1]);
+  e.count = *count;
+  e.line = line_no;
+  elements_.push_back(std::move(e));
+  return Status();
+}
+
+Status PlyParser::ParsePropertyLine(const std::vector<std::string_view>& tok, std::string_view line,
+                                    std::size_t line_no) {
+  if (elements_.empty()) {
+    return Error(StatusCode::kInvalidArgument, line_no, "property line before any element line");
+  }
+  Property p;
+  if (tok.size() >= 2 && tok[1] == "list") {
+    if (tok.size() != 5) {
+      return Error(StatusCode::kInvalidArgument, line_no,
+                   "malformed property line '" + QuoteForMessage(line) +
+                       "' (expected 'property list <count type> <item "
+                       "type> <name>')");
+    }
+    const std::optional<PlyType> ct = ParseType(tok[2]);
+    const std::optional<PlyType> it = ParseType(tok[3]);
+    if (!ct || !it) {
+      return Error(StatusCode::kInvalidArgument, line_no,
+                   "unknown property type '" + QuoteForMessage(!ct ? tok[2] : tok[3]) + "'");
+    }
+    if (*ct == PlyType::kFloat32 || *ct == PlyType::kFloat64) {
+      return Error(
+          StatusCode::kInvalidArgument, line_no,
+          "list count type must be an integer type, got '" + QuoteForMessage(tok[2]) + "'");
+    }
+    p.is_list = true;
+    p.count_type = *ct;
+    p.type = *it;
+    p.name = std::string(tok[4]);
+    elements_.back().has_list = true;
+  } else {
+    if (tok.size() != 3) {
+      return Error(StatusCode::kInvalidArgument, line_no,
+                   "malformed property line '" + QuoteForMessage(line) +
+                       "' (expected 'property <type> <name>')");
+    }
+    const std::optional<PlyType> t = ParseType(tok[1]);
+    if (!t) {
+      return Error(StatusCode::kInvalidArgument, line_no,
+                   "unknown property type '" + QuoteForMessage(tok[1]) +
+                       "' (expected char, uchar, short, ushort, int, uint, "
+                       "float, double or int8 ... float64)");
+    }
+    p.type = *t;
+    p.name = std::string(tok[2]);
+  }
+  elements_.back().props.push_back(std::move(p));
+  return Status();
+}
+
+Status PlyParser::CheckHeaderComplete(const HeaderState& state) const {
+  if (!state.seen_end) {
     return Error(StatusCode::kDataLoss, 0,
                  "the PLY header ends without end_header (truncated file?)");
   }
-  if (!seen_format) {
+  if (!state.seen_format) {
     return Error(StatusCode::kInvalidArgument, 0, "the PLY header has no format line");
   }
-  if (!seen_vertex) {
+  if (!state.seen_vertex) {
     return Error(StatusCode::kInvalidArgument, 0, "the PLY header has no 'element vertex'");
   }
+  return Status();
+}
+
+Status PlyParser::LocateVertexCoordinates() {
   const Element& v = elements_[vertex_];
   for (int axis = 0; axis < 3; ++axis) {
     bool found = false;
@@ -360,8 +413,6 @@ Status PlyParser::ParseHeader() {
                        "': element vertex needs x, y and z (properties: " + PropertyList(v) + ")");
     }
   }
-  body_offset_ = pos;
-  header_lines_ = line_no;
   return Status();
 }
 

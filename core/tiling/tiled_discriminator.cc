@@ -7,6 +7,8 @@
 #include <string>
 #include <thread>
 
+#include "discriminator/point_validation.h"
+
 namespace clawplan {
 namespace {
 
@@ -38,20 +40,8 @@ Result<TilePlan> PlanTiles(PointsView points, const DiscriminatorOptions& option
                            const TilingOptions& tiling) {
   CLAWPLAN_RETURN_IF_ERROR(ValidateDiscriminatorOptions(options));
   CLAWPLAN_RETURN_IF_ERROR(ValidateTiling(tiling));
-  if (points.size() >= 0xffffffffu) {
-    return InvalidArgument("too many points: " + std::to_string(points.size()) +
-                           " (at most 4294967294)");
-  }
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    if (!points[i].allFinite()) {
-      return InvalidArgument("point " + std::to_string(i) + " has a non-finite coordinate");
-    }
-    // FindContacts' own limit, checked here to name the global index.
-    if (!(points[i].cwiseAbs().maxCoeff() <= 1e50)) {
-      return InvalidArgument("point " + std::to_string(i) +
-                             " has a coordinate beyond the supported magnitude of 1e50 m");
-    }
-  }
+  // FindContacts' own limits, checked here to name the global index.
+  CLAWPLAN_RETURN_IF_ERROR(ValidateDiscriminatorPoints(points));
   const double r = options.hook_radius_m, tau = options.tolerance;
   const double halo = tiling.halo_override_m >= 0 ? tiling.halo_override_m
                                                   : ExactHalo(r, tau, tiling.halo_margin_m);

@@ -13,10 +13,6 @@ namespace {
 
 const char* const kArmNames[kSecondaryClawCount] = {"upper", "lower", "left", "right"};
 
-Status Bad(const std::string& field, const std::string& rule, double got) {
-  return InvalidArgument(field + " must be " + rule + " (got " + NumberText(got) + ")");
-}
-
 bool Positive(double v) { return std::isfinite(v) && v > 0; }
 
 const grasp::v1::ClawArm& Arm(const grasp::v1::ClawModel& c, int i) {
@@ -60,24 +56,24 @@ Status DecodeArm(const grasp::v1::ClawArm& a, const std::string& p, SecondaryCla
   }
   if (a.has_hook_count()) {
     if (a.hook_count() < 1 || a.hook_count() > 10000) {
-      return Bad(p + "hook_count", "in [1, 10000]", a.hook_count());
+      return FieldOutOfRange(p + "hook_count", "in [1, 10000]", a.hook_count());
     }
     out.hook_count = a.hook_count();
   }
   if (a.has_hook_spacing_m()) {
     if (!std::isfinite(a.hook_spacing_m()) || a.hook_spacing_m() < 0) {
-      return Bad(p + "hook_spacing_m", "finite and >= 0", a.hook_spacing_m());
+      return FieldOutOfRange(p + "hook_spacing_m", "finite and >= 0", a.hook_spacing_m());
     }
     out.hook_spacing_m = a.hook_spacing_m();
   }
   if (out.hook_count > 1 && !(out.hook_spacing_m > 0)) {
-    return Bad(p + "hook_spacing_m", "> 0 when hook_count > 1", out.hook_spacing_m);
+    return FieldOutOfRange(p + "hook_spacing_m", "> 0 when hook_count > 1", out.hook_spacing_m);
   }
   return Status::Ok();
 }
 
 Status CheckPositive(bool has, double v, const std::string& field) {
-  if (has && !Positive(v)) return Bad(field, "finite and > 0", v);
+  if (has && !Positive(v)) return FieldOutOfRange(field, "finite and > 0", v);
   return Status::Ok();
 }
 
@@ -125,19 +121,20 @@ Result<ClawModel> DecodeClawModel(const grasp::v1::ClawModel& c, const std::stri
   if (c.has_mass_kg()) m.mass_kg = c.mass_kg();
   if (c.has_friction_coefficient()) {
     if (!std::isfinite(c.friction_coefficient()) || c.friction_coefficient() < 0) {
-      return Bad(p + "friction_coefficient", "finite and >= 0", c.friction_coefficient());
+      return FieldOutOfRange(p + "friction_coefficient", "finite and >= 0",
+                             c.friction_coefficient());
     }
     m.friction_coefficient = c.friction_coefficient();
   }
   if (c.has_theta_min_deg()) {
     if (!(c.theta_min_deg() >= 0 && c.theta_min_deg() < 90)) {
-      return Bad(p + "theta_min_deg", "in [0, 90)", c.theta_min_deg());
+      return FieldOutOfRange(p + "theta_min_deg", "in [0, 90)", c.theta_min_deg());
     }
     m.theta_min_rad = DegToRad(c.theta_min_deg());
   }
   if (c.has_pull_angle_deg()) {
     if (!(c.pull_angle_deg() >= 0 && c.pull_angle_deg() <= 90)) {
-      return Bad(p + "pull_angle_deg", "in [0, 90]", c.pull_angle_deg());
+      return FieldOutOfRange(p + "pull_angle_deg", "in [0, 90]", c.pull_angle_deg());
     }
     m.grasp_force_angle_rad = DegToRad(c.pull_angle_deg());
   }
@@ -158,7 +155,7 @@ Result<PlanJob> DecodePlanJob(const grasp::v1::ClawModel& claw, const grasp::v1:
   const std::string p = search_field + ".";
   if (s.has_position_step_m()) {
     if (!Positive(s.position_step_m())) {
-      return Bad(p + "position_step_m", "finite and > 0", s.position_step_m());
+      return FieldOutOfRange(p + "position_step_m", "finite and > 0", s.position_step_m());
     }
     o.position_step_m = s.position_step_m();
   }
@@ -168,45 +165,45 @@ Result<PlanJob> DecodePlanJob(const grasp::v1::ClawModel& claw, const grasp::v1:
       CLAWPLAN_RETURN_IF_ERROR(CheckFinite(v, p + "centre_range"));
     }
     if (r.x_min_m() > r.x_max_m())
-      return Bad(p + "centre_range.x_min_m", "<= x_max_m", r.x_min_m());
+      return FieldOutOfRange(p + "centre_range.x_min_m", "<= x_max_m", r.x_min_m());
     if (r.y_min_m() > r.y_max_m())
-      return Bad(p + "centre_range.y_min_m", "<= y_max_m", r.y_min_m());
+      return FieldOutOfRange(p + "centre_range.y_min_m", "<= y_max_m", r.y_min_m());
     job.centre_range = PositionRange{r.x_min_m(), r.x_max_m(), r.y_min_m(), r.y_max_m()};
   }
   const double yaw_min = s.has_yaw_min_deg() ? s.yaw_min_deg() : 0.0;
   const double yaw_max = s.has_yaw_max_deg() ? s.yaw_max_deg() : yaw_min;
   if (!(yaw_min >= -180 && yaw_min <= 180))
-    return Bad(p + "yaw_min_deg", "in [-180, 180]", yaw_min);
+    return FieldOutOfRange(p + "yaw_min_deg", "in [-180, 180]", yaw_min);
   if (!(yaw_max >= yaw_min && yaw_max <= 180)) {
-    return Bad(p + "yaw_max_deg", "in [yaw_min_deg, 180]", yaw_max);
+    return FieldOutOfRange(p + "yaw_max_deg", "in [yaw_min_deg, 180]", yaw_max);
   }
   o.yaw_min_rad = std::clamp(DegToRad(yaw_min), -std::numbers::pi, std::numbers::pi);
   o.yaw_max_rad = std::clamp(DegToRad(yaw_max), o.yaw_min_rad, std::numbers::pi);
   if (s.has_yaw_step_deg()) {
     if (!Positive(s.yaw_step_deg()))
-      return Bad(p + "yaw_step_deg", "finite and > 0", s.yaw_step_deg());
+      return FieldOutOfRange(p + "yaw_step_deg", "finite and > 0", s.yaw_step_deg());
     o.yaw_step_rad = DegToRad(s.yaw_step_deg());
   }
   if (s.has_top_k()) {
-    if (s.top_k() < 1) return Bad(p + "top_k", ">= 1", s.top_k());
+    if (s.top_k() < 1) return FieldOutOfRange(p + "top_k", ">= 1", s.top_k());
     o.top_k = s.top_k();
   }
   if (s.has_min_separation_m()) {
     if (!std::isfinite(s.min_separation_m()) || s.min_separation_m() < 0) {
-      return Bad(p + "min_separation_m", "finite and >= 0", s.min_separation_m());
+      return FieldOutOfRange(p + "min_separation_m", "finite and >= 0", s.min_separation_m());
     }
     // The core reads 0 as "stroke_m"; a wire 0 means no suppression.
     o.nms_min_distance_m = s.min_separation_m() > 0 ? s.min_separation_m() : 1e-300;
   }
   if (s.has_min_longitudinal_hooks()) {
     if (s.min_longitudinal_hooks() < 1) {
-      return Bad(p + "min_longitudinal_hooks", ">= 1", s.min_longitudinal_hooks());
+      return FieldOutOfRange(p + "min_longitudinal_hooks", ">= 1", s.min_longitudinal_hooks());
     }
     o.min_longitudinal_hooks = s.min_longitudinal_hooks();
   }
   if (s.has_safety_factor()) {
     if (!(std::isfinite(s.safety_factor()) && s.safety_factor() >= 1)) {
-      return Bad(p + "safety_factor", "finite and >= 1", s.safety_factor());
+      return FieldOutOfRange(p + "safety_factor", "finite and >= 1", s.safety_factor());
     }
     o.safety_factor = s.safety_factor();
   }
@@ -214,13 +211,13 @@ Result<PlanJob> DecodePlanJob(const grasp::v1::ClawModel& claw, const grasp::v1:
   if (s.has_return_infeasible()) o.return_infeasible = s.return_infeasible();
   if (s.has_lateral_tolerance_m()) {
     if (!Positive(s.lateral_tolerance_m())) {
-      return Bad(p + "lateral_tolerance_m", "finite and > 0", s.lateral_tolerance_m());
+      return FieldOutOfRange(p + "lateral_tolerance_m", "finite and > 0", s.lateral_tolerance_m());
     }
     o.lateral_tolerance_m = s.lateral_tolerance_m();
   }
   if (s.has_coverage_cell_m()) {
     if (!Positive(s.coverage_cell_m())) {
-      return Bad(p + "coverage_cell_m", "finite and > 0", s.coverage_cell_m());
+      return FieldOutOfRange(p + "coverage_cell_m", "finite and > 0", s.coverage_cell_m());
     }
     o.coverage_cell_m = s.coverage_cell_m();
   }

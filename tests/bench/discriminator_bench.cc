@@ -2,7 +2,7 @@
 // test run. Build and run:
 //   cmake --build build --target discriminator_bench
 //   ./build/tests/bench/discriminator_bench --benchmark_counters_tabular=true
-// Reference workload (issue 2): gridded Gaussian rough wall, spacing 4 µm,
+// Reference workload: gridded Gaussian rough wall, spacing 4 µm,
 // RMS height 30 µm, correlation length 30 µm, r = 10 µm, theta_min = 40°,
 // d = (0, -1, 0), boundary rule on.
 #include <sys/resource.h>

@@ -21,15 +21,15 @@ namespace clawplan {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::CommandRun;
+using test_support::CommandRun;
 using ::testing::HasSubstr;
-using testing::ReadFile;
+using test_support::ReadFile;
 
 class GraspClientTest : public ::testing::Test {
  protected:
   // grasp_client `args`.
   CommandRun Exec(const std::string& args) const {
-    return testing::RunCommand(std::string(GRASP_CLIENT) + " " + args);
+    return test_support::RunCommand(std::string(GRASP_CLIENT) + " " + args);
   }
 
   // A 30 x 30 rough wall at 4 µm, written as XYZ in micrometres.
@@ -46,7 +46,7 @@ class GraspClientTest : public ::testing::Test {
     return dir_.Write("wall.xyz", s.str());
   }
 
-  const testing::TempDir dir_;
+  const test_support::TempDir dir_;
 };
 
 TEST_F(GraspClientTest, JsonEqualsTheLibraryAnswer) {
@@ -234,12 +234,12 @@ TEST_F(GraspClientTest, UsageErrors) {
 }  // namespace
 }  // namespace clawplan
 
-// --- grasp_client plan: recommended claw poses (issue 4) ---
+// --- grasp_client plan: recommended claw poses ---
 
 namespace clawplan {
 namespace {
 
-// The claw of tests/claw/claw_test_walls.h (SmallClaw) as a claw file: arms
+// The claw of tests/core/claw/claw_test_walls.h (SmallClaw) as a claw file: arms
 // at 80 µm, 3 hooks 24 µm apart, stroke 40 µm, tip radius 10 µm.
 constexpr char kSmallClawJson[] = R"({
   "hook_tip_radius_m": 1e-5,
@@ -252,7 +252,7 @@ constexpr char kSmallClawJson[] = R"({
   }
 })";
 
-// TwoBandWall of tests/claw/claw_test_walls.h (copied: an n x n grid at
+// TwoBandWall of tests/core/claw/claw_test_walls.h (copied: an n x n grid at
 // 4 µm centred on 0 with two raised ridges of height h; the upper ridge's
 // upward-facing face at y = up, the lower ridge's downward-facing face at
 // y = down), written as XYZ in micrometres.

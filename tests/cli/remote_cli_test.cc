@@ -29,15 +29,15 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-using testing::CommandRun;
+using test_support::CommandRun;
 using ::testing::HasSubstr;
 using ::testing::MatchesRegex;
-using testing::ReadFile;
+using test_support::ReadFile;
 
 class RemoteCliTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    server_ = new testing::ServerProcess(GRASP_SERVER, {"--workers", "2", "--queue", "8"});
+    server_ = new test_support::ServerProcess(GRASP_SERVER, {"--workers", "2", "--queue", "8"});
   }
   static void TearDownTestSuite() {
     delete server_;
@@ -50,12 +50,12 @@ class RemoteCliTest : public ::testing::Test {
 
   // grasp_client `args`.
   CommandRun Exec(const std::string& args) const {
-    return testing::RunCommand(std::string(GRASP_CLIENT) + " " + args);
+    return test_support::RunCommand(std::string(GRASP_CLIENT) + " " + args);
   }
 
   // A rough wall written as XYZ text in micrometres (17 digits).
   fs::path WallFile(const fs::path& path, std::size_t n, std::uint64_t seed) {
-    const PointPatch wall = testing::RoughWall(n, n, seed);
+    const PointPatch wall = test_support::RoughWall(n, n, seed);
     std::ofstream s(path);
     s.precision(17);
     s << "# synthetic wall, micrometres\n";
@@ -64,11 +64,11 @@ class RemoteCliTest : public ::testing::Test {
     return path;
   }
 
-  static testing::ServerProcess* server_;
-  const testing::TempDir dir_;
+  static test_support::ServerProcess* server_;
+  const test_support::TempDir dir_;
 };
 
-testing::ServerProcess* RemoteCliTest::server_ = nullptr;
+test_support::ServerProcess* RemoteCliTest::server_ = nullptr;
 
 // Removes what may legitimately differ between two runs: the timings.
 void Normalise(json& local, json& remote) {
@@ -112,7 +112,7 @@ INSTANTIATE_TEST_SUITE_P(
 class FanOutJsonTest : public RemoteCliTest, public ::testing::WithParamInterface<const char*> {};
 
 TEST_P(FanOutJsonTest, FanOutJsonEqualsLocalJson) {
-  testing::ServerProcess second(GRASP_SERVER, {"--workers", "1"});
+  test_support::ServerProcess second(GRASP_SERVER, {"--workers", "1"});
   ASSERT_TRUE(second.ok()) << second.error();
   const fs::path wall = WallFile(dir_.File("wall.xyz"), 64, 9);
   const std::string flags = std::string("--units um ") + GetParam();
@@ -170,7 +170,7 @@ TEST_F(RemoteCliTest, AnalyzeServerPrintsTheSummary) {
 
 TEST_F(RemoteCliTest, AnalyzeServerErrorsAreOneLineWithExitCodes) {
   const fs::path wall = WallFile(dir_.File("wall.xyz"), 10, 2);
-  const std::string dead = testing::UnusedLoopbackAddress();
+  const std::string dead = test_support::UnusedLoopbackAddress();
   CommandRun r =
       Exec("analyze " + wall.string() + " --server " + dead + " --attempts 2 --deadline-s 5");
   EXPECT_EQ(r.exit_code, 6);
@@ -215,7 +215,7 @@ TEST_F(RemoteCliTest, InfoAndHealthExitCodes) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, "SERVING\n");
 
-  const std::string dead = testing::UnusedLoopbackAddress();
+  const std::string dead = test_support::UnusedLoopbackAddress();
   r = Exec("health --server " + dead + " --deadline-s 2 --attempts 2");
   EXPECT_EQ(r.exit_code, 6);
   EXPECT_THAT(r.err, HasSubstr("cannot reach server " + dead));
@@ -232,7 +232,7 @@ TEST_F(RemoteCliTest, InfoAndHealthExitCodes) {
 TEST_F(RemoteCliTest, HealthIsNotServingWhileTheServerShutsDown) {
   // A second server we may stop: during its grace period it reports NOT_SERVING
   // or refuses connections; either way health exits 6.
-  testing::ServerProcess server(GRASP_SERVER, {"--workers", "1"});
+  test_support::ServerProcess server(GRASP_SERVER, {"--workers", "1"});
   ASSERT_TRUE(server.ok()) << server.error();
   EXPECT_EQ(Exec("health --server " + server.address()).exit_code, 0);
   server.SignalAndWait(SIGTERM, std::chrono::seconds(10));
@@ -241,7 +241,7 @@ TEST_F(RemoteCliTest, HealthIsNotServingWhileTheServerShutsDown) {
 }
 
 TEST_F(RemoteCliTest, RefusedTokenExitsNotAuthorised) {
-  testing::ServerProcess server(GRASP_SERVER, {"--token", "s3cret"});
+  test_support::ServerProcess server(GRASP_SERVER, {"--token", "s3cret"});
   ASSERT_TRUE(server.ok()) << server.error();
   const fs::path wall = WallFile(dir_.File("wall.xyz"), 12, 3);
   const std::string base =

@@ -11,7 +11,7 @@ target_compile_definitions(planner_client_test PRIVATE
 add_dependencies(planner_client_test grasp_server)
 
 clawplan_add_test(plan_grasp_client_test plan_grasp_client_test.cc unused_loopback_address.cc)
-target_link_libraries(plan_grasp_client_test PRIVATE clawplan_client clawplan_test_support)
+target_link_libraries(plan_grasp_client_test PRIVATE clawplan_client clawplan_api clawplan_test_support)
 target_compile_definitions(plan_grasp_client_test PRIVATE
   GRASP_SERVER="$<TARGET_FILE:grasp_server>")
 add_dependencies(plan_grasp_client_test grasp_server)

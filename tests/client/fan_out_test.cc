@@ -1,5 +1,5 @@
 // FanOutAnalysis against three real grasp_servers on loopback behind
-// gRPC's client-side round_robin (issue 6, "Must show"): a scan fanned out
+// gRPC's client-side round_robin: a scan fanned out
 // in tiles returns exactly what one server answers for the whole scan, the
 // tiles spread over all three servers, and killing one server mid-run costs
 // retries, not exactness.
@@ -25,9 +25,9 @@
 namespace clawplan::client {
 namespace {
 
-using clawplan::testing::AnalyzeRequestFor;
-using clawplan::testing::RoughWall;
-using clawplan::testing::ServerProcess;
+using clawplan::test_support::AnalyzeRequestFor;
+using clawplan::test_support::RoughWall;
+using clawplan::test_support::ServerProcess;
 using google::protobuf::util::MessageDifferencer;
 
 // Everything but timings and the work counters (which a fan-out sums over

@@ -17,8 +17,8 @@
 namespace clawplan::client {
 namespace {
 
-using clawplan::testing::ServerProcess;
-using clawplan::testing::UnusedLoopbackAddress;
+using clawplan::test_support::ServerProcess;
+using clawplan::test_support::UnusedLoopbackAddress;
 using std::chrono::milliseconds;
 using Clock = std::chrono::steady_clock;
 
@@ -36,7 +36,7 @@ grasp::v1::PlanGraspRequest PlanRequestFor(const PointPatch& wall) {
   analysis.compute_roughness = false;
   grasp::v1::PlanGraspRequest r;
   *r.mutable_analysis() = api::EncodeAnalyzeRequest(wall, analysis, grasp::v1::ResultDetail());
-  *r.mutable_claw() = api::EncodeClawModel(testing_claw::SmallClaw());
+  *r.mutable_claw() = api::EncodeClawModel(claw_test_walls::SmallClaw());
   *r.mutable_search() = api::EncodePoseSearch(SmallSearch());
   return r;
 }
@@ -61,8 +61,8 @@ TEST(PlanGraspClientTest, TwoBandWallEqualsInProcessPlanner) {
   ASSERT_TRUE(server.ok()) << server.error();
   auto client = MustConnect(OptionsFor(server.address()));
   ASSERT_NE(client, nullptr);
-  const PointPatch wall = testing_claw::TwoBandWall(72, 58e-6, -58e-6);
-  Result<PosePlan> local = PlanClawPoses(wall.points, testing_claw::SmallClaw(), SmallSearch());
+  const PointPatch wall = claw_test_walls::TwoBandWall(72, 58e-6, -58e-6);
+  Result<PosePlan> local = PlanClawPoses(wall.points, claw_test_walls::SmallClaw(), SmallSearch());
   ASSERT_TRUE(local.ok()) << local.status().ToString();
   ASSERT_FALSE(local->poses.empty());
 
@@ -91,7 +91,7 @@ TEST(PlanGraspClientTest, UnreachableServerIsRetriedUpToMaxAttempts) {
   auto client = MustConnect(o);
   ASSERT_NE(client, nullptr);
   const auto start = Clock::now();
-  auto r = client->PlanGrasp(PlanRequestFor(testing_claw::TwoBandWall(20, 10e-6, -10e-6)));
+  auto r = client->PlanGrasp(PlanRequestFor(claw_test_walls::TwoBandWall(20, 10e-6, -10e-6)));
   const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.status().code(), StatusCode::kUnavailable) << r.status().ToString();
@@ -112,7 +112,7 @@ TEST(PlanGraspClientTest, InvalidClawIsNotRetriedAndNamesTheField) {
   auto client = MustConnect(o);
   ASSERT_NE(client, nullptr);
   grasp::v1::PlanGraspRequest request =
-      PlanRequestFor(testing_claw::TwoBandWall(20, 10e-6, -10e-6));
+      PlanRequestFor(claw_test_walls::TwoBandWall(20, 10e-6, -10e-6));
   request.mutable_claw()->set_stroke_m(0);
   const auto start = Clock::now();
   auto r = client->PlanGrasp(request);
@@ -128,7 +128,7 @@ TEST(PlanGraspClientTest, OversizedRequestFailsAtOnceWithoutACall) {
   o.max_message_bytes = 1024;
   auto client = MustConnect(o);
   ASSERT_NE(client, nullptr);
-  auto r = client->PlanGrasp(PlanRequestFor(testing_claw::TwoBandWall(20, 10e-6, -10e-6)));
+  auto r = client->PlanGrasp(PlanRequestFor(claw_test_walls::TwoBandWall(20, 10e-6, -10e-6)));
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.status().code(), StatusCode::kResourceExhausted);
   EXPECT_EQ(client->stats().attempts, 0u);

@@ -27,10 +27,10 @@
 namespace clawplan::client {
 namespace {
 
-using clawplan::testing::AnalyzeRequestFor;
-using clawplan::testing::RoughWall;
-using clawplan::testing::ServerProcess;
-using clawplan::testing::UnusedLoopbackAddress;
+using clawplan::test_support::AnalyzeRequestFor;
+using clawplan::test_support::RoughWall;
+using clawplan::test_support::ServerProcess;
+using clawplan::test_support::UnusedLoopbackAddress;
 using google::protobuf::util::MessageDifferencer;
 using std::chrono::milliseconds;
 using Clock = std::chrono::steady_clock;
@@ -234,9 +234,9 @@ TEST(PlannerClientTest, ServerInfoHealthAndAnalyzeEqualToLocal) {
 }
 
 TEST(PlannerClientTest, TlsAndMutualTls) {
-  const clawplan::testing::TempDir dir;
-  const clawplan::testing::TestCertificates pki =
-      clawplan::testing::MakeTestCertificates(dir.path());
+  const clawplan::test_support::TempDir dir;
+  const clawplan::test_support::TestCertificates pki =
+      clawplan::test_support::MakeTestCertificates(dir.path());
   if (pki.openssl_missing) GTEST_SKIP() << pki.error;
   ASSERT_TRUE(pki.error.empty()) << pki.error;
   {

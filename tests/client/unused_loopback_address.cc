@@ -5,7 +5,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
-namespace clawplan::testing {
+namespace clawplan::test_support {
 
 std::string UnusedLoopbackAddress() {
   const int fd = socket(AF_INET, SOCK_STREAM, 0);
@@ -21,4 +21,4 @@ std::string UnusedLoopbackAddress() {
   return "127.0.0.1:" + std::to_string(port);
 }
 
-}  // namespace clawplan::testing
+}  // namespace clawplan::test_support

@@ -4,10 +4,10 @@
 
 #include <string>
 
-namespace clawplan::testing {
+namespace clawplan::test_support {
 
 // "127.0.0.1:PORT" of a loopback port nothing listens on (bound, then
 // released).
 std::string UnusedLoopbackAddress();
 
-}  // namespace clawplan::testing
+}  // namespace clawplan::test_support

@@ -1,5 +1,5 @@
 // libFuzzer target: the Modbus claw driver's reply handling
-// (client/claw/modbus_reply.h, which ModbusClawDriver calls, and the
+// (robot/driver/modbus_reply.h, which ModbusClawDriver calls, and the
 // register_map.h decoders under it) on arbitrary register arrays.
 //
 // Input: byte 0 is the register count `n` the "reply" claims (as a signed

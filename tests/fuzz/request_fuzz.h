@@ -1,7 +1,7 @@
 // Shared body of the request-path fuzz targets (analyze_request_fuzzer.cc,
 // plan_grasp_request_fuzzer.cc): what grasp_server does with the bytes of
 // one Analyze / PlanGrasp call, minus gRPC and the admission queue
-// (server/service/patch_analyzer.cc, PatchAnalyzer::Run):
+// (server/patch_analyzer.cc, PatchAnalyzer::Run):
 //   1. parse the bytes as the message (protobuf);
 //   2. api::DecodeAnalyzeRequest (and DecodeAnalyzePlanOption /
 //      DecodePlanJob) with the server's checks;

@@ -1,5 +1,5 @@
 // The oracle: a literal, deliberately naive reading of
-// ../shared/spec/discriminator.md ("3D discriminator"), step by step, over
+// docs/geometry.md ("The 3D discriminator"), step by step, over
 // every unordered triple and every point. O(n^3) triples, O(n) scans each.
 //
 // It shares nothing with the production discriminator but the exact

@@ -6,7 +6,7 @@
 
 #include "support/temp_dir.h"
 
-namespace clawplan::testing {
+namespace clawplan::test_support {
 
 CommandRun RunCommand(const std::string& command_line) {
   const TempDir dir;
@@ -20,4 +20,4 @@ CommandRun RunCommand(const std::string& command_line) {
   return run;
 }
 
-}  // namespace clawplan::testing
+}  // namespace clawplan::test_support

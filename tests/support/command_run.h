@@ -9,7 +9,7 @@
 
 #include <string>
 
-namespace clawplan::testing {
+namespace clawplan::test_support {
 
 // How one run of a command line ended.
 struct CommandRun {
@@ -23,4 +23,4 @@ struct CommandRun {
 // the order written, in `out`.
 CommandRun RunCommand(const std::string& command_line);
 
-}  // namespace clawplan::testing
+}  // namespace clawplan::test_support

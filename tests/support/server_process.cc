@@ -11,7 +11,7 @@
 #include <sstream>
 #include <thread>
 
-namespace clawplan::testing {
+namespace clawplan::test_support {
 
 ServerProcess::ServerProcess(const std::string& binary, const std::vector<std::string>& args,
                              std::chrono::milliseconds startup) {
@@ -100,4 +100,4 @@ std::string ServerProcess::Logs() const {
   return s.str();
 }
 
-}  // namespace clawplan::testing
+}  // namespace clawplan::test_support

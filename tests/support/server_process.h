@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace clawplan::testing {
+namespace clawplan::test_support {
 
 class ServerProcess {
  public:
@@ -44,4 +44,4 @@ class ServerProcess {
   std::string log_path_;
 };
 
-}  // namespace clawplan::testing
+}  // namespace clawplan::test_support

@@ -9,7 +9,7 @@
 #include <iterator>
 #include <system_error>
 
-namespace clawplan::testing {
+namespace clawplan::test_support {
 
 TempDir::TempDir() {
   std::error_code error;
@@ -45,4 +45,4 @@ void WriteFile(const std::string& path, const std::string& content) {
   std::ofstream(path, std::ios::binary) << content;
 }
 
-}  // namespace clawplan::testing
+}  // namespace clawplan::test_support

@@ -9,7 +9,7 @@
 
 #include <string>
 
-namespace clawplan::testing {
+namespace clawplan::test_support {
 
 class TempDir {
  public:
@@ -42,4 +42,4 @@ std::string ReadFile(const std::string& path);
 // reported: a test notices them when it uses the file.
 void WriteFile(const std::string& path, const std::string& content);
 
-}  // namespace clawplan::testing
+}  // namespace clawplan::test_support

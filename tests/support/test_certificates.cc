@@ -3,7 +3,7 @@
 #include "support/command_run.h"
 #include "support/temp_dir.h"
 
-namespace clawplan::testing {
+namespace clawplan::test_support {
 
 TestCertificates MakeTestCertificates(const std::string& dir) {
   TestCertificates certs;
@@ -48,4 +48,4 @@ TestCertificates MakeTestCertificates(const std::string& dir) {
   return certs;
 }
 
-}  // namespace clawplan::testing
+}  // namespace clawplan::test_support

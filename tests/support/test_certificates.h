@@ -12,7 +12,7 @@
 
 #include <string>
 
-namespace clawplan::testing {
+namespace clawplan::test_support {
 
 // Paths of PEM files, all in the directory given to MakeTestCertificates.
 struct TestCertificates {
@@ -29,4 +29,4 @@ struct TestCertificates {
 // receives the CA's key, the requests and the extension files).
 TestCertificates MakeTestCertificates(const std::string& dir);
 
-}  // namespace clawplan::testing
+}  // namespace clawplan::test_support

@@ -3,7 +3,7 @@
 #include "api/request_codec.h"
 #include "clawplan/synth/synthetic_wall.h"
 
-namespace clawplan::testing {
+namespace clawplan::test_support {
 
 PointPatch RoughWall(std::size_t nx, std::size_t ny, std::uint64_t seed) {
   RoughWallOptions o;
@@ -18,4 +18,4 @@ grasp::v1::AnalyzeRequest AnalyzeRequestFor(const PointPatch& patch, const Analy
   return api::EncodeAnalyzeRequest(patch, options, detail);
 }
 
-}  // namespace clawplan::testing
+}  // namespace clawplan::test_support

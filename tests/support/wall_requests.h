@@ -13,7 +13,7 @@
 #include "clawplan/point_patch.h"
 #include "grasp/v1/grasp.pb.h"
 
-namespace clawplan::testing {
+namespace clawplan::test_support {
 
 // MakeGaussianRoughWall with nx x ny points, 4 µm apart, from `seed`.
 PointPatch RoughWall(std::size_t nx, std::size_t ny, std::uint64_t seed = 7);
@@ -24,4 +24,4 @@ grasp::v1::AnalyzeRequest AnalyzeRequestFor(const PointPatch& patch,
                                             const AnalysisOptions& options = AnalysisOptions(),
                                             const grasp::v1::ResultDetail& detail = {});
 
-}  // namespace clawplan::testing
+}  // namespace clawplan::test_support

@@ -64,6 +64,15 @@ inline Status ResourceExhausted(std::string m) {
 inline Status Cancelled(std::string m) { return Status(StatusCode::kCancelled, std::move(m)); }
 inline Status Internal(std::string m) { return Status(StatusCode::kInternal, std::move(m)); }
 
+// A field whose value breaks its rule, as every validator of the core and of
+// the wire codecs reports it: INVALID_ARGUMENT "FIELD must be RULE (got GOT)",
+// e.g. "stroke_m must be finite and > 0 (got -1)". FIELD carries the prefix
+// that names the field's owner ("PosePlannerOptions.top_k"). This overload
+// takes GOT as text (e.g. NumberTextDigits(v, 17), number_text.h) ...
+Status FieldOutOfRange(const std::string& field, const std::string& rule, const std::string& got);
+// ... and this one writes it as NumberText(got).
+Status FieldOutOfRange(const std::string& field, const std::string& rule, double got);
+
 // A value or the Status explaining why there is none. Constructing a Result
 // from an OK Status is a bug and yields an kInternal error instead.
 template <typename T>

@@ -33,9 +33,11 @@ constexpr double DegToRad(double deg) { return deg * (kPi / 180.0); }
 constexpr double RadToDeg(double rad) { return rad * (180.0 / kPi); }
 
 // Degrees d, within a few ulps of RadToDeg(rad), with DegToRad(d) == rad
-// exactly when such a d exists (else RadToDeg(rad)). Lets an angle travel
-// as degrees (the API's theta_min_deg) and come back bit-identical, so a
-// remote analysis equals a local one.
+// exactly when such a d exists (else RadToDeg(rad)); of those, the one with
+// the fewest significant digits, so DegToRad(30) comes back as 30. Lets an
+// angle travel as degrees (the API's theta_min_deg) and come back
+// bit-identical, so a remote analysis equals a local one, and reports show
+// the angle as the user typed it.
 double RadToDegRoundTrip(double rad);
 
 }  // namespace clawplan

@@ -23,8 +23,8 @@ namespace clawplan {
 namespace {
 
 using ::testing::HasSubstr;
-using testing::ReadFile;
-using testing::TempDir;
+using test_support::ReadFile;
+using test_support::TempDir;
 
 // ---------------------------------------------------------------------------
 // A minimal strict XML parser: enough to prove the document is well-formed

@@ -34,5 +34,16 @@ TEST(Units, DegreesRoundTripExactly) {
   EXPECT_GT(needed_search, 0);  // the plain conversion alone would fail
 }
 
+// An angle a person typed comes back as typed, not as the nearest double
+// of RadToDeg (30 -> 29.999999999999996).
+TEST(Units, DegreesComeBackAsTyped) {
+  EXPECT_EQ(RadToDegRoundTrip(DegToRad(30.0)), 30.0);
+  EXPECT_NE(RadToDeg(DegToRad(30.0)), 30.0);  // why the shortest form matters
+  for (int tenths = 0; tenths < 900; ++tenths) {
+    EXPECT_EQ(RadToDegRoundTrip(DegToRad(tenths / 10.0)), tenths / 10.0) << tenths / 10.0;
+  }
+  EXPECT_EQ(RadToDegRoundTrip(-DegToRad(12.5)), -12.5);
+}
+
 }  // namespace
 }  // namespace clawplan

@@ -7,7 +7,7 @@
 #include "clawplan/point_patch.h"
 #include "clawplan/synth/synthetic_wall.h"
 
-namespace clawplan::testing_claw {
+namespace clawplan::claw_test_walls {
 
 // The paper's claw scaled down ~500x so that test walls stay small: arms at
 // 80 µm, 3 hooks 24 µm apart, stroke 40 µm, tip radius 10 µm. Forces and
@@ -99,4 +99,4 @@ inline void RotateWall(PointPatch& p, double yaw) {
   p.width = p.height = 0;
 }
 
-}  // namespace clawplan::testing_claw
+}  // namespace clawplan::claw_test_walls

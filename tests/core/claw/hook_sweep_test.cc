@@ -71,11 +71,11 @@ TEST(HookSweep, IndexMatchesLinearScanOnRandomData) {
   }
 }
 
-// Found by tests/fuzz/plan_grasp_request_fuzzer (input kept in
-// tests/fuzz/regressions/plan_grasp_request_fuzzer/): a rest position far
-// from every target made the bin number overflow long long (undefined
-// behaviour), and targets spread far wider than the bin width would need
-// an unbounded bin count. Both now give the linear scan's answer.
+// Regression input in tests/fuzz/regressions/plan_grasp_request_fuzzer/.
+// A rest position far from every target would make the bin number
+// overflow long long (undefined behaviour), and targets spread far wider
+// than the bin width would need an unbounded bin count. Both must give
+// the linear scan's answer.
 TEST(HookSweep, FarRestPositionsAndWidelySpreadTargetsMatchTheLinearScan) {
   DirectionResult g;
   g.direction = {0, -1, 0};

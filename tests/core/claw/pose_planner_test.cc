@@ -1,4 +1,4 @@
-// Pose planner on constructed walls with a known answer (issue 4).
+// Pose planner on constructed walls with a known answer.
 #include "clawplan/claw/pose_planner.h"
 
 #include <chrono>
@@ -15,10 +15,10 @@
 namespace clawplan {
 namespace {
 
-using testing_claw::FrameWall;
-using testing_claw::RotateWall;
-using testing_claw::SmallClaw;
-using testing_claw::TwoBandWall;
+using claw_test_walls::FrameWall;
+using claw_test_walls::RotateWall;
+using claw_test_walls::SmallClaw;
+using claw_test_walls::TwoBandWall;
 
 constexpr double kUp = 58e-6, kDown = -58e-6;  // the two ledge faces
 constexpr double kR = 10e-6;                   // tip radius of SmallClaw
@@ -384,12 +384,12 @@ TEST(PosePlanner, TimingOn300x300RoughWall) {
       (s.grasp_s + s.sweep_s) / s.contacts_s);
 }
 
-// Regressions found by tests/fuzz (analyze_request_fuzzer, input
-// tests/fuzz/regressions/analyze_request_fuzzer/contact_finder_ring_overflow.pb).
-// The pose count used to be converted to size_t before the max_poses
-// check, and the yaws listed before it: a tiny yaw step over a full turn
-// meant ~6e9 yaws pushed into a vector (tens of GB) before the search was
-// refused, and a count beyond 2^64 was an undefined conversion.
+// Regression input:
+// tests/fuzz/regressions/analyze_request_fuzzer/contact_finder_ring_overflow.pb.
+// The pose count must be checked against max_poses before it becomes a
+// size_t and before the yaws are listed: a tiny yaw step over a full turn
+// means ~6e9 yaws (tens of GB in a vector), and converting a count beyond
+// 2^64 to size_t would be undefined.
 TEST(PosePlanner, TinyYawStepIsRefusedBeforeListingTheYaws) {
   PosePlannerOptions o = SmallOptions();
   o.yaw_min_rad = -std::numbers::pi;
@@ -415,11 +415,11 @@ TEST(PosePlanner, PoseCountBeyondTwoToThe64IsRefused) {
   EXPECT_EQ(plan.status().code(), StatusCode::kResourceExhausted);
 }
 
-// Regression found by tests/fuzz (analyze_request_fuzzer, input
-// tests/fuzz/regressions/analyze_request_fuzzer/coverage_segment_nan_length.pb):
+// Regression input:
+// tests/fuzz/regressions/analyze_request_fuzzer/coverage_segment_nan_length.pb.
 // 10,000 hooks 1e308 m apart put rest positions at +-Inf; the coverage
-// test converted the NaN segment length's sample count to int (undefined)
-// and would have sampled ~2^31 points for a merely huge one.
+// test must not convert a NaN segment length's sample count to int
+// (undefined), nor sample ~2^31 points for a merely huge one.
 TEST(PosePlanner, HooksAtOverflowingPositionsAreSimplyUncovered) {
   ClawModel claw = SmallClaw();
   claw.claws[0].hook_count = 10000;
@@ -430,11 +430,11 @@ TEST(PosePlanner, HooksAtOverflowingPositionsAreSimplyUncovered) {
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 60);
 }
 
-// Regression found by tests/fuzz (plan_grasp_request_fuzzer, input
-// tests/fuzz/regressions/plan_grasp_request_fuzzer/ranking_huge_stroke_quantise.pb):
-// a stroke of 1e300 m gave stroke reserves whose 1e-9 quantisation was out
-// of int64's range, and the ranking negated the result (undefined for
-// INT64_MIN). Reserves now saturate and the ranking does not negate.
+// Regression input:
+// tests/fuzz/regressions/plan_grasp_request_fuzzer/ranking_huge_stroke_quantise.pb.
+// A stroke of 1e300 m gives stroke reserves whose 1e-9 quantisation is out
+// of int64's range; negating INT64_MIN would be undefined. Reserves
+// saturate and the ranking does not negate.
 TEST(PosePlanner, HugeStrokeRanksWithoutOverflow) {
   ClawModel claw = SmallClaw();
   claw.stroke_m = 1e300;

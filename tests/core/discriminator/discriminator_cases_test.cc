@@ -254,17 +254,17 @@ TEST(FrictionLink, ThetaMinFromFriction) {
   EXPECT_NEAR(*ThetaMinFromFriction(10, DegToRad(30)), 0.0, 0);
 }
 
-// Regressions found by tests/fuzz (analyze_request_fuzzer, input
+// Far outliers and huge coordinates (regression input:
 // tests/fuzz/regressions/analyze_request_fuzzer/contact_finder_ring_overflow.pb).
-// 1. The contact finder converted d2 * scale to int for every grid
-//    candidate, undefined once far points make that beyond INT_MAX or Inf
-//    (UBSan: "inf is outside the range of representable values of type
-//    'int'"; the clang fuzz build traps on it, gcc's -fsanitize=undefined
-//    does not check float casts). Far (but supported) outliers must leave
-//    the contacts of the ordinary points exactly as they are.
+// 1. The contact finder turns d2 * scale into a ring index for every grid
+//    candidate; far points make that beyond INT_MAX or Inf, and converting
+//    such a double to int would be undefined (gcc's -fsanitize=undefined
+//    does not check float casts; clang's does). Far (but supported)
+//    outliers must leave the contacts of the ordinary points exactly as
+//    they are.
 // 2. Coordinates near 1e300 are finite, but their squared differences are
-//    Inf: the radius grid then looped forever (cell size growing to Inf).
-//    They are refused now, naming the point.
+//    Inf, which would make the radius grid loop forever (cell size growing
+//    to Inf). They are refused, naming the point.
 std::vector<Eigen::Vector3d> FuzzRegressionGrid() {
   std::vector<Eigen::Vector3d> P;
   for (int j = 0; j < 12; ++j) {

@@ -16,8 +16,8 @@
 namespace clawplan {
 namespace {
 
-using testing::CaseKind;
-using testing::MakeOracleCase;
+using test_support::CaseKind;
+using test_support::MakeOracleCase;
 using Triangle = std::array<std::uint32_t, 3>;
 
 // (triangle, sign of normal.z or of normal.y for vertical ones): identifies
@@ -91,7 +91,7 @@ TEST(DiscriminatorOracle, FastEqualsBruteForceOnSeededCases) {
   std::size_t cases = 0, nonvacuous = 0;
   for (CaseKind kind : kKinds) {
     for (std::uint64_t seed = 1; seed <= 8; ++seed) {
-      const testing::OracleCase c = MakeOracleCase(kind, seed);
+      const test_support::OracleCase c = MakeOracleCase(kind, seed);
       for (const Params& p : params) {
         const std::string label =
             c.name + " r=" + std::to_string(p.r) + " theta_min=" + std::to_string(p.theta_min_deg);
@@ -108,13 +108,13 @@ TEST(DiscriminatorOracle, FastEqualsBruteForceOnSeededCases) {
 
 TEST(DiscriminatorOracle, SingleThreadEqualsOracle) {
   for (CaseKind kind : kKinds) {
-    const testing::OracleCase c = MakeOracleCase(kind, 99);
+    const test_support::OracleCase c = MakeOracleCase(kind, 99);
     ExpectSameAsOracle(c.points, {10e-6, 40, false}, c.name, /*threads=*/1);
   }
 }
 
 TEST(DiscriminatorOracle, FootprintRectangleMatchesOracle) {
-  const testing::OracleCase c = MakeOracleCase(CaseKind::kGriddedRough, 5);
+  const test_support::OracleCase c = MakeOracleCase(CaseKind::kGriddedRough, 5);
   DiscriminatorOptions options;
   options.footprint = FootprintRect{4e-6, 30e-6, 2e-6, 28e-6};
   const auto expected = oracle::BruteForceDiscriminate(c.points, options);
@@ -133,7 +133,7 @@ TEST(DiscriminatorOracle, TranslationLeavesEverySetUnchanged) {
       {0.1 - std::fmod(0.1, 0x1.0p-30), 3e-3 - std::fmod(3e-3, 0x1.0p-30), 0},
       {-0.0371 - std::fmod(-0.0371, 0x1.0p-30), 0.5, -0.75}};
   for (CaseKind kind : kKinds) {
-    const testing::OracleCase c = MakeOracleCase(kind, 3);
+    const test_support::OracleCase c = MakeOracleCase(kind, 3);
     DiscriminatorOptions options;
     options.drag_directions = ClawDragDirections();
     auto base = Discriminate(c.points, options);

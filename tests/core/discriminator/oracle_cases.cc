@@ -3,7 +3,7 @@
 #include <cmath>
 #include <random>
 
-namespace clawplan::testing {
+namespace clawplan::test_support {
 namespace {
 
 constexpr double kQuantum = 1.0 / (1u << 30);
@@ -179,4 +179,4 @@ OracleCase MakeOracleCase(CaseKind kind, std::uint64_t seed) {
   return c;
 }
 
-}  // namespace clawplan::testing
+}  // namespace clawplan::test_support

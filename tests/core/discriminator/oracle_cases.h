@@ -11,7 +11,7 @@
 
 #include <Eigen/Core>
 
-namespace clawplan::testing {
+namespace clawplan::test_support {
 
 enum class CaseKind {
   kGriddedRough,
@@ -40,4 +40,4 @@ OracleCase MakeOracleCase(CaseKind kind, std::uint64_t seed);
 // Rounds to the nearest multiple of 2^-30 m.
 double Quantize(double v);
 
-}  // namespace clawplan::testing
+}  // namespace clawplan::test_support

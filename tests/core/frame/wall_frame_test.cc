@@ -233,10 +233,11 @@ TEST(WallFrame, ApplyRejectsBadFrames) {
   EXPECT_EQ(empty.origin, Eigen::Vector3d(1, 2, 3));
 }
 
-// Regression found by tests/fuzz (analyze_request_fuzzer, input
-// tests/fuzz/regressions/analyze_request_fuzzer/wall_frame_covariance_overflow_internal.pb):
-// finite points near +-1e308 overflow the covariance, and the failing
-// eigen-decomposition was reported as INTERNAL (a bug) instead of bad input.
+// Regression input:
+// tests/fuzz/regressions/analyze_request_fuzzer/wall_frame_covariance_overflow_internal.pb.
+// Finite points near +-1e308 overflow the covariance; that is bad input
+// (INVALID_ARGUMENT), not the INTERNAL error the failing
+// eigen-decomposition would give.
 TEST(WallFrame, CovarianceOverflowIsInvalidArgumentNotInternal) {
   PointPatch p;
   for (int j = 0; j < 6; ++j) {

@@ -49,7 +49,7 @@ namespace clawplan {
 namespace {
 
 using ::testing::HasSubstr;
-using testing::TempDir;
+using test_support::TempDir;
 
 enum class Writer { kAscii, kBinary, kCompressed };
 constexpr Writer kWriters[] = {Writer::kAscii, Writer::kBinary, Writer::kCompressed};

@@ -28,7 +28,7 @@ const std::string kDataDir = std::string(CLAWPLAN_TEST_DATA_DIR) + "/io/";
 // A fresh directory per test, removed afterwards.
 class ScanFileTest : public ::testing::Test {
  protected:
-  const testing::TempDir dir_;
+  const test_support::TempDir dir_;
 };
 
 void ExpectError(const Status& st, StatusCode code, std::initializer_list<std::string> parts) {

@@ -170,8 +170,8 @@ Case RandomCase(std::uint64_t seed) {
   return c;
 }
 
-testing::LiteralOptions2D LiteralFrom(const Discriminator2DOptions& o) {
-  testing::LiteralOptions2D l;
+test_support::LiteralOptions2D LiteralFrom(const Discriminator2DOptions& o) {
+  test_support::LiteralOptions2D l;
   l.r = o.hook_radius;
   l.theta_min = o.theta_min;
   l.d = o.drag_direction;
@@ -204,15 +204,15 @@ TEST(Discriminate2DTest, MatchesLiteralOracleOnRandomProfiles) {
     if (c.profile.size() < 2) continue;
     const Result<Discriminator2DResult> fast = Discriminate2D(c.profile, c.options);
     ASSERT_TRUE(fast.ok()) << fast.status().ToString();
-    const testing::LiteralResult2D lit =
-        testing::LiteralDiscriminate2D(c.profile.points, LiteralFrom(c.options));
+    const test_support::LiteralResult2D lit =
+        test_support::LiteralDiscriminate2D(c.profile.points, LiteralFrom(c.options));
 
     ASSERT_EQ(fast->profile.points, lit.points);
     EXPECT_EQ(fast->reversed, lit.reversed);
     ASSERT_EQ(fast->segments.size(), lit.segments.size());
     for (std::size_t i = 0; i < lit.segments.size(); ++i) {
       const Segment2D& f = fast->segments[i];
-      const testing::LiteralSegment2D& l = lit.segments[i];
+      const test_support::LiteralSegment2D& l = lit.segments[i];
       SCOPED_TRACE("segment " + std::to_string(i));
       EXPECT_EQ(f.index, i);
       EXPECT_EQ(f.zero_length, l.zero_length);

@@ -6,7 +6,7 @@
 #include <numbers>
 #include <set>
 
-namespace clawplan::testing {
+namespace clawplan::test_support {
 namespace {
 
 double Length(const ProfilePoint& a, const ProfilePoint& b) {
@@ -90,4 +90,4 @@ LiteralResult2D LiteralDiscriminate2D(const std::vector<ProfilePoint>& input,
   return res;
 }
 
-}  // namespace clawplan::testing
+}  // namespace clawplan::test_support

@@ -14,7 +14,7 @@
 
 #include "clawplan/profile/profile.h"
 
-namespace clawplan::testing {
+namespace clawplan::test_support {
 
 struct LiteralOptions2D {
   double r = 10e-6;
@@ -44,4 +44,4 @@ struct LiteralResult2D {
 LiteralResult2D LiteralDiscriminate2D(const std::vector<ProfilePoint>& input,
                                       const LiteralOptions2D& options);
 
-}  // namespace clawplan::testing
+}  // namespace clawplan::test_support

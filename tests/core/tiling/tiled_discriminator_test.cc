@@ -19,8 +19,8 @@
 namespace clawplan {
 namespace {
 
-using testing::CaseKind;
-using testing::MakeOracleCase;
+using test_support::CaseKind;
+using test_support::MakeOracleCase;
 
 // Empty string when equal, else the first difference.
 std::string Diff(const DiscriminatorResult& a, const DiscriminatorResult& b) {
@@ -108,7 +108,7 @@ TEST(TiledDiscriminator, EqualsUntiledOnSeededOracleCases) {
   std::size_t compared = 0, nonvacuous = 0;
   for (CaseKind kind : kKinds) {
     for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-      const testing::OracleCase c = MakeOracleCase(kind, seed);
+      const test_support::OracleCase c = MakeOracleCase(kind, seed);
       for (const P& p : params) {
         const DiscriminatorOptions o = Options(p.r, p.theta, p.include_boundary);
         auto want = Discriminate(c.points, o);
@@ -187,7 +187,7 @@ TEST(TiledDiscriminator, FootprintRectangleEqualsUntiled) {
     EXPECT_EQ(Diff(*want, *got), "");
   }
   for (CaseKind kind : kKinds) {
-    const testing::OracleCase c = MakeOracleCase(kind, 4);
+    const test_support::OracleCase c = MakeOracleCase(kind, 4);
     DiscriminatorOptions oc = Options(10e-6, 40, false);
     oc.footprint = FootprintRect{4e-6, 30e-6, 2e-6, 28e-6};
     auto w = Discriminate(c.points, oc);
@@ -217,7 +217,7 @@ TEST(TiledDiscriminator, ZeroHaloIsDetectedAsDifferent) {
   }
   int detected = 0;
   for (CaseKind kind : kKinds) {
-    const testing::OracleCase c = MakeOracleCase(kind, 2);
+    const test_support::OracleCase c = MakeOracleCase(kind, 2);
     const DiscriminatorOptions oc = Options(10e-6, 40, false);
     auto w = Discriminate(c.points, oc);
     TilingOptions t = Counts(3);

@@ -38,7 +38,7 @@ void SetRect(grasp::v1::Rect* r, double x0, double x1, double y0, double y1) {
 }
 
 TEST(RequestCodec, BadFieldsAreInvalidArgumentNamingTheField) {
-  const AnalyzeRequest good = testing::AnalyzeRequestFor(testing::RoughWall(8, 8));
+  const AnalyzeRequest good = test_support::AnalyzeRequestFor(test_support::RoughWall(8, 8));
   ASSERT_TRUE(DecodeAnalyzeRequest(good, RequestLimits()).ok());
   const std::vector<Bad> cases = {
       {"footprint NaN",
@@ -86,7 +86,7 @@ TEST(RequestCodec, BadFieldsAreInvalidArgumentNamingTheField) {
 }
 
 TEST(RequestCodec, TileRequestsRefuseCropAndClaw) {
-  const PointPatch wall = testing::RoughWall(20, 20);
+  const PointPatch wall = test_support::RoughWall(20, 20);
   TilingOptions t;
   auto plan = PlanTiles(wall.points, DiscriminatorOptions(), t);
   ASSERT_TRUE(plan.ok());

@@ -1,4 +1,4 @@
-// Pose planner: recommended claw poses on a scanned patch (issue 4).
+// Pose planner: recommended claw poses on a scanned patch.
 //
 // Typical use:
 //   ClawModel claw;                       // the paper's claw (claw_model.h)

@@ -1,5 +1,5 @@
 // The paper's 3D graspability discriminator (Section 3.2), exactly as
-// ../shared/spec/discriminator.md states it, on an arbitrary point set.
+// docs/geometry.md states it, on an arbitrary point set.
 //
 // Typical use:
 //   DiscriminatorOptions options;            // paper defaults

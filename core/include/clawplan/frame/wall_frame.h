@@ -1,6 +1,6 @@
 // Wall frame: the coordinate frame every later stage works in.
 //
-// Contract (docs/spec "Frames and units"): x and y lie in the wall plane,
+// Contract (docs/geometry.md "Frames and units"): x and y lie in the wall plane,
 // y points up the wall (against gravity), z points out of the wall towards
 // the robot; heights of the rough surface are z. A scanner reports points in
 // its own frame, so the wall frame is estimated from the scan itself: the

@@ -1,5 +1,5 @@
-// 2D graspability discriminator (spec /work/shared/spec/discriminator.md,
-// "2D discriminator (paper Section 3.1)", with the spec's "Tolerances").
+// 2D graspability discriminator (docs/geometry.md, "The 2D discriminator",
+// paper Section 3.1, with the tolerances of "Tolerances and ties").
 //
 // Given a profile (see profile.h) and a hook-tip circle of radius r, the
 // discriminator decides for every segment (p_i, p_{i+1}) whether the hook
