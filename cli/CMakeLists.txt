@@ -18,6 +18,7 @@ add_library(clawplan_cli STATIC
   analysis_flags.cc
   analyze_command.cc
   analyze_outputs.cc
+  command_line.cc
   plan_command.cc
   profile_command.cc
   remote_analyze.cc

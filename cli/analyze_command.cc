@@ -8,6 +8,7 @@
 #include "clawplan/io/scan_reader.h"
 #include "cli/analysis_flags.h"
 #include "cli/analyze_outputs.h"
+#include "cli/command_line.h"
 #include "cli/remote_analyze.h"
 #include "flags/exit_codes.h"
 
@@ -22,8 +23,7 @@ void DeclareFlags(flags::FlagParser& f) {
 }
 
 int Fail(const Status& status, bool input_error) {
-  std::fprintf(stderr, "grasp_client analyze: %s\n", status.message().c_str());
-  return flags::ExitCodeFor(status, input_error);
+  return CommandFailure("analyze", status, input_error);
 }
 
 }  // namespace
@@ -44,11 +44,7 @@ int RunAnalyzeCommand(const std::vector<std::string>& args) {
   }
   flags::FlagParser flags;
   DeclareFlags(flags);
-  if (Status s = flags.Parse(args); !s.ok()) return Fail(s, false);
-  if (flags.Has("help")) {
-    std::fputs(AnalyzeHelp().c_str(), stdout);
-    return flags::kExitOk;
-  }
+  if (auto done = ParseCommandFlags("analyze", flags, args, AnalyzeHelp)) return *done;
   if (flags.positional().size() != 1) {
     return Fail(InvalidArgument("expected exactly one input FILE (see --help)"), false);
   }

@@ -16,6 +16,7 @@
 #include "clawplan/pipeline/analysis.h"
 #include "clawplan/units.h"
 #include "cli/analysis_flags.h"
+#include "cli/command_line.h"
 #include "cli/output/graspability_svg.h"
 #include "cli/pose_json.h"
 #include "cli/text_output.h"
@@ -45,8 +46,7 @@ void DeclareFlags(flags::FlagParser& f) {
 }
 
 int Fail(const Status& status, bool input_error) {
-  std::fprintf(stderr, "grasp_client plan: %s\n", status.message().c_str());
-  return flags::ExitCodeFor(status, input_error);
+  return CommandFailure("plan", status, input_error);
 }
 
 // "12.0 µm" below a millimetre, "1.250 mm" from there.
@@ -329,11 +329,7 @@ std::string PlanHelp() {
 int RunPlanCommand(const std::vector<std::string>& args) {
   flags::FlagParser flags;
   DeclareFlags(flags);
-  if (Status s = flags.Parse(args); !s.ok()) return Fail(s, false);
-  if (flags.Has("help")) {
-    std::fputs(PlanHelp().c_str(), stdout);
-    return flags::kExitOk;
-  }
+  if (auto done = ParseCommandFlags("plan", flags, args, PlanHelp)) return *done;
   Result<ClawModel> read_claw = ReadClawFlag(flags);
   if (!read_claw.ok()) return Fail(read_claw.status(), true);
   ClawModel claw = *read_claw;

@@ -11,6 +11,7 @@
 #include "clawplan/profile/discriminator_2d.h"
 #include "clawplan/profile/profile_extraction.h"
 #include "clawplan/units.h"
+#include "cli/command_line.h"
 #include "cli/text_output.h"
 #include "flags/exit_codes.h"
 #include "flags/flag_parser.h"
@@ -38,8 +39,7 @@ void DeclareFlags(flags::FlagParser& f) {
 }
 
 int Fail(const Status& s, bool input_error = false) {
-  std::fprintf(stderr, "grasp_client profile: %s\n", s.message().c_str());
-  return flags::ExitCodeFor(s, input_error);
+  return CommandFailure("profile", s, input_error);
 }
 
 // The length given with --FLAG, or `fallback` if the flag is absent.
@@ -54,11 +54,10 @@ Result<double> Length(const flags::FlagParser& f, const std::string& flag, doubl
 int RunProfileCommand(const std::vector<std::string>& args) {
   flags::FlagParser f;
   DeclareFlags(f);
-  if (Status s = f.Parse(args); !s.ok()) return Fail(s);
-  if (f.Has("help")) {
-    std::printf("usage: grasp_client profile FILE --local [flags]\nflags:\n%s", f.Help().c_str());
-    return flags::kExitOk;
-  }
+  auto help = [&f] {
+    return "usage: grasp_client profile FILE --local [flags]\nflags:\n" + f.Help();
+  };
+  if (auto done = ParseCommandFlags("profile", f, args, help)) return *done;
   if (f.positional().size() != 1) return Fail(InvalidArgument("expected exactly one input FILE"));
   if (!f.Has("local"))
     return Fail(InvalidArgument("give --local: this version runs in-process only"));

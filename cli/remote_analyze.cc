@@ -16,6 +16,7 @@
 #include "clawplan/units.h"
 #include "cli/analysis_flags.h"
 #include "cli/analyze_outputs.h"
+#include "cli/command_line.h"
 #include "cli/remote_common.h"
 #include "flags/exit_codes.h"
 #include "flags/flag_values.h"
@@ -41,7 +42,7 @@ void DeclareFlags(flags::FlagParser& f) {
 }
 
 int Fail(const Status& status, bool input_error) {
-  return PrintError("analyze", status.message(), flags::ExitCodeFor(status, input_error));
+  return CommandFailure("analyze", status, input_error);
 }
 
 // --fan-out: the pipeline here, the contact search in tiles over the servers.
@@ -112,11 +113,7 @@ std::string RemoteAnalyzeHelp() {
 int RunRemoteAnalyze(const std::vector<std::string>& args) {
   flags::FlagParser flags;
   DeclareFlags(flags);
-  if (Status s = flags.Parse(args); !s.ok()) return Fail(s, false);
-  if (flags.Has("help")) {
-    std::fputs(RemoteAnalyzeHelp().c_str(), stdout);
-    return flags::kExitOk;
-  }
+  if (auto done = ParseCommandFlags("analyze", flags, args, RemoteAnalyzeHelp)) return *done;
   if (flags.positional().size() != 1) {
     return Fail(InvalidArgument("expected exactly one input FILE (see --help)"), false);
   }

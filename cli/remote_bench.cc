@@ -13,6 +13,7 @@
 #include "clawplan/client/planner_client.h"
 #include "clawplan/synth/synthetic_wall.h"
 #include "cli/analysis_flags.h"
+#include "cli/command_line.h"
 #include "cli/remote_analyze.h"
 #include "cli/remote_common.h"
 #include "flags/exit_codes.h"
@@ -257,12 +258,7 @@ void PrintAttempts(const std::vector<client::ClientStats>& stats) {
 int RunBenchCommand(const std::vector<std::string>& args) {
   flags::FlagParser flags;
   DeclareFlags(flags);
-  if (Status s = flags.Parse(args); !s.ok())
-    return PrintError("bench", s.message(), flags::ExitCodeFor(s));
-  if (flags.Has("help")) {
-    std::fputs(Help().c_str(), stdout);
-    return flags::kExitOk;
-  }
+  if (auto done = ParseCommandFlags("bench", flags, args, Help)) return *done;
   BenchArgs bench;
   if (EarlyExit e = ParseBenchArgs(flags, bench)) return *e;
 

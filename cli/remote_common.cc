@@ -5,17 +5,15 @@
 #include <fstream>
 #include <sstream>
 
+#include "clawplan/number_text.h"
 #include "clawplan/units.h"
 #include "flags/flag_values.h"
 
 namespace clawplan::cli {
 namespace {
 
-std::string Seconds(double s) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", s);
-  return buf;
-}
+// Seconds as printf's "%g" writes them.
+std::string Seconds(double s) { return NumberTextDigits(s, 6); }
 
 }  // namespace
 
@@ -89,13 +87,6 @@ Result<client::ClientOptions> ParseConnectionFlags(const flags::FlagParser& f,
   return o;
 }
 
-std::string OneLine(std::string message) {
-  for (char& c : message) {
-    if (c == '\n' || c == '\r') c = ' ';
-  }
-  return message;
-}
-
 std::string ServerError(const client::ClientOptions& options, const Status& status) {
   switch (status.code()) {
     case StatusCode::kUnavailable:
@@ -107,11 +98,6 @@ std::string ServerError(const client::ClientOptions& options, const Status& stat
     default:
       return OneLine("server " + options.address + ": " + status.message());
   }
-}
-
-int PrintError(const std::string& command, const std::string& message, int exit_code) {
-  std::fprintf(stderr, "grasp_client %s: %s\n", command.c_str(), OneLine(message).c_str());
-  return exit_code;
 }
 
 }  // namespace clawplan::cli

@@ -8,6 +8,7 @@
 
 #include "clawplan/client/client_options.h"
 #include "clawplan/status.h"
+#include "cli/command_line.h"
 #include "flags/flag_parser.h"
 
 namespace clawplan::cli {
@@ -23,15 +24,9 @@ void AddConnectionFlags(flags::FlagParser& flags, double default_deadline_s, int
 Result<client::ClientOptions> ParseConnectionFlags(const flags::FlagParser& flags,
                                                    double default_deadline_s, int default_attempts);
 
-// `message` with line breaks turned into spaces (errors are one line).
-std::string OneLine(std::string message);
-
 // "server ADDR: MESSAGE" for an error the server (or the transport) gave;
 // UNAVAILABLE reads "cannot reach server ADDR: ...", DEADLINE_EXCEEDED
 // names the deadline.
 std::string ServerError(const client::ClientOptions& options, const Status& status);
-
-// Prints "grasp_client COMMAND: MESSAGE" on stderr and returns `exit_code`.
-int PrintError(const std::string& command, const std::string& message, int exit_code);
 
 }  // namespace clawplan::cli

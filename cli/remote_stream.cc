@@ -13,6 +13,7 @@
 #include "clawplan/client/planner_client.h"
 #include "clawplan/io/scan_reader.h"
 #include "cli/analysis_flags.h"
+#include "cli/command_line.h"
 #include "cli/remote_analyze.h"
 #include "cli/remote_common.h"
 #include "cli/response_json.h"
@@ -288,12 +289,7 @@ std::size_t SendFiles(const std::vector<fs::path>& files, const StreamArgs& args
 int RunStreamCommand(const std::vector<std::string>& args) {
   flags::FlagParser flags;
   DeclareFlags(flags);
-  if (Status s = flags.Parse(args); !s.ok())
-    return PrintError("stream", s.message(), flags::ExitCodeFor(s));
-  if (flags.Has("help")) {
-    std::fputs(Help().c_str(), stdout);
-    return flags::kExitOk;
-  }
+  if (auto done = ParseCommandFlags("stream", flags, args, Help)) return *done;
   StreamArgs stream_args;
   if (EarlyExit e = ParseStreamArgs(flags, stream_args)) return *e;
   std::vector<fs::path> files;

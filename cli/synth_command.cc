@@ -4,6 +4,7 @@
 
 #include "clawplan/io/scan_reader.h"
 #include "clawplan/synth/synthetic_wall.h"
+#include "cli/command_line.h"
 #include "flags/exit_codes.h"
 #include "flags/flag_parser.h"
 #include "flags/flag_values.h"
@@ -22,21 +23,15 @@ void DeclareFlags(flags::FlagParser& f) {
   f.AddSwitch("help", "show this help");
 }
 
-int Fail(const Status& s) {
-  std::fprintf(stderr, "grasp_client synth: %s\n", s.message().c_str());
-  return flags::ExitCodeFor(s);
-}
+int Fail(const Status& s) { return CommandFailure("synth", s); }
 
 }  // namespace
 
 int RunSynthCommand(const std::vector<std::string>& args) {
   flags::FlagParser f;
   DeclareFlags(f);
-  if (Status s = f.Parse(args); !s.ok()) return Fail(s);
-  if (f.Has("help")) {
-    std::printf("usage: grasp_client synth OUT.xyz [flags]\nflags:\n%s", f.Help().c_str());
-    return flags::kExitOk;
-  }
+  auto help = [&f] { return "usage: grasp_client synth OUT.xyz [flags]\nflags:\n" + f.Help(); };
+  if (auto done = ParseCommandFlags("synth", f, args, help)) return *done;
   if (f.positional().size() != 1) return Fail(InvalidArgument("expected one OUT.xyz"));
   RoughWallOptions o;
   auto count = [&](const char* name, std::size_t& out) -> Status {

@@ -29,59 +29,38 @@ class TileFanOut {
     if (!planned.ok()) return planned.status();
     const TilePlan& plan = *planned;
 
-    std::vector<int> run;
-    for (int t = 0; t < plan.layout.tile_count(); ++t) {
-      const auto& core = plan.tiles[t].core;
-      if (std::find(core.begin(), core.end(), true) != core.end()) run.push_back(t);
-    }
+    const std::vector<int> run = TilesToRun(plan);
     summary_.tiles = static_cast<int>(run.size());
     summary_.halo_m = plan.layout.halo;
     for (int t : run) summary_.tile_points += plan.tiles[t].global.size();
 
-    std::vector<ContactSet> owned(plan.tiles.size());
-    std::vector<Status> errors(plan.tiles.size());
-    std::atomic<std::size_t> next{0};
-    std::atomic<bool> failed{false};
     std::mutex summary_mutex;
-    auto work = [&] {
-      for (std::size_t k = next++; k < run.size() && !failed; k = next++) {
-        const int t = run[k];
-        if (options.should_stop && options.should_stop()) {
-          errors[t] = Cancelled("stopped before tile " + std::to_string(k + 1));
-          failed = true;
-          return;
-        }
-        const grasp::v1::AnalyzeRequest request = api::EncodeTileRequest(points, origin_, plan, t);
-        CallInfo info;
-        Result<grasp::v1::AnalyzeResponse> response = client_.Analyze(request, &info);
-        const std::string which = "tile " + std::to_string(k + 1) + " of " +
-                                  std::to_string(run.size()) +
-                                  (info.peer.empty() ? "" : " (" + info.peer + ")") + ": ";
-        Result<ContactSet> contacts =
-            response.ok()
-                ? api::DecodeTileContacts(response->tile_contacts(), plan.tiles[t].global.size())
-                : Result<ContactSet>(response.status());
-        {
-          std::lock_guard<std::mutex> lock(summary_mutex);
-          summary_.retries += std::max(0, info.attempts - 1);
-          if (response.ok()) ++summary_.tiles_by_server[info.peer];
-        }
-        if (!contacts.ok()) {
-          errors[t] = Status(contacts.status().code(), which + contacts.status().message());
-          failed = true;
-          return;
-        }
-        owned[t] = std::move(contacts).value();
+    auto work = [&](std::size_t k, int t) -> Result<ContactSet> {
+      if (options.should_stop && options.should_stop()) {
+        return Cancelled("stopped before tile " + std::to_string(k + 1));
       }
+      const grasp::v1::AnalyzeRequest request = api::EncodeTileRequest(points, origin_, plan, t);
+      CallInfo info;
+      Result<grasp::v1::AnalyzeResponse> response = client_.Analyze(request, &info);
+      const std::string which = "tile " + std::to_string(k + 1) + " of " +
+                                std::to_string(run.size()) +
+                                (info.peer.empty() ? "" : " (" + info.peer + ")") + ": ";
+      Result<ContactSet> contacts =
+          response.ok()
+              ? api::DecodeTileContacts(response->tile_contacts(), plan.tiles[t].global.size())
+              : Result<ContactSet>(response.status());
+      {
+        std::lock_guard<std::mutex> lock(summary_mutex);
+        summary_.retries += std::max(0, info.attempts - 1);
+        if (response.ok()) ++summary_.tiles_by_server[info.peer];
+      }
+      if (!contacts.ok()) {
+        return Status(contacts.status().code(), which + contacts.status().message());
+      }
+      return contacts;
     };
-    const int workers = std::min<int>(fan_out_.max_in_flight, static_cast<int>(run.size()));
-    std::vector<std::thread> threads;
-    for (int w = 0; w < workers; ++w) threads.emplace_back(work);
-    for (std::thread& th : threads) th.join();
-    for (int t : run) {
-      if (!errors[t].ok()) return errors[t];
-    }
-    ContactSet merged = MergeOwnedContacts(plan, std::move(owned), points.size());
+    Result<ContactSet> merged = RunTiles(plan, run, fan_out_.max_in_flight, work, points.size());
+    if (!merged.ok()) return merged.status();
     summary_.contacts_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return merged;

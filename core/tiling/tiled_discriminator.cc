@@ -148,16 +148,11 @@ Result<ContactSet> FindContactsTiled(PointsView points, const DiscriminatorOptio
     return none;
   }
 
-  const int nt = plan.layout.tile_count();
   TiledStats ts;
-  ts.tiles = nt;
+  ts.tiles = plan.layout.tile_count();
   ts.halo_m = plan.layout.halo;
-  std::vector<int> run;  // tiles with core points, in tile order
-  for (int t = 0; t < nt; ++t) {
-    if (!HasCore(plan.tiles[t])) continue;
-    run.push_back(t);
-    ts.tile_points += plan.tiles[t].global.size();
-  }
+  const std::vector<int> run = TilesToRun(plan);
+  for (int t : run) ts.tile_points += plan.tiles[t].global.size();
   ts.tiles_run = static_cast<int>(run.size());
 
   const int workers = std::min<int>(tiling.concurrent_tiles, static_cast<int>(run.size()));
@@ -165,49 +160,82 @@ Result<ContactSet> FindContactsTiled(PointsView points, const DiscriminatorOptio
   tile_options.on_progress = nullptr;
   if (workers > 1) tile_options.num_threads = 1;
 
-  std::vector<ContactSet> owned(nt);
-  std::vector<Status> errors(nt);
-  std::atomic<std::size_t> next{0}, done{0};
-  std::mutex progress_mutex;
-  auto work = [&] {
-    for (std::size_t k = next++; k < run.size(); k = next++) {
+  // One tile at a time reports progress inside the tile; several report
+  // a tile's end.
+  auto work = [&](std::size_t k, int t) {
+    const TilePoints& tile = plan.tiles[t];
+    std::vector<Eigen::Vector3d> local(tile.global.size());
+    for (std::size_t i = 0; i < local.size(); ++i) local[i] = points[tile.global[i]];
+    DiscriminatorOptions o = tile_options;
+    if (options.on_progress && workers <= 1) {
+      o.on_progress = [&, k](double f) {
+        options.on_progress((static_cast<double>(k) + f) / static_cast<double>(run.size()));
+      };
+    }
+    return FindOwnedContacts(local, tile.core, o);
+  };
+  std::function<void(std::size_t)> on_tile_done;
+  if (options.on_progress && workers > 1) {
+    on_tile_done = [&](std::size_t finished) {
+      options.on_progress(static_cast<double>(finished) / static_cast<double>(run.size()));
+    };
+  }
+  Result<ContactSet> merged = RunTiles(plan, run, workers, work, points.size(), on_tile_done);
+  if (!merged.ok()) return merged.status();
+  if (options.on_progress) options.on_progress(1.0);
+  if (stats) *stats = ts;
+  return merged;
+}
+
+std::vector<int> TilesToRun(const TilePlan& plan) {
+  std::vector<int> run;
+  for (int t = 0; t < static_cast<int>(plan.tiles.size()); ++t) {
+    if (HasCore(plan.tiles[t])) run.push_back(t);
+  }
+  return run;
+}
+
+Result<ContactSet> RunTiles(const TilePlan& plan, const std::vector<int>& run, int workers,
+                            const TileWork& work, std::size_t point_count,
+                            const std::function<void(std::size_t finished)>& on_tile_done) {
+  std::vector<ContactSet> owned(plan.tiles.size());
+  std::vector<Status> errors(plan.tiles.size());
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> failed{false};
+  std::size_t finished = 0;
+  std::mutex done_mutex;
+  // A tile once taken is always run: every tile before the first failed
+  // one was taken before it, so the earliest error is always known.
+  auto worker = [&] {
+    while (!failed) {
+      const std::size_t k = next++;
+      if (k >= run.size()) break;
       const int t = run[k];
-      const TilePoints& tile = plan.tiles[t];
-      std::vector<Eigen::Vector3d> local(tile.global.size());
-      for (std::size_t i = 0; i < local.size(); ++i) local[i] = points[tile.global[i]];
-      DiscriminatorOptions o = tile_options;
-      if (options.on_progress && workers == 1) {
-        o.on_progress = [&, k](double f) {
-          options.on_progress((static_cast<double>(k) + f) / static_cast<double>(run.size()));
-        };
-      }
-      Result<ContactSet> part = FindOwnedContacts(local, tile.core, o);
+      Result<ContactSet> part = work(k, t);
       if (part.ok()) {
         owned[t] = std::move(part).value();
       } else {
         errors[t] = part.status();
+        failed = true;
       }
-      const std::size_t finished = ++done;
-      if (options.on_progress && workers > 1) {
-        std::lock_guard<std::mutex> lock(progress_mutex);
-        options.on_progress(static_cast<double>(finished) / static_cast<double>(run.size()));
+      if (on_tile_done) {
+        std::lock_guard<std::mutex> lock(done_mutex);
+        on_tile_done(++finished);
       }
     }
   };
-  if (workers <= 1) {
-    work();
+  const int threads_wanted = std::min<int>(workers, static_cast<int>(run.size()));
+  if (threads_wanted <= 1) {
+    worker();
   } else {
     std::vector<std::thread> threads;
-    for (int w = 0; w < workers; ++w) threads.emplace_back(work);
+    for (int w = 0; w < threads_wanted; ++w) threads.emplace_back(worker);
     for (std::thread& th : threads) th.join();
   }
   for (int t : run) {
     if (!errors[t].ok()) return errors[t];
   }
-  ContactSet merged = MergeOwnedContacts(plan, std::move(owned), points.size());
-  if (options.on_progress) options.on_progress(1.0);
-  if (stats) *stats = ts;
-  return merged;
+  return MergeOwnedContacts(plan, std::move(owned), point_count);
 }
 
 Result<DiscriminatorResult> DiscriminateTiled(PointsView points,

@@ -23,6 +23,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 #include "clawplan/discriminator/discriminator_3d.h"
@@ -94,6 +95,25 @@ Result<ContactSet> FindOwnedContacts(PointsView points, const std::vector<bool>&
 // Counters as in the header comment (sums over tiles).
 ContactSet MergeOwnedContacts(const TilePlan& plan, std::vector<ContactSet> owned,
                               std::size_t point_count);
+
+// The tiles of `plan` that own at least one point, in tile order: the ones
+// worth running.
+std::vector<int> TilesToRun(const TilePlan& plan);
+
+// One tile's work: FindOwnedContacts of tile run[k] (== t), here or on a
+// server. Called from up to `workers` threads at once.
+using TileWork = std::function<Result<ContactSet>(std::size_t k, int t)>;
+
+// Runs `work` for every tile of `run` on min(workers, run.size()) threads
+// (on the calling thread when that is 1), handing tiles out in `run`
+// order, and merges the answers (MergeOwnedContacts). After the first
+// failure no further tile is started; the error returned is that of the
+// earliest failed tile in `run` order, so the answer does not depend on
+// timing. `on_tile_done(finished)` (optional) runs after each tile with the
+// number finished so far, one call at a time.
+Result<ContactSet> RunTiles(const TilePlan& plan, const std::vector<int>& run, int workers,
+                            const TileWork& work, std::size_t point_count,
+                            const std::function<void(std::size_t finished)>& on_tile_done = {});
 
 // The same result as Discriminate(points, options) (see above), computed
 // per tile (tiling.concurrent_tiles at once). Errors as Discriminate
