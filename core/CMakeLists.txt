@@ -32,7 +32,7 @@ clawplan_core_library(resample
 clawplan_core_library(discriminator
   SOURCES discriminator/contact_finder.cc discriminator/discriminator_3d.cc
           discriminator/discriminator_options.cc discriminator/grasp_evaluation.cc
-          discriminator/point_validation.cc discriminator/radius_grid.cc
+          discriminator/occupancy_grid.cc discriminator/point_validation.cc discriminator/radius_grid.cc
   DEPENDS geometry patch base EXTERNAL Threads::Threads)
 clawplan_core_library(profile
   SOURCES profile/profile.cc profile/datum_interpolation.cc profile/discriminator_2d.cc

@@ -26,6 +26,7 @@
 #include <Eigen/Geometry>
 
 #include "clawplan/discriminator/discriminator_3d.h"
+#include "clawplan/discriminator/occupancy_grid.h"
 #include "discriminator/parallel_chunks.h"
 #include "discriminator/point_validation.h"
 #include "discriminator/radius_grid.h"
@@ -56,10 +57,12 @@ struct Span {
 
 class ContactFinder {
  public:
-  ContactFinder(std::vector<Vec> points, const DiscriminatorOptions& options)
+  ContactFinder(std::vector<Vec> points, const DiscriminatorOptions& options,
+                std::optional<OccupancyGrid> occupancy)
       : P_(std::move(points)),
         r_(options.hook_radius_m),
         tau_(options.tolerance),
+        occupancy_(std::move(occupancy)),
         include_boundary_(options.include_boundary),
         options_(options),
         grid_(PointsView(P_), 2 * r_ * (1 + tau_) * (1 + 1e-6)) {
@@ -171,8 +174,11 @@ class ContactFinder {
 
   bool IsBoundary(const Vec& o) const {
     const double margin = r_ * (1 - tau_);
-    return o.x() < box_.x_min + margin || o.x() > box_.x_max - margin ||
-           o.y() < box_.y_min + margin || o.y() > box_.y_max - margin;
+    if (o.x() < box_.x_min + margin || o.x() > box_.x_max - margin || o.y() < box_.y_min + margin ||
+        o.y() > box_.y_max - margin) {
+      return true;
+    }
+    return occupancy_ && occupancy_->NearEmptyCell(o.x(), o.y(), margin);
   }
 
   void ReportProgress() {
@@ -460,6 +466,7 @@ class ContactFinder {
 
   std::vector<Vec> P_;
   double r_, tau_;
+  const std::optional<OccupancyGrid> occupancy_;
   bool include_boundary_;
   const DiscriminatorOptions& options_;
   RadiusGrid grid_;
@@ -484,9 +491,15 @@ Result<ContactSet> FindContacts(PointsView points, const DiscriminatorOptions& o
                            " m is beyond the supported magnitude of 1e50 m");
   }
   CLAWPLAN_RETURN_IF_ERROR(ValidateDiscriminatorPoints(points));
+  std::optional<OccupancyGrid> occupancy;
+  if (options.occupancy_cell_m > 0 && points.size() > 0) {
+    Result<OccupancyGrid> grid = OccupancyGrid::Build(points, options.occupancy_cell_m);
+    if (!grid.ok()) return grid.status();
+    occupancy = std::move(grid).value();
+  }
   std::vector<Vec> copy(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) copy[i] = points[i];
-  ContactFinder finder(std::move(copy), options);
+  ContactFinder finder(std::move(copy), options, std::move(occupancy));
   return finder.Run();
 }
 

@@ -37,6 +37,10 @@ Status ValidateDiscriminatorOptions(const DiscriminatorOptions& o) {
       return InvalidArgument("footprint must have finite bounds with min <= max");
     }
   }
+  if (!(std::isfinite(o.occupancy_cell_m) && o.occupancy_cell_m >= 0)) {
+    return InvalidArgument("occupancy_cell_m must be finite and >= 0 (got " +
+                           NumberText(o.occupancy_cell_m) + ")");
+  }
   if (o.num_threads < 0) {
     return InvalidArgument("num_threads must be >= 0 (got " + std::to_string(o.num_threads) + ")");
   }

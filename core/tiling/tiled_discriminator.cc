@@ -34,12 +34,19 @@ bool HasCore(const TilePoints& tile) {
   return std::find(tile.core.begin(), tile.core.end(), true) != tile.core.end();
 }
 
+// A tile sees only its halo, not the whole cloud's occupancy grid.
+Status OccupancyNotTiled() {
+  return InvalidArgument(
+      "occupancy_cell_m: the occupancy footprint is not available with tiled discrimination yet");
+}
+
 }  // namespace
 
 Result<TilePlan> PlanTiles(PointsView points, const DiscriminatorOptions& options,
                            const TilingOptions& tiling) {
   CLAWPLAN_RETURN_IF_ERROR(ValidateDiscriminatorOptions(options));
   CLAWPLAN_RETURN_IF_ERROR(ValidateTiling(tiling));
+  if (options.occupancy_cell_m > 0) return OccupancyNotTiled();
   // FindContacts' own limits, checked here to name the global index.
   CLAWPLAN_RETURN_IF_ERROR(ValidateDiscriminatorPoints(points));
   const double r = options.hook_radius_m, tau = options.tolerance;
@@ -64,6 +71,7 @@ Result<ContactSet> FindOwnedContacts(PointsView points, const std::vector<bool>&
   if (!options.footprint) {
     return InvalidArgument("tile: the whole cloud's footprint must be given");
   }
+  if (options.occupancy_cell_m > 0) return OccupancyNotTiled();
   if (owned.size() != points.size()) {
     return InvalidArgument("tile: " + std::to_string(owned.size()) + " ownership flags for " +
                            std::to_string(points.size()) + " points");

@@ -63,10 +63,49 @@ OracleResult BruteForceDiscriminate(const std::vector<Vec>& P,
       box.y_max = std::max(box.y_max, p.y());
     }
   }
+  // Spec step 5, occupancy footprint: cells of side c anchored at the
+  // bounding box's (x_min, y_min) of P, occupied when they hold a point.
+  const double c = options.occupancy_cell_m;
+  double ax = 0, ay = 0;
+  std::set<std::pair<long, long>> occupied;
+  if (c > 0 && n > 0) {
+    ax = P[0].x();
+    ay = P[0].y();
+    for (const Vec& p : P) {
+      ax = std::min(ax, p.x());
+      ay = std::min(ay, p.y());
+    }
+    for (const Vec& p : P) {
+      occupied.insert({static_cast<long>(std::floor((p.x() - ax) / c)),
+                       static_cast<long>(std::floor((p.y() - ay) / c))});
+    }
+  }
+  // Some empty cell has its closest point at distance < r(1 - tau) from
+  // o_xy: every cell within ceil(r / c) + 2 cells of o's is looked at.
+  auto near_empty_cell = [&](const Vec& o) {
+    const double reach = r * (1 - tau);
+    const long ci = static_cast<long>(std::floor((o.x() - ax) / c));
+    const long cj = static_cast<long>(std::floor((o.y() - ay) / c));
+    const long k = static_cast<long>(std::ceil(r / c)) + 2;
+    for (long j = cj - k; j <= cj + k; ++j) {
+      for (long i = ci - k; i <= ci + k; ++i) {
+        if (occupied.count({i, j})) continue;
+        const double x0 = ax + static_cast<double>(i) * c, x1 = ax + static_cast<double>(i + 1) * c;
+        const double y0 = ay + static_cast<double>(j) * c, y1 = ay + static_cast<double>(j + 1) * c;
+        const double dx = std::max({0.0, x0 - o.x(), o.x() - x1});
+        const double dy = std::max({0.0, y0 - o.y(), o.y() - y1});
+        if (dx * dx + dy * dy < reach * reach) return true;
+      }
+    }
+    return false;
+  };
   auto is_boundary = [&](const Vec& o) {
     const double margin = r * (1 - tau);
-    return o.x() < box.x_min + margin || o.x() > box.x_max - margin || o.y() < box.y_min + margin ||
-           o.y() > box.y_max - margin;
+    if (o.x() < box.x_min + margin || o.x() > box.x_max - margin || o.y() < box.y_min + margin ||
+        o.y() > box.y_max - margin) {
+      return true;
+    }
+    return c > 0 && near_empty_cell(o);
   };
 
   const double max_side = 2 * r * (1 + tau);

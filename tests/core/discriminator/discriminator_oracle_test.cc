@@ -33,6 +33,7 @@ struct Params {
   double r;
   double theta_min_deg;
   bool include_boundary;
+  double occupancy_cell_m = 0;  // 0: bounding-box footprint only
 };
 
 // Compares fast and oracle on one cloud; returns the number of contactable
@@ -45,6 +46,7 @@ std::size_t ExpectSameAsOracle(const std::vector<Eigen::Vector3d>& points, const
   options.drag_directions = ClawDragDirections();
   options.drag_directions.push_back(Eigen::Vector3d(0.3, -1, 0.2));
   options.include_boundary = p.include_boundary;
+  options.occupancy_cell_m = p.occupancy_cell_m;
   options.num_threads = threads;
 
   const oracle::OracleResult expected = oracle::BruteForceDiscriminate(points, options);
@@ -123,6 +125,58 @@ TEST(DiscriminatorOracle, FootprintRectangleMatchesOracle) {
   EXPECT_EQ(expected.boundary_contacts, got->summary.contact.boundary_contacts);
   EXPECT_EQ(expected.directions[0].graspable_points, got->directions[0].graspable_points);
   EXPECT_EQ(expected.contactable_triangles.size(), got->summary.contactable_triangles);
+}
+
+// `points` without those within `radius` of the centre of their x-y
+// bounding box shifted by (fx, fy) times its size: a hole in the scan.
+std::vector<Eigen::Vector3d> WithHole(const std::vector<Eigen::Vector3d>& points, double fx,
+                                      double fy, double radius) {
+  Eigen::Vector2d lo = points[0].head<2>(), hi = lo;
+  for (const auto& p : points) {
+    lo = lo.cwiseMin(p.head<2>());
+    hi = hi.cwiseMax(p.head<2>());
+  }
+  const Eigen::Vector2d centre = lo + (hi - lo).cwiseProduct(Eigen::Vector2d(fx, fy));
+  std::vector<Eigen::Vector3d> kept;
+  for (const auto& p : points) {
+    if ((p.head<2>() - centre).norm() >= radius) kept.push_back(p);
+  }
+  return kept;
+}
+
+// The occupancy footprint (spec step 5) on clouds with holes and ragged
+// edges: every set equal to the oracle's, and the rule must have bitten
+// (more boundary contacts than with the bounding box alone).
+TEST(DiscriminatorOracle, OccupancyFootprintMatchesOracleOnHoles) {
+  std::size_t cases = 0, bitten = 0;
+  for (CaseKind kind : kKinds) {
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      const test_support::OracleCase c = MakeOracleCase(kind, seed);
+      const std::vector<Eigen::Vector3d> holed = WithHole(c.points, 0.4, 0.55, 9e-6);
+      const std::vector<Eigen::Vector3d> ragged = WithHole(c.points, 1.0, 0.0, 20e-6);
+      for (const auto* cloud : {&holed, &ragged}) {
+        if (cloud->size() < 3) continue;
+        for (const double cell : {3e-6, 5e-6, 8.5e-6}) {
+          for (const bool include : {false, true}) {
+            const Params p{10e-6, 40, include, cell};
+            const std::string label =
+                c.name + (cloud == &holed ? " hole" : " corner") + " cell=" + std::to_string(cell);
+            ExpectSameAsOracle(*cloud, p, label);
+            DiscriminatorOptions plain, occupied;
+            occupied.occupancy_cell_m = cell;
+            auto a = Discriminate(*cloud, plain);
+            auto b = Discriminate(*cloud, occupied);
+            ASSERT_TRUE(a.ok() && b.ok()) << label;
+            EXPECT_GE(b->summary.contact.boundary_contacts, a->summary.contact.boundary_contacts);
+            bitten += b->summary.contact.boundary_contacts > a->summary.contact.boundary_contacts;
+            ++cases;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GE(cases, 200u);
+  EXPECT_GE(bitten, cases / 2);
 }
 
 // Translating by multiples of 2^-30 m keeps every coordinate exact, so

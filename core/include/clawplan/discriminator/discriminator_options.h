@@ -43,6 +43,14 @@ struct DiscriminatorOptions {
   // contact.
   std::optional<FootprintRect> footprint;
 
+  // Occupancy footprint (spec step 5, OccupancyGrid in occupancy_grid.h):
+  // cell side c in metres, > 0, or 0 (default) for none. With it a contact
+  // is also a boundary contact when an empty cell of the cloud's occupancy
+  // grid comes closer than r*(1 - tau) to its centre, so no contact is
+  // placed over a hole or a ragged edge of the scan. The grid is always the
+  // whole cloud's, anchored at its bounding box, whatever `footprint` says.
+  double occupancy_cell_m = 0;
+
   // Count boundary contacts as ordinary contacts (spec step 5, "unless the
   // caller asks to include them"). Default: excluded, counted apart.
   bool include_boundary = false;
@@ -63,7 +71,8 @@ struct DiscriminatorOptions {
 // OK, or INVALID_ARGUMENT naming the offending field: hook_radius_m not
 // finite or <= 0, theta_min_rad outside [0, pi/2) or NaN, a drag direction
 // zero or non-finite, tolerance outside [0, 1e-3], a footprint with
-// non-finite or inverted bounds, num_threads < 0.
+// non-finite or inverted bounds, occupancy_cell_m negative or not finite,
+// num_threads < 0.
 Status ValidateDiscriminatorOptions(const DiscriminatorOptions& options);
 
 // The paper's friction link (Eq. 1), offered as a way to choose theta_min.

@@ -71,7 +71,8 @@ struct TilePlan {
 
 // Validates `options` (as FindContacts does: non-finite coordinates name the
 // global index) and `tiling`, and splits `points`. INVALID_ARGUMENT for bad
-// options.
+// options, and for options.occupancy_cell_m > 0 (a tile does not see the
+// whole cloud's occupancy grid; not offered with tiling yet).
 Result<TilePlan> PlanTiles(PointsView points, const DiscriminatorOptions& options,
                            const TilingOptions& tiling);
 
