@@ -46,10 +46,10 @@ case "$mode" in
     build_targets=(all)
     test_dirs=(.)
     # Excluded: ServiceAnalyze.DeadlineStopsTheWorkPromptly asserts that the
-    # server burns at most 0.1 s of CPU after a deadline, a budget for the
-    # optimized build: under ASan every work chunk between two cancellation
-    # polls is 2-3x slower (measured 0.14 s), so it fails on timing, not on
-    # a sanitizer report. (python_client stays in: Debian's python3 imports
+    # server burns at most 0.3 s of CPU after a deadline, a budget for the
+    # optimized build: under ASan every step between two cancellation polls
+    # is 2-3x slower, so on a loaded machine it would fail on timing, not
+    # on a sanitizer report. (python_client stays in: Debian's python3 imports
     # the uninstrumented grpcio and only spawns our instrumented
     # grasp_server, so it needs no LD_PRELOAD of the ASan runtime.)
     exclude="^ServiceAnalyze\.DeadlineStopsTheWorkPromptly$"

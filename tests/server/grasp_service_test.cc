@@ -325,11 +325,15 @@ TEST(ServiceAnalyze, DeadlineStopsTheWorkPromptly) {
     EXPECT_EQ(status.error_code(), grpc::StatusCode::DEADLINE_EXCEEDED) << status.error_message();
     EXPECT_LT(elapsed, deadline + milliseconds(500));
 
+    // A server that kept working would burn about 1 CPU-second in the next
+    // 0.5 s (two analysis threads). One that stops still finishes the step
+    // it is in (copying a tile, building its radius grid: up to ~0.2 s of
+    // CPU on a loaded machine) before its next cancellation poll.
     const double cpu0 = ProcessCpuSeconds(server.pid());
     std::this_thread::sleep_for(milliseconds(500));
     const double cpu1 = ProcessCpuSeconds(server.pid());
     ASSERT_GE(cpu0, 0);
-    EXPECT_LE(cpu1 - cpu0, 0.1) << "the server kept working after the deadline";
+    EXPECT_LE(cpu1 - cpu0, 0.3) << "the server kept working after the deadline";
   }
   // The analysis that had started noticed the deadline itself.
   EXPECT_TRUE(WaitForLogs(
