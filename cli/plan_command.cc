@@ -36,7 +36,10 @@ void DeclareFlags(flags::FlagParser& f) {
   f.AddValue("yaw-step", "DEG", "yaw step of the search (default 5)");
   f.AddValue("step", "LEN", "grid step of the claw centres (default stroke / 8)");
   f.AddValue("top", "K", "poses reported (default 5)");
-  f.AddValue("min-separation", "LEN", "minimum distance between reported centres (default stroke)");
+  f.AddValue("min-separation", "LEN",
+             "minimum distance between reported centres, 0 for none (default stroke)");
+  f.AddSwitch("return-infeasible",
+              "also report the best infeasible poses, after the feasible ones");
   f.AddValue("safety-factor", "S", "holding force must exceed weight x S (default 2)");
   f.AddValue("json", "OUT", "write poses, per-claw details and summary as JSON ('-' = stdout)");
   f.AddValue("svg", "OUT.svg", "graspability map with the best poses drawn");
@@ -210,7 +213,7 @@ Status CheckPlanArguments(const flags::FlagParser& flags) {
 }
 
 // The planner's options from the plan flags (--yaw-range, --yaw-step,
-// --step, --top, --min-separation, --safety-factor) and the analysis's
+// --step, --top, --min-separation, --return-infeasible, --safety-factor) and the analysis's
 // threads and tolerance; validated.
 Result<PosePlannerOptions> ParsePlannerFlags(const flags::FlagParser& flags,
                                              const AnalysisOptions& analysis) {
@@ -240,8 +243,8 @@ Result<PosePlannerOptions> ParsePlannerFlags(const flags::FlagParser& flags,
   if (auto v = flags.Get("min-separation")) {
     Result<double> s = flags::ParseLengthFlag("min-separation", *v);
     if (!s.ok()) return s.status();
-    if (!(*s > 0)) return InvalidArgument("--min-separation must be > 0 (got '" + *v + "')");
-    options.nms_min_distance_m = *s;
+    if (!(*s >= 0)) return InvalidArgument("--min-separation must be >= 0 (got '" + *v + "')");
+    options.nms_min_distance_m = *s > 0 ? *s : kNoMinimumSeparation;
   }
   if (auto v = flags.Get("safety-factor")) {
     Result<double> s = ParseNumber(*v, "--safety-factor");
@@ -249,6 +252,7 @@ Result<PosePlannerOptions> ParsePlannerFlags(const flags::FlagParser& flags,
     if (!(*s >= 1)) return InvalidArgument("--safety-factor must be >= 1 (got '" + *v + "')");
     options.safety_factor = *s;
   }
+  options.return_infeasible = flags.Has("return-infeasible");
   options.num_threads = analysis.discriminator.num_threads;
   options.discriminator_tolerance = analysis.discriminator.tolerance;
   CLAWPLAN_RETURN_IF_ERROR(ValidatePosePlannerOptions(options));

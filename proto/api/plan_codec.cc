@@ -193,7 +193,7 @@ Result<PlanJob> DecodePlanJob(const grasp::v1::ClawModel& claw, const grasp::v1:
       return FieldOutOfRange(p + "min_separation_m", "finite and >= 0", s.min_separation_m());
     }
     // The core reads 0 as "stroke_m"; a wire 0 means no suppression.
-    o.nms_min_distance_m = s.min_separation_m() > 0 ? s.min_separation_m() : 1e-300;
+    o.nms_min_distance_m = s.min_separation_m() > 0 ? s.min_separation_m() : kNoMinimumSeparation;
   }
   if (s.has_min_longitudinal_hooks()) {
     if (s.min_longitudinal_hooks() < 1) {

@@ -2,6 +2,7 @@
 // files, exit codes and messages, and JSON equal to the library's answer.
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -22,8 +23,8 @@ namespace {
 
 namespace fs = std::filesystem;
 using test_support::CommandRun;
-using ::testing::HasSubstr;
 using test_support::ReadFile;
+using ::testing::HasSubstr;
 
 class GraspClientTest : public ::testing::Test {
  protected:
@@ -353,6 +354,39 @@ TEST_F(GraspClientTest, PlanOnFlatWallSaysWhyThereIsNoPose) {
   const std::string picture = ReadFile(svg);
   EXPECT_EQ(picture.rfind("<svg", 0), 0u);
   EXPECT_THAT(picture, ::testing::Not(HasSubstr("id=\"poses\"")));
+}
+
+// What the API offers, the CLI offers: infeasible poses on request (after
+// the feasible ones: none here), and no minimum separation with 0.
+TEST_F(GraspClientTest, PlanReturnsInfeasiblePosesAndTakesMinSeparationZero) {
+  PlaneWallOptions o;
+  o.nx = o.ny = 72;
+  const PointPatch flat = MakePlaneWall(o);
+  std::ostringstream s;
+  s.precision(17);
+  for (const auto& p : flat.points)
+    s << p.x() * 1e6 << " " << p.y() * 1e6 << " " << p.z() * 1e6 << "\n";
+  const std::string wall = dir_.Write("flat.xyz", s.str());
+  const std::string claw = dir_.Write("claw.json", kSmallClawJson);
+  const std::string json = dir_.File("infeasible.json");
+  const std::string flags = " --local --units um --threads 2 --step 4um --claw " + claw;
+  const CommandRun r = Exec("plan " + wall + flags +
+                            " --return-infeasible --min-separation 0 --top 4 --json " + json);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json doc = nlohmann::json::parse(ReadFile(json));
+  ASSERT_EQ(doc["poses"].size(), 4u);
+  for (const auto& pose : doc["poses"]) EXPECT_FALSE(pose["feasible"].get<bool>());
+  // Separation 0: neighbouring grid centres may both be reported.
+  double closest = 1e9;
+  for (std::size_t i = 0; i < doc["poses"].size(); ++i) {
+    for (std::size_t j = i + 1; j < doc["poses"].size(); ++j) {
+      const double dx = doc["poses"][i]["x_m"].get<double>() - doc["poses"][j]["x_m"].get<double>();
+      const double dy = doc["poses"][i]["y_m"].get<double>() - doc["poses"][j]["y_m"].get<double>();
+      closest = std::min(closest, std::hypot(dx, dy));
+    }
+  }
+  EXPECT_LT(closest, 4e-5);  // closer than the default separation (the stroke)
+  EXPECT_EQ(Exec("plan " + wall + flags + " --min-separation -1").exit_code, 2);
 }
 
 TEST_F(GraspClientTest, PlanRejectsABadClawFileNamingFileAndKey) {

@@ -72,6 +72,10 @@ struct PositionRange {
   double x_min = 0, x_max = 0, y_min = 0, y_max = 0;  // metres, inclusive
 };
 
+// nms_min_distance_m for "no minimum distance between reported poses":
+// positive (0 means the default, stroke_m) and below any real distance.
+inline constexpr double kNoMinimumSeparation = 1e-300;
+
 struct PosePlannerOptions {
   // Claw centres searched; default: the x-y bounding box of the points.
   std::optional<PositionRange> position_range;
@@ -98,6 +102,8 @@ struct PosePlannerOptions {
   double coverage_cell_m = 0;
   // Poses returned (>= 1) and their minimum centre distance (metres, >= 0);
   // nms_min_distance_m 0 (default) = stroke_m; a negative value is invalid.
+  // kNoMinimumSeparation keeps poses at any distance (what the API's and
+  // the CLI's "min separation 0" mean).
   int top_k = 5;
   double nms_min_distance_m = 0;
   // Also return the best infeasible poses (after every feasible one).
