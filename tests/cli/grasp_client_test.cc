@@ -281,6 +281,19 @@ std::string TwoBandWallXyz(int n, double up, double down, double width = 24e-6, 
   return out.str();
 }
 
+// A flat 72 x 72 wall at 4 µm (284 µm: room for the 200 µm claw with its
+// stroke, and no graspable ground), as XYZ in micrometres.
+std::string FlatWallXyz() {
+  PlaneWallOptions o;
+  o.nx = o.ny = 72;
+  const PointPatch flat = MakePlaneWall(o);
+  std::ostringstream s;
+  s.precision(17);
+  for (const auto& p : flat.points)
+    s << p.x() * 1e6 << " " << p.y() * 1e6 << " " << p.z() * 1e6 << "\n";
+  return s.str();
+}
+
 constexpr char kPlanFlags[] =
     " --local --units um --threads 2 --step 4um --min-separation 20um --top 3";
 
@@ -334,14 +347,7 @@ TEST_F(GraspClientTest, PlanOnTwoBandWallFindsPosesCatchingOnBothBands) {
 }
 
 TEST_F(GraspClientTest, PlanOnFlatWallSaysWhyThereIsNoPose) {
-  PlaneWallOptions o;
-  o.nx = o.ny = 72;  // 284 µm: room for the 200 µm claw with its stroke
-  const PointPatch flat = MakePlaneWall(o);
-  std::ostringstream s;
-  s.precision(17);
-  for (const auto& p : flat.points)
-    s << p.x() * 1e6 << " " << p.y() * 1e6 << " " << p.z() * 1e6 << "\n";
-  const std::string wall = dir_.Write("flat.xyz", s.str());
+  const std::string wall = dir_.Write("flat.xyz", FlatWallXyz());
   const std::string claw = dir_.Write("claw.json", kSmallClawJson);
   const std::string json = dir_.File("flat.json"), svg = dir_.File("flat.svg");
   const CommandRun r =
@@ -359,14 +365,7 @@ TEST_F(GraspClientTest, PlanOnFlatWallSaysWhyThereIsNoPose) {
 // What the API offers, the CLI offers: infeasible poses on request (after
 // the feasible ones: none here), and no minimum separation with 0.
 TEST_F(GraspClientTest, PlanReturnsInfeasiblePosesAndTakesMinSeparationZero) {
-  PlaneWallOptions o;
-  o.nx = o.ny = 72;
-  const PointPatch flat = MakePlaneWall(o);
-  std::ostringstream s;
-  s.precision(17);
-  for (const auto& p : flat.points)
-    s << p.x() * 1e6 << " " << p.y() * 1e6 << " " << p.z() * 1e6 << "\n";
-  const std::string wall = dir_.Write("flat.xyz", s.str());
+  const std::string wall = dir_.Write("flat.xyz", FlatWallXyz());
   const std::string claw = dir_.Write("claw.json", kSmallClawJson);
   const std::string json = dir_.File("infeasible.json");
   const std::string flags = " --local --units um --threads 2 --step 4um --claw " + claw;
