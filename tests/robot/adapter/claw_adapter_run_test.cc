@@ -164,6 +164,18 @@ TEST(ClawAdapterCreateTest, RefusesBadOptionsAndMissingFiles) {
   EXPECT_EQ(ClawAdapter::Create(bad, driver(), sink).status().code(), StatusCode::kDataLoss);
 }
 
+// An adapter on the planner at `server`, scanning the test wall once, with
+// a 10 ms tick, driving `plant` through a SimulatedClawDriver.
+Result<std::unique_ptr<ClawAdapter>> AdapterOverPlant(const std::string& server,
+                                                      const test_support::TempDir& dir,
+                                                      claw::SimulatedPlant& plant, Events& events) {
+  ClawAdapter::Options o;
+  o.server = server;
+  o.scans = WriteWall(dir);
+  o.tick_period = 10ms;
+  return ClawAdapter::Create(o, std::make_unique<claw::SimulatedClawDriver>(&plant), events.Sink());
+}
+
 TEST(ClawAdapterRunTest, ScanPlanGraspHoldReleaseThenEndOfInput) {
   test_support::TempDir dir;
   test_support::ServerProcess server(GRASP_SERVER, {});
@@ -171,13 +183,9 @@ TEST(ClawAdapterRunTest, ScanPlanGraspHoldReleaseThenEndOfInput) {
   claw::SimulatedPlant plant;
   ASSERT_TRUE(plant.StartRealTime(5ms, 1.0).ok());
 
-  ClawAdapter::Options o;
-  o.server = server.address();
-  o.scans = WriteWall(dir);
-  o.tick_period = 10ms;
   Events events;
   Result<std::unique_ptr<ClawAdapter>> adapter =
-      ClawAdapter::Create(o, std::make_unique<claw::SimulatedClawDriver>(&plant), events.Sink());
+      AdapterOverPlant(server.address(), dir, plant, events);
   ASSERT_TRUE(adapter.ok()) << adapter.status().ToString();
   LineFeed feed;
   std::istream commands(&feed);
@@ -237,13 +245,9 @@ TEST(ClawAdapterRunTest, StopLeavesAHoldingClawHolding) {
   test_support::TempDir dir;
   claw::SimulatedPlant plant;
   ASSERT_TRUE(plant.StartRealTime(5ms, 1.0).ok());
-  ClawAdapter::Options o;
-  o.server = "127.0.0.1:1";  // nothing listens there
-  o.scans = WriteWall(dir);
-  o.tick_period = 10ms;
   Events events;
   Result<std::unique_ptr<ClawAdapter>> adapter =
-      ClawAdapter::Create(o, std::make_unique<claw::SimulatedClawDriver>(&plant), events.Sink());
+      AdapterOverPlant("127.0.0.1:1", dir, plant, events);  // nothing listens there
   ASSERT_TRUE(adapter.ok()) << adapter.status().ToString();
   LineFeed feed;
   std::istream commands(&feed);
