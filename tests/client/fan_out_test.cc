@@ -158,10 +158,13 @@ TEST(FanOutTest, KillingOneOfThreeServersMidRunKeepsTheResultExact) {
   std::thread killer([&] {
     while (!stop) {
       const std::string logs = victim.Logs();
-      // A tile answered, and another one admitted and not yet answered.
+      // Two tiles answered, and another one admitted and not yet answered.
+      // (The server logs a call before its answer reaches the client: after
+      // one logged tile the client may not have that answer yet; by the
+      // second, the first one's has long arrived.)
       const std::size_t started = Count(logs, "admitted rpc=Analyze");
       const std::size_t finished = Count(logs, "tile=yes");
-      if (finished >= 1 && started > finished) {
+      if (finished >= 2 && started > finished) {
         victim.SignalAndWait(SIGKILL, std::chrono::seconds(5));
         killed = true;
         return;
