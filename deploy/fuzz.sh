@@ -4,7 +4,9 @@
 #   deploy/fuzz.sh TARGET SECONDS    build (if needed) and fuzz TARGET for
 #                                    SECONDS from a fresh copy of its seed
 #                                    corpus and regressions
-#   deploy/fuzz.sh --smoke [SECONDS] every target for SECONDS each (default 60)
+#   deploy/fuzz.sh --smoke [SECONDS] every target for SECONDS each (default 60),
+#                                    from seed CLAWPLAN_FUZZ_SEED (default 1;
+#                                    0 = a random seed each run)
 #   deploy/fuzz.sh --list            the targets
 #   deploy/fuzz.sh --build           only configure + build them
 #   deploy/fuzz.sh --regressions     build, then ctest the seed corpora and
@@ -52,9 +54,13 @@ configure_and_build() {
   cmake --build "$build" -j "$jobs" --target "$@"
 }
 
-# fuzz_one TARGET SECONDS: 0 when the run ended without a finding.
+# fuzz_one TARGET SECONDS [SEED]: 0 when the run ended without a finding.
+# SEED fixes libFuzzer's mutation sequence, so a smoke run explores the same
+# inputs on every machine (only how far it gets in SECONDS varies); without
+# it (or with 0) libFuzzer picks a new seed each run, which is what long runs
+# want.
 fuzz_one() {
-  local target="$1" seconds="$2"
+  local target="$1" seconds="$2" seed="${3:-0}"
   local work="$build/fuzz-work/$target"
   rm -rf "$work/corpus"
   mkdir -p "$work/corpus" "$work/artifacts"
@@ -67,7 +73,7 @@ fuzz_one() {
   # -timeout: one input may take 10 s; -rss_limit_mb: 2 GiB; findings
   # (crash, leak, timeout, OOM) stop the run with a non-zero status.
   "$build/tests/fuzz/$target" "$work/corpus" \
-    -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+    -max_total_time="$seconds" -seed="$seed" -timeout=10 -rss_limit_mb=2048 \
     -max_len="${MAX_LEN[$target]}" -print_final_stats=1 \
     -artifact_prefix="$work/artifacts/" >"$log" 2>&1 || status=$?
   local done_line
@@ -80,7 +86,9 @@ fuzz_one() {
     grep -E 'ERROR|SUMMARY|invariant|Test unit written|runtime error' "$log" | head -20 >&2 || true
     return "$status"
   fi
-  echo "$target: ok, ${seconds}s, ${eps:-?} exec/s; final: $done_line"
+  local seed_line
+  seed_line="$(grep -E '^INFO: Seed: [0-9]+' "$log" | head -1 | awk '{print $3}' || true)"
+  echo "$target: ok, ${seconds}s, seed ${seed_line:-?}, ${eps:-?} exec/s; final: $done_line"
   return 0
 }
 
@@ -100,7 +108,7 @@ case "${1:-}" in
     configure_and_build fuzzers
     failed=()
     for t in "${TARGETS[@]}"; do
-      fuzz_one "$t" "$seconds" || failed+=("$t")
+      fuzz_one "$t" "$seconds" "${CLAWPLAN_FUZZ_SEED:-1}" || failed+=("$t")
     done
     if [[ ${#failed[@]} -gt 0 ]]; then
       echo "fuzz smoke: findings in ${failed[*]}" >&2

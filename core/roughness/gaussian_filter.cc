@@ -31,7 +31,11 @@ Status CheckSampling(double spacing_m, double cutoff_m, const char* what) {
 
 // Discrete kernel for uniform spacing: weights k[m + h] = s(m * spacing),
 // m in [-h, h], normalised to unit sum, plus its prefix sums (prefix[i] =
-// k[0] + ... + k[i-1]) for renormalisation at the ends.
+// k[0] + ... + k[i-1]) for renormalisation at the ends. h is capped at
+// samples - 1: a row of that many samples never reads a weight further out,
+// and every output is renormalised by the weights it read, so the cap changes
+// no result; it bounds the kernel when the cut-off is huge against the spacing
+// (a cut-off of 1e80 spacings would otherwise size the kernel past size_t).
 struct UniformKernel {
   std::vector<double> weights;
   std::vector<double> prefix;
@@ -40,9 +44,11 @@ struct UniformKernel {
   double Sum(std::size_t a, std::size_t b) const { return prefix[b + 1] - prefix[a]; }
 };
 
-UniformKernel MakeUniformKernel(double spacing_m, double cutoff_m) {
+UniformKernel MakeUniformKernel(double spacing_m, double cutoff_m, std::size_t samples) {
   UniformKernel k;
-  k.half = static_cast<std::size_t>(std::floor(kGaussianSupportCutoffs * cutoff_m / spacing_m));
+  const double half = std::floor(kGaussianSupportCutoffs * cutoff_m / spacing_m);
+  const std::size_t max_half = samples - 1;
+  k.half = half < static_cast<double>(max_half) ? static_cast<std::size_t>(half) : max_half;
   k.weights.resize(2 * k.half + 1);
   double total = 0;
   for (std::size_t i = 0; i < k.weights.size(); ++i) {
@@ -124,7 +130,7 @@ Result<std::vector<double>> GaussianProfileMeanLine(std::span<const double> posi
     uniform = std::fabs(gap - mean_gap) <= 1e-6 * mean_gap;
   }
   if (uniform) {
-    const UniformKernel k = MakeUniformKernel(mean_gap, cutoff_m);
+    const UniformKernel k = MakeUniformKernel(mean_gap, cutoff_m, n);
     ConvolveRow(heights_m.data(), n, k, out.data());
     return out;
   }
@@ -190,7 +196,7 @@ Result<std::vector<double>> GaussianArealMeanSurface(std::span<const double> hei
 
   // Rows (along x).
   std::vector<double> rows(heights_m.size());
-  const UniformKernel kx = MakeUniformKernel(spacing_x_m, cutoff_m);
+  const UniformKernel kx = MakeUniformKernel(spacing_x_m, cutoff_m, width);
   for (std::size_t r = 0; r < height; ++r) {
     ConvolveRow(heights_m.data() + r * width, width, kx, rows.data() + r * width);
   }
@@ -198,7 +204,7 @@ Result<std::vector<double>> GaussianArealMeanSurface(std::span<const double> hei
   // Columns (along y): accumulate whole rows, which is cache friendly; the
   // normalisation depends on the output row only.
   std::vector<double> out(heights_m.size(), 0.0);
-  const UniformKernel ky = MakeUniformKernel(spacing_y_m, cutoff_m);
+  const UniformKernel ky = MakeUniformKernel(spacing_y_m, cutoff_m, height);
   const std::size_t h = ky.half;
   for (std::size_t j = 0; j < height; ++j) {
     const std::size_t lo = j >= h ? j - h : 0;

@@ -167,6 +167,30 @@ TEST(GaussianFilterTest, ProfileRejectsBadInput) {
             StatusCode::kInvalidArgument);
 }
 
+// A cut-off of ~1e80 sample spacings (found by analyze_request_fuzzer: it
+// sized the kernel past size_t) is a valid request: every weight the row can
+// read is then ~1/a, so the mean line is the plain mean of the row.
+TEST(GaussianFilterTest, HugeCutoffAgainstSpacingGivesTheRowMean) {
+  const double spacing = 1e-85;
+  std::vector<double> u, z;
+  double sum = 0;
+  for (int i = 0; i < 50; ++i) {
+    u.push_back(i * spacing);
+    z.push_back(1e-6 * i);
+    sum += z.back();
+  }
+  Result<std::vector<double>> mean = GaussianProfileMeanLine(u, z, 1e-3);
+  ASSERT_TRUE(mean.ok()) << mean.status().ToString();
+  for (double m : *mean) EXPECT_NEAR(m, sum / 50, 1e-18);
+
+  std::vector<double> grid(6 * 5);
+  for (std::size_t i = 0; i < grid.size(); ++i) grid[i] = 1e-7 * static_cast<double>(i);
+  Result<std::vector<double>> areal =
+      GaussianArealMeanSurface(grid, 6, 5, spacing, 2 * spacing, 1e-3);
+  ASSERT_TRUE(areal.ok()) << areal.status().ToString();
+  for (double m : *areal) EXPECT_NEAR(m, 1e-7 * 14.5, 1e-18);
+}
+
 // Areal: separable product of the profile kernels is the isotropic areal
 // Gaussian, so a wave of wavelength lambda_c in any direction transmits 50 %.
 TEST(GaussianArealFilterTest, HalfAmplitudeAtCutoffAlongAxesAndDiagonal) {
