@@ -15,7 +15,10 @@
 #   synth          seeded synthetic walls (-> roughness)
 #   pipeline       crop -> frame -> resample -> discriminator -> roughness
 #   tiling         exact tiling of the discriminator (-> discriminator)
-#   claw           claw model, hook sweep, holding force, pose planner (-> discriminator)
+#   multiscale     claw-scale slope field, catch model from fine patches, row catch
+#                  probability (-> discriminator)
+#   claw           claw model, hook sweep, holding force, pose planner (-> multiscale,
+#                  discriminator)
 #   claw_json      claw model files (-> claw, nlohmann_json)
 clawplan_core_library(base SOURCES base/status.cc base/units.cc base/number_text.cc)
 clawplan_core_library(patch SOURCES patch/point_patch.cc DEPENDS base EXTERNAL Eigen3::Eigen)
@@ -46,10 +49,13 @@ clawplan_core_library(pipeline SOURCES pipeline/analysis.cc
   DEPENDS discriminator frame resample roughness patch base)
 clawplan_core_library(tiling SOURCES tiling/tile_layout.cc tiling/tiled_discriminator.cc
   DEPENDS discriminator patch base EXTERNAL Threads::Threads)
-clawplan_core_library(claw
-  SOURCES claw/claw_model.cc claw/holding_force.cc claw/hook_sweep.cc claw/pose_coverage.cc
-          claw/pose_evaluation.cc claw/pose_planner.cc claw/pose_ranking.cc
+clawplan_core_library(multiscale
+  SOURCES multiscale/catch_model.cc multiscale/row_catch.cc multiscale/slope_field.cc
   DEPENDS discriminator patch base EXTERNAL Threads::Threads)
+clawplan_core_library(claw
+  SOURCES claw/claw_model.cc claw/holding_force.cc claw/hook_sweep.cc claw/multiscale_hooks.cc
+          claw/pose_coverage.cc claw/pose_evaluation.cc claw/pose_planner.cc claw/pose_ranking.cc
+  DEPENDS multiscale discriminator patch base EXTERNAL Threads::Threads)
 # Claw model files (JSON): its own library so that the rest of the core does
 # not depend on a JSON library.
 clawplan_core_library(claw_json SOURCES claw/claw_model_json.cc
@@ -66,7 +72,7 @@ add_library(clawplan_core INTERFACE)
 target_link_libraries(clawplan_core INTERFACE
   clawplan_base clawplan_patch clawplan_geometry clawplan_io clawplan_frame clawplan_resample
   clawplan_discriminator clawplan_profile clawplan_roughness clawplan_synth clawplan_pipeline
-  clawplan_tiling clawplan_claw)
+  clawplan_tiling clawplan_multiscale clawplan_claw)
 clawplan_exported_library(clawplan_core core)
 
 # The core's internal headers (core/<concept>/*.h), for the tests only.

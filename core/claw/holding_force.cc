@@ -12,13 +12,24 @@ bool IsSelfLocking(double theta_rad, double mu, double alpha_rad) {
 
 HoldingEstimate EstimateHolding(const ClawModel& model,
                                 const std::array<ClawCatchCount, kSecondaryClawCount>& counts) {
-  HoldingEstimate h;
+  std::array<double, kSecondaryClawCount> force{};
+  std::array<Eigen::Vector2d, kSecondaryClawCount> drag;
   for (int c = 0; c < kSecondaryClawCount; ++c) {
     const ClawCatchCount& k = counts[c];
-    if (k.caught <= 0) continue;
-    const double force = model.driving_force_n * k.locking / k.caught;
+    drag[c] = k.drag_wall;
+    if (k.caught > 0) force[c] = model.driving_force_n * k.locking / k.caught;
+  }
+  return HoldingFromClawForces(model, force, drag);
+}
+
+HoldingEstimate HoldingFromClawForces(const ClawModel& model,
+                                      const std::array<double, kSecondaryClawCount>& force_n,
+                                      const std::array<Eigen::Vector2d, kSecondaryClawCount>& drag) {
+  HoldingEstimate h;
+  for (int c = 0; c < kSecondaryClawCount; ++c) {
+    const double force = force_n[c];
     h.claw_force_n[c] = force;
-    const double up = -k.drag_wall.y() * force;  // reaction along -d, its y part
+    const double up = -drag[c].y() * force;  // reaction along -d, its y part
     if (up > 0) h.up_n += up;
     if (up < 0) h.down_n += -up;
   }

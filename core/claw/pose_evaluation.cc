@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "clawplan/claw/holding_force.h"
+#include "clawplan/multiscale/row_catch.h"
 #include "clawplan/number_text.h"
 
 namespace clawplan {
@@ -19,6 +20,8 @@ void StartPose(const PoseSearch& search, int yaw, int row, int col, ClawPose& po
   pose.min_angle_margin_rad = 0;
   pose.holding = HoldingEstimate{};
   pose.infeasible_reason.clear();
+  pose.feasible_probability = 0;
+  pose.estimated_hooks = 0;
   pose.x_m = search.range.x_min + col * search.step;
   pose.y_m = search.range.y_min + row * search.step;
   pose.yaw_rad = search.yaws[yaw];
@@ -44,6 +47,9 @@ void PlaceHooks(const PoseSearch& search, const PoseCoverage& coverage, int yaw,
     out.caught_hooks = 0;
     out.locking_hooks = 0;
     out.holding_force_n = 0;
+    out.expected_caught_hooks = 0;
+    out.enough_hooks_probability = 0;
+    out.any_hook_probability = 0;
     out.hooks.resize(search.rest[k].size());
     for (std::size_t h = 0; h < search.rest[k].size(); ++h) {
       HookResult& hr = out.hooks[h];
@@ -88,6 +94,13 @@ std::array<ClawCatchCount, kSecondaryClawCount> SweepHooks(const PoseSearch& sea
       }
     }
     counts[k] = {out.caught_hooks, out.locking_hooks, out.drag_wall};
+    for (HookResult& hr : out.hooks) {
+      hr.catch_probability = hr.catch_probability_low = hr.catch_probability_high =
+          hr.contact.caught ? 1 : 0;
+      hr.locking_share = hr.self_locking ? 1 : 0;
+    }
+    out.expected_caught_hooks = out.caught_hooks;
+    out.any_hook_probability = out.caught_hooks > 0 ? 1 : 0;
     pose.caught_hooks += out.caught_hooks;
     if (out.caught_hooks > 0) ++pose.claws_catching;
   }
@@ -113,6 +126,85 @@ void JudgeFeasibility(const PosePlannerOptions& options, ClawPose& pose) {
   } else {
     pose.feasible = true;
   }
+  pose.feasible_probability = pose.feasible ? 1 : 0;
+  for (SecondaryClawResult& c : pose.claws) {
+    c.enough_hooks_probability = c.caught_hooks >= need ? 1 : 0;
+  }
+}
+
+// Multi-scale: every hook answered from the claw-scale scan, the fine
+// patches and the catch model; exact counts, expectations and
+// probabilities per claw; the expected holding force; P(feasible) and
+// feasibility (pose_planner.h, PlanClawPoses(PlanningScene)).
+void SweepHooksMultiScale(const PoseSearch& search, const PosePlannerOptions& options, int yaw,
+                          ClawPose& pose) {
+  const ClawModel& claw = search.claw;
+  const MultiScaleSearch& multi = *search.multi;
+  const int need = options.min_longitudinal_hooks;
+  std::array<double, kSecondaryClawCount> expected_force{}, locking_share{};
+  std::array<Eigen::Vector2d, kSecondaryClawCount> drags;
+  thread_local std::vector<double> p;
+  bool first_reserve = true;
+  for (int k = 0; k < kSecondaryClawCount; ++k) {
+    SecondaryClawResult& out = pose.claws[k];
+    drags[k] = out.drag_wall;
+    const HookSweepIndex& index = search.index[yaw][k];
+    p.clear();
+    double sum_p = 0, sum_lock = 0;
+    for (HookResult& hr : out.hooks) {
+      hr.contact = index.Sweep(hr.rest_xy, claw.stroke_m, search.tol);
+      AnswerHookMultiScale(multi, claw, search.tol, yaw, k, out.drag_wall, hr);
+      p.push_back(hr.catch_probability);
+      sum_p += hr.catch_probability;
+      sum_lock += hr.catch_probability * hr.locking_share;
+      if (hr.source == CatchSource::kModel) ++pose.estimated_hooks;
+      if (!hr.contact.caught || hr.source == CatchSource::kModel) continue;
+      ++out.caught_hooks;
+      if (hr.self_locking) ++out.locking_hooks;
+      if (first_reserve) {
+        pose.min_stroke_reserve_m = hr.stroke_reserve_m;
+        pose.min_angle_margin_rad = hr.angle_margin_rad;
+        first_reserve = false;
+      } else {
+        pose.min_stroke_reserve_m = std::min(pose.min_stroke_reserve_m, hr.stroke_reserve_m);
+        pose.min_angle_margin_rad = std::min(pose.min_angle_margin_rad, hr.angle_margin_rad);
+      }
+    }
+    const double rho = multi.row_correlation[static_cast<std::size_t>(yaw)][k];
+    out.expected_caught_hooks = sum_p;
+    out.any_hook_probability = ProbabilityAtLeast(p, rho, 1);
+    out.enough_hooks_probability = ProbabilityAtLeast(p, rho, need);
+    locking_share[k] = sum_p > 0 ? sum_lock / sum_p : 0;
+    expected_force[k] = claw.driving_force_n * out.any_hook_probability * locking_share[k];
+    pose.caught_hooks += out.caught_hooks;
+    if (out.caught_hooks > 0) ++pose.claws_catching;
+  }
+  pose.holding = HoldingFromClawForces(claw, expected_force, drags);
+  for (int k = 0; k < kSecondaryClawCount; ++k) pose.claws[k].holding_force_n = expected_force[k];
+
+  // Holding force given that the upper and the lower claw catch enough.
+  std::array<double, kSecondaryClawCount> given = expected_force;
+  given[0] = claw.driving_force_n * locking_share[0];
+  given[1] = claw.driving_force_n * locking_share[1];
+  const HoldingEstimate both = HoldingFromClawForces(claw, given, drags);
+  const double required = both.weight_n * options.safety_factor;
+  const bool strong = both.holding_force_n > required;
+  const double up = pose.claws[0].enough_hooks_probability;
+  const double lo = pose.claws[1].enough_hooks_probability;
+  pose.feasible_probability = strong ? up * lo : 0;
+  pose.feasible = pose.feasible_probability >= options.min_feasible_probability;
+  if (pose.feasible) return;
+  if (!strong && up > 0 && lo > 0) {
+    pose.infeasible_reason = "holding force " + NumberTextDigits(both.holding_force_n, 6) +
+                             " N (with the upper and lower claws catching) does not exceed "
+                             "weight x safety factor " +
+                             NumberTextDigits(required, 6) + " N";
+  } else {
+    pose.infeasible_reason = "P(feasible) " + NumberTextDigits(pose.feasible_probability, 3) +
+                             " is below " + NumberTextDigits(options.min_feasible_probability, 3) +
+                             " (P(enough hooks): upper " + NumberTextDigits(up, 3) + ", lower " +
+                             NumberTextDigits(lo, 3) + ")";
+  }
 }
 
 }  // namespace
@@ -123,6 +215,10 @@ void EvaluatePoseInto(const PoseSearch& search, const PoseCoverage& coverage,
   StartPose(search, yaw, row, col, pose);
   PlaceHooks(search, coverage, yaw, pose);
   if (pose.partial_coverage && !options.allow_partial_coverage) return;
+  if (search.multi != nullptr) {
+    SweepHooksMultiScale(search, options, yaw, pose);
+    return;
+  }
   const std::array<ClawCatchCount, kSecondaryClawCount> counts = SweepHooks(search, yaw, pose);
   pose.holding = EstimateHolding(search.claw, counts);
   for (int k = 0; k < kSecondaryClawCount; ++k) {

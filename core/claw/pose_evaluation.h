@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "claw/multiscale_hooks.h"
 #include "claw/pose_coverage.h"
 #include "clawplan/claw/claw_model.h"
 #include "clawplan/claw/hook_sweep.h"
@@ -31,6 +32,8 @@ struct PoseSearch {
   std::array<std::vector<Eigen::Vector2d>, kSecondaryClawCount> rest;
   std::array<Eigen::Vector2d, kSecondaryClawCount> drag;  // claw frame, unit
   double reach = 0;  // max |rest| + stroke: every hook path within this of the centre
+  // Fine patches and the catch model of a multi-scale plan; null otherwise.
+  const MultiScaleSearch* multi = nullptr;
 
   // The centre of grid column `col`, row `row`.
   Eigen::Vector2d Centre(int col, int row) const {

@@ -13,6 +13,8 @@
 #include "claw/pose_ranking.h"
 #include "clawplan/discriminator/discriminator_3d.h"
 #include "clawplan/discriminator/discriminator_options.h"
+#include "clawplan/discriminator/occupancy_grid.h"
+#include "clawplan/multiscale/row_catch.h"
 #include "clawplan/number_text.h"
 #include "discriminator/parallel_chunks.h"
 
@@ -156,8 +158,10 @@ void TallyPose(const ClawPose& pose, const PosePlannerOptions& options, SweepTal
   if (!pose.partial_coverage) ++out.covered;
   if (pose.partial_coverage && !options.allow_partial_coverage) return;
   ++out.evaluated;
-  const bool up = pose.claws[0].caught_hooks >= options.min_longitudinal_hooks;
-  const bool lo = pose.claws[1].caught_hooks >= options.min_longitudinal_hooks;
+  // P(enough hooks) is 0 or 1 for exact answers, so this is "catches at
+  // least min_longitudinal_hooks" there.
+  const bool up = pose.claws[0].enough_hooks_probability >= options.min_feasible_probability;
+  const bool lo = pose.claws[1].enough_hooks_probability >= options.min_feasible_probability;
   out.any_upper |= up;
   out.any_lower |= lo;
   if (up && lo) {
@@ -261,6 +265,214 @@ Status ValidateSearchRange(const PosePlannerOptions& o) {
   return Status::Ok();
 }
 
+// The discriminator options of the planner's FindContacts calls.
+DiscriminatorOptions PlannerDiscriminator(const ClawModel& claw, const PosePlannerOptions& options) {
+  DiscriminatorOptions d;
+  d.hook_radius_m = claw.hook_tip_radius_m;
+  d.theta_min_rad = claw.theta_min_rad;
+  d.tolerance = options.discriminator_tolerance;
+  d.num_threads = options.num_threads;
+  d.should_stop = options.should_stop;
+  return d;
+}
+
+// "fine patch 'NAME'" (or its index when unnamed), for messages.
+std::string PatchLabel(const std::vector<FinePatch>& patches, std::size_t i) {
+  return patches[i].name.empty() ? "fine patch " + std::to_string(i)
+                                 : "fine patch '" + patches[i].name + "'";
+}
+
+// The fine patches' checks that need no discrimination: size, finite
+// points, inside the claw-scale scan's box, no two overlapping. Fills each
+// patch's box.
+Status CheckFinePatches(const std::vector<FinePatch>& patches, const PoseCoverage& coverage,
+                        std::vector<MultiScaleSearch::Patch>& out) {
+  out.resize(patches.size());
+  for (std::size_t i = 0; i < patches.size(); ++i) {
+    const PointsView pts = patches[i].points;
+    const std::string label = PatchLabel(patches, i);
+    if (pts.size() < 3) {
+      return InvalidArgument(label + ": points: needs at least 3 points (got " +
+                             std::to_string(pts.size()) + ")");
+    }
+    Eigen::Vector2d lo(pts.x(0), pts.y(0)), hi = lo;
+    for (std::size_t k = 0; k < pts.size(); ++k) {
+      if (!std::isfinite(pts.x(k)) || !std::isfinite(pts.y(k)) || !std::isfinite(pts.z(k))) {
+        return InvalidArgument(label + ": points[" + std::to_string(k) + "] is not finite");
+      }
+      lo = lo.cwiseMin(Eigen::Vector2d(pts.x(k), pts.y(k)));
+      hi = hi.cwiseMax(Eigen::Vector2d(pts.x(k), pts.y(k)));
+    }
+    if (lo.x() < coverage.x0() || hi.x() > coverage.x1() || lo.y() < coverage.y0() ||
+        hi.y() > coverage.y1()) {
+      return InvalidArgument(
+          label + ": points: x-y box [" + NumberTextDigits(lo.x(), 6) + ", " +
+          NumberTextDigits(hi.x(), 6) + "] x [" + NumberTextDigits(lo.y(), 6) + ", " +
+          NumberTextDigits(hi.y(), 6) + "] m is not inside the claw-scale scan's [" +
+          NumberTextDigits(coverage.x0(), 6) + ", " + NumberTextDigits(coverage.x1(), 6) +
+          "] x [" + NumberTextDigits(coverage.y0(), 6) + ", " + NumberTextDigits(coverage.y1(), 6) +
+          "] m (same wall frame and origin expected)");
+    }
+    out[i].name = label;
+    out[i].lo = lo;
+    out[i].hi = hi;
+    for (std::size_t j = 0; j < i; ++j) {
+      const bool overlap = lo.x() < out[j].hi.x() && out[j].lo.x() < hi.x() &&
+                           lo.y() < out[j].hi.y() && out[j].lo.y() < hi.y();
+      if (overlap) {
+        return InvalidArgument(label + ": points overlap " + out[j].name +
+                               " (fine patches must not overlap)");
+      }
+    }
+  }
+  return Status::Ok();
+}
+
+// Everything a multi-scale plan shares (pose_planner.h): the patches'
+// contacts, footprints and exact grasp indexes, the claw-scale slope field,
+// the catch model and the rows' catch correlation.
+Status BuildMultiScale(PointsView claw_scale, const std::vector<FinePatch>& patches,
+                       const ClawModel& claw, const PosePlannerOptions& options,
+                       const PoseCoverage& coverage, const PoseSearch& search,
+                       MultiScaleSearch& multi, PosePlannerSummary& sum) {
+  CLAWPLAN_RETURN_IF_ERROR(CheckFinePatches(patches, coverage, multi.patches));
+  const auto patches_start = Clock::now();
+  std::vector<ContactSet> contacts(patches.size());
+  std::vector<FinePatchSample> samples(patches.size());
+  sum.fine_patches = patches.size();
+  for (std::size_t i = 0; i < patches.size(); ++i) {
+    const PointsView pts = patches[i].points;
+    MultiScaleSearch::Patch& patch = multi.patches[i];
+    const double area = (patch.hi.x() - patch.lo.x()) * (patch.hi.y() - patch.lo.y());
+    const double cell = options.fine_patch_cell_m > 0
+                            ? options.fine_patch_cell_m
+                            : 2 * std::sqrt(area / static_cast<double>(pts.size()));
+    if (!(cell > 0)) {
+      return InvalidArgument(patch.name + ": points: span no x-y area");
+    }
+    Result<OccupancyGrid> grid = OccupancyGrid::Build(pts, cell);
+    if (!grid.ok()) return InvalidArgument(patch.name + ": " + grid.status().message());
+    patch.occupancy = std::move(*grid);
+    DiscriminatorOptions d = PlannerDiscriminator(claw, options);
+    d.occupancy_cell_m = cell;
+    Result<ContactSet> found = FindContacts(pts, d);
+    if (!found.ok()) {
+      if (found.status().code() == StatusCode::kCancelled) return found.status();
+      return Status(found.status().code(), patch.name + ": " + found.status().message());
+    }
+    if (found->stats.neighbour_pairs == 0) {
+      return InvalidArgument(patch.name + ": points: no two points lie within 2 r = " +
+                             MicrometreText(2 * claw.hook_tip_radius_m) +
+                             " of each other (spacing too coarse for the hook tip radius)");
+    }
+    contacts[i] = std::move(*found);
+    samples[i] = {patch.name, pts, &contacts[i], &patch.occupancy};
+    sum.fine_patch_points += pts.size();
+    sum.fine_patch_contacts += contacts[i].contacts.size();
+    sum.fine_patch_cell_m = std::max(sum.fine_patch_cell_m, cell);
+  }
+
+  Result<SlopeField> slopes = SlopeField::Build(claw_scale);
+  if (!slopes.ok()) return InvalidArgument("claw-scale scan: " + slopes.status().message());
+  multi.slopes = std::move(*slopes);
+
+  std::vector<Eigen::Vector2d> drags;
+  for (std::size_t y = 0; y < search.yaws.size(); ++y) {
+    for (int k = 0; k < kSecondaryClawCount; ++k) drags.push_back(search.index[y][k].drag());
+  }
+  // The patches' exact grasp tests, per yaw and claw.
+  for (std::size_t i = 0; i < patches.size(); ++i) {
+    MultiScaleSearch::Patch& patch = multi.patches[i];
+    patch.index.resize(search.yaws.size());
+    for (std::size_t y = 0; y < search.yaws.size(); ++y) {
+      if (options.should_stop && options.should_stop()) return Cancelled("pose planning cancelled");
+      for (int k = 0; k < kSecondaryClawCount; ++k) {
+        const Eigen::Vector2d& dw = search.index[y][k].drag();
+        const DirectionResult g =
+            EvaluateGrasp(contacts[i], patches[i].points.size(), Eigen::Vector3d(dw.x(), dw.y(), 0),
+                          claw.theta_min_rad, options.num_threads);
+        patch.index[y][k] = HookSweepIndex(g, dw, search.tol);
+      }
+    }
+  }
+  sum.fine_patches_s = Since(patches_start);
+
+  const auto model_start = Clock::now();
+  CatchModelOptions m;
+  m.hook_tip_radius_m = claw.hook_tip_radius_m;
+  m.theta_min_rad = claw.theta_min_rad;
+  m.lateral_tolerance_m = search.tol;
+  m.friction_coefficient = claw.friction_coefficient;
+  m.grasp_force_angle_rad = claw.grasp_force_angle_rad;
+  m.slope_step_rad = options.catch_model_slope_step_rad;
+  m.max_slope_rad = options.catch_model_max_slope_rad;
+  m.num_threads = options.num_threads;
+  m.should_stop = options.should_stop;
+  Result<CatchModel> model = CatchModel::Build(samples, multi.slopes, drags, m);
+  if (!model.ok()) return model.status();
+  if (model->summary().targets == 0 && model->summary().targets_without_slope > 0) {
+    return InvalidArgument("fine patches: the claw-scale scan has no surface under any of their "
+                           "contacts (same wall frame and origin expected)");
+  }
+  multi.model = std::move(*model);
+  multi.row_correlation.resize(search.yaws.size());
+  for (std::size_t y = 0; y < search.yaws.size(); ++y) {
+    for (int k = 0; k < kSecondaryClawCount; ++k) {
+      const std::size_t dir = y * kSecondaryClawCount + static_cast<std::size_t>(k);
+      multi.row_correlation[y][k] =
+          MeanPairCorrelation(claw.claws[k].hook_count, claw.claws[k].hook_spacing_m,
+                              [&](double offset) { return multi.model.LateralCorrelation(dir, offset); });
+    }
+  }
+  multi.band = search.tol + 2 * claw.hook_tip_radius_m;
+  sum.catch_model = multi.model.summary();
+  sum.catch_model_s = Since(model_start);
+  return Status::Ok();
+}
+
+// The planner on validated inputs: single-cloud when `patches` is empty.
+Result<PosePlan> Plan(PointsView points, const ContactSet& contacts,
+                      const std::vector<FinePatch>& patches, const ClawModel& claw,
+                      const PosePlannerOptions& options) {
+  const auto start = Clock::now();
+  PosePlan result;
+  PosePlannerSummary& sum = result.summary;
+  sum.contacts = contacts.contacts.size();
+
+  PoseSearch search(claw);
+  ResolveSearchDefaults(claw, options, search, sum);
+  const PoseCoverage coverage(points, options.coverage_cell_m, claw.hook_tip_radius_m);
+  CLAWPLAN_RETURN_IF_ERROR(LayOutSearchGrid(options, coverage, search, sum));
+  SetHookGeometry(claw, search);
+  GraspableByClaw graspable;
+  CLAWPLAN_RETURN_IF_ERROR(IndexGrasps(points, contacts, options, search, sum, graspable));
+  MultiScaleSearch multi;
+  if (!patches.empty()) {
+    CLAWPLAN_RETURN_IF_ERROR(
+        BuildMultiScale(points, patches, claw, options, coverage, search, multi, sum));
+    search.multi = &multi;
+    graspable = {true, true};  // the model may catch where the scan has nothing
+  }
+
+  const auto sweep_start = Clock::now();
+  Result<SweepTally> tally = SweepAllPoses(search, coverage, options);
+  if (!tally.ok()) return tally.status();
+  sum.poses_covered = tally->covered;
+  sum.poses_evaluated = tally->evaluated;
+  sum.feasible_poses = tally->feasible;
+  RankCandidates(tally->candidates);
+  const std::vector<PoseCandidate> kept =
+      SuppressNonMaxima(tally->candidates, options.top_k, search.nms,
+                        [&](const PoseCandidate& c) { return search.Centre(c.col, c.row); });
+  for (const PoseCandidate& c : kept) {
+    result.poses.push_back(EvaluatePose(search, coverage, options, c.yaw, c.row, c.col));
+  }
+  if (sum.feasible_poses == 0) sum.reason = NoFeasiblePoseReason(*tally, graspable, claw, options);
+  sum.sweep_s = Since(sweep_start);
+  sum.total_s = Since(start);
+  return result;
+}
+
 }  // namespace
 
 Status ValidatePosePlannerOptions(const PosePlannerOptions& o) {
@@ -297,6 +509,24 @@ Status ValidatePosePlannerOptions(const PosePlannerOptions& o) {
     return FieldOutOfRange("PosePlannerOptions.num_threads", ">= 0",
                            NumberTextDigits(o.num_threads, kMessageDigits));
   }
+  if (!(o.min_feasible_probability > 0 && o.min_feasible_probability <= 1)) {
+    return FieldOutOfRange("PosePlannerOptions.min_feasible_probability", "in (0, 1]",
+                           NumberTextDigits(o.min_feasible_probability, kMessageDigits));
+  }
+  if (!std::isfinite(o.fine_patch_cell_m) || o.fine_patch_cell_m < 0) {
+    return FieldOutOfRange("PosePlannerOptions.fine_patch_cell_m", "finite and >= 0",
+                           NumberTextDigits(o.fine_patch_cell_m, kMessageDigits));
+  }
+  if (!(o.catch_model_max_slope_rad > 0 && o.catch_model_max_slope_rad <= 80 * std::numbers::pi / 180)) {
+    return FieldOutOfRange("PosePlannerOptions.catch_model_max_slope_rad", "in (0, 80 degrees]",
+                           NumberTextDigits(o.catch_model_max_slope_rad, kMessageDigits));
+  }
+  if (!(std::isfinite(o.catch_model_slope_step_rad) && o.catch_model_slope_step_rad > 0 &&
+        o.catch_model_slope_step_rad <= o.catch_model_max_slope_rad)) {
+    return FieldOutOfRange("PosePlannerOptions.catch_model_slope_step_rad",
+                           "in (0, catch_model_max_slope_rad]",
+                           NumberTextDigits(o.catch_model_slope_step_rad, kMessageDigits));
+  }
   if (!(o.discriminator_tolerance >= 0 && o.discriminator_tolerance <= 1e-3)) {
     return FieldOutOfRange("PosePlannerOptions.discriminator_tolerance", "in [0, 1e-3]",
                            NumberTextDigits(o.discriminator_tolerance, kMessageDigits));
@@ -309,13 +539,7 @@ Result<PosePlan> PlanClawPoses(PointsView points, const ClawModel& claw,
   CLAWPLAN_RETURN_IF_ERROR(ValidateClawModel(claw));
   CLAWPLAN_RETURN_IF_ERROR(ValidatePosePlannerOptions(options));
   const auto start = Clock::now();
-  DiscriminatorOptions d;
-  d.hook_radius_m = claw.hook_tip_radius_m;
-  d.theta_min_rad = claw.theta_min_rad;
-  d.tolerance = options.discriminator_tolerance;
-  d.num_threads = options.num_threads;
-  d.should_stop = options.should_stop;
-  Result<ContactSet> contacts = FindContacts(points, d);
+  Result<ContactSet> contacts = FindContacts(points, PlannerDiscriminator(claw, options));
   if (!contacts.ok()) return contacts.status();
   const double contacts_s = Since(start);
   Result<PosePlan> plan = PlanClawPosesWithContacts(points, *contacts, claw, options);
@@ -331,36 +555,49 @@ Result<PosePlan> PlanClawPosesWithContacts(PointsView points, const ContactSet& 
                                            const PosePlannerOptions& options) {
   CLAWPLAN_RETURN_IF_ERROR(ValidateClawModel(claw));
   CLAWPLAN_RETURN_IF_ERROR(ValidatePosePlannerOptions(options));
-  const auto start = Clock::now();
-  PosePlan result;
-  PosePlannerSummary& sum = result.summary;
-  sum.contacts = contacts.contacts.size();
+  return Plan(points, contacts, {}, claw, options);
+}
 
-  PoseSearch search(claw);
-  ResolveSearchDefaults(claw, options, search, sum);
-  const PoseCoverage coverage(points, options.coverage_cell_m, claw.hook_tip_radius_m);
-  CLAWPLAN_RETURN_IF_ERROR(LayOutSearchGrid(options, coverage, search, sum));
-  SetHookGeometry(claw, search);
-  GraspableByClaw graspable;
-  CLAWPLAN_RETURN_IF_ERROR(IndexGrasps(points, contacts, options, search, sum, graspable));
-
-  const auto sweep_start = Clock::now();
-  Result<SweepTally> tally = SweepAllPoses(search, coverage, options);
-  if (!tally.ok()) return tally.status();
-  sum.poses_covered = tally->covered;
-  sum.poses_evaluated = tally->evaluated;
-  sum.feasible_poses = tally->feasible;
-  RankCandidates(tally->candidates);
-  const std::vector<PoseCandidate> kept =
-      SuppressNonMaxima(tally->candidates, options.top_k, search.nms,
-                        [&](const PoseCandidate& c) { return search.Centre(c.col, c.row); });
-  for (const PoseCandidate& c : kept) {
-    result.poses.push_back(EvaluatePose(search, coverage, options, c.yaw, c.row, c.col));
+const char* CatchSourceName(CatchSource source) {
+  switch (source) {
+    case CatchSource::kScan:
+      return "scan";
+    case CatchSource::kFinePatch:
+      return "fine_patch";
+    case CatchSource::kModel:
+      return "model";
   }
-  if (sum.feasible_poses == 0) sum.reason = NoFeasiblePoseReason(*tally, graspable, claw, options);
-  sum.sweep_s = Since(sweep_start);
-  sum.total_s = Since(start);
-  return result;
+  return "unknown";
+}
+
+Result<PosePlan> PlanClawPoses(const PlanningScene& scene, const ClawModel& claw,
+                               const PosePlannerOptions& options) {
+  if (scene.fine_patches.empty()) {
+    if (scene.claw_scale_contacts != nullptr) {
+      return PlanClawPosesWithContacts(scene.claw_scale, *scene.claw_scale_contacts, claw,
+                                       options);
+    }
+    return PlanClawPoses(scene.claw_scale, claw, options);
+  }
+  CLAWPLAN_RETURN_IF_ERROR(ValidateClawModel(claw));
+  CLAWPLAN_RETURN_IF_ERROR(ValidatePosePlannerOptions(options));
+  const auto start = Clock::now();
+  ContactSet found;
+  const ContactSet* contacts = scene.claw_scale_contacts;
+  double contacts_s = 0;
+  if (contacts == nullptr) {
+    Result<ContactSet> r = FindContacts(scene.claw_scale, PlannerDiscriminator(claw, options));
+    if (!r.ok()) return r.status();
+    found = std::move(*r);
+    contacts = &found;
+    contacts_s = Since(start);
+  }
+  Result<PosePlan> plan = Plan(scene.claw_scale, *contacts, scene.fine_patches, claw, options);
+  if (plan.ok()) {
+    plan->summary.contacts_s = contacts_s;
+    plan->summary.total_s = Since(start);
+  }
+  return plan;
 }
 
 }  // namespace clawplan

@@ -17,11 +17,18 @@ std::int64_t QuantiseForRanking(double v) {
 PoseCandidate CandidateOf(const ClawPose& pose) {
   PoseCandidate cand;
   cand.feasible = pose.feasible;
+  cand.feasible_q = QuantiseForRanking(pose.feasible_probability);
   cand.full = !pose.partial_coverage;
-  cand.claws = pose.claws_catching;
-  cand.hooks = pose.caught_hooks;
+  double claws = 0, hooks = 0;
+  for (const SecondaryClawResult& c : pose.claws) {
+    claws += c.any_hook_probability;
+    hooks += c.expected_caught_hooks;
+  }
+  cand.claws_q = QuantiseForRanking(claws);
+  cand.hooks_q = QuantiseForRanking(hooks);
   cand.reserve_q = QuantiseForRanking(pose.min_stroke_reserve_m);
   cand.margin_q = QuantiseForRanking(pose.min_angle_margin_rad);
+  cand.holding_q = QuantiseForRanking(pose.holding.holding_force_n);
   cand.yaw = pose.yaw_index;
   cand.row = pose.row;
   cand.col = pose.column;
@@ -29,12 +36,12 @@ PoseCandidate CandidateOf(const ClawPose& pose) {
 }
 
 bool RanksBefore(const PoseCandidate& a, const PoseCandidate& b) {
-  // Larger is better for claws, hooks, reserve and margin: b's value on the
-  // left (not a negation, which overflows for INT64_MIN); the tie key ascends.
-  return std::make_tuple(!a.feasible, !a.full, b.claws, b.hooks, b.reserve_q, b.margin_q, a.yaw,
-                         a.row, a.col) < std::make_tuple(!b.feasible, !b.full, a.claws, a.hooks,
-                                                         a.reserve_q, a.margin_q, b.yaw, b.row,
-                                                         b.col);
+  // Larger is better for everything but the tie key: b's value on the left
+  // (not a negation, which overflows for INT64_MIN); the tie key ascends.
+  return std::make_tuple(!a.feasible, b.feasible_q, !a.full, b.claws_q, b.hooks_q, b.reserve_q,
+                         b.margin_q, b.holding_q, a.yaw, a.row, a.col) <
+         std::make_tuple(!b.feasible, a.feasible_q, !b.full, a.claws_q, a.hooks_q, a.reserve_q,
+                         a.margin_q, a.holding_q, b.yaw, b.row, b.col);
 }
 
 void RankCandidates(std::vector<PoseCandidate>& candidates) {

@@ -13,13 +13,18 @@
 namespace clawplan {
 
 // What the ranking needs of one searched pose.
+// Expectations are quantised (QuantiseForRanking) so that rounding noise
+// does not reorder equal poses; for exact answers they are the integer
+// counts and 0 / 1, so the order is the single-cloud planner's.
 struct PoseCandidate {
   bool feasible = false;
+  std::int64_t feasible_q = 0;    // P(feasible)
   bool full = true;               // full coverage
-  int claws = 0;                  // secondary claws catching >= 1 hook
-  int hooks = 0;                  // caught hooks
+  std::int64_t claws_q = 0;       // expected secondary claws catching >= 1 hook
+  std::int64_t hooks_q = 0;       // expected caught hooks
   std::int64_t reserve_q = 0;     // min stroke reserve, QuantiseForRanking
   std::int64_t margin_q = 0;      // min angle margin, QuantiseForRanking
+  std::int64_t holding_q = 0;     // expected holding force
   int yaw = 0, row = 0, col = 0;  // the tie key
 };
 
@@ -32,9 +37,10 @@ std::int64_t QuantiseForRanking(double v);
 PoseCandidate CandidateOf(const ClawPose& pose);
 
 // The planner's order, a strict total order: true when `a` ranks before
-// `b`. Feasible first, then full coverage, more claws catching, more caught
-// hooks, larger reserve, larger margin; then the tie key (yaw, row, column)
-// ascending.
+// `b`. Feasible first, then larger P(feasible), full coverage, more
+// (expected) claws catching, more (expected) caught hooks, larger reserve,
+// larger margin, larger expected holding force; then the tie key (yaw, row,
+// column) ascending.
 bool RanksBefore(const PoseCandidate& a, const PoseCandidate& b);
 
 // Sorts `candidates` best first (RanksBefore).

@@ -9,6 +9,7 @@ add_subdirectory(profile)
 add_subdirectory(roughness)
 add_subdirectory(synth)
 add_subdirectory(tiling)
+add_subdirectory(multiscale)
 add_subdirectory(claw)
 
 # The layering: no core source includes gRPC, protobuf, spdlog or a concept

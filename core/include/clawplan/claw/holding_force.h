@@ -67,4 +67,11 @@ struct HoldingEstimate {
 HoldingEstimate EstimateHolding(const ClawModel& model,
                                 const std::array<ClawCatchCount, kSecondaryClawCount>& counts);
 
+// The same from each secondary claw's force H_c (newtons, >= 0) and unit
+// wall-frame drag direction: what EstimateHolding does once it has H_c, for
+// callers whose H_c is an expectation (the multi-scale planner).
+HoldingEstimate HoldingFromClawForces(const ClawModel& model,
+                                      const std::array<double, kSecondaryClawCount>& force_n,
+                                      const std::array<Eigen::Vector2d, kSecondaryClawCount>& drag);
+
 }  // namespace clawplan

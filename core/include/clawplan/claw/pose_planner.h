@@ -63,6 +63,7 @@
 #include "clawplan/claw/holding_force.h"
 #include "clawplan/claw/hook_sweep.h"
 #include "clawplan/discriminator/contact.h"
+#include "clawplan/multiscale/catch_model.h"
 #include "clawplan/points_view.h"
 #include "clawplan/status.h"
 
@@ -108,6 +109,15 @@ struct PosePlannerOptions {
   double nms_min_distance_m = 0;
   // Also return the best infeasible poses (after every feasible one).
   bool return_infeasible = false;
+  // Multi-scale plans (PlanningScene with fine patches): a pose is feasible
+  // when P(feasible) >= this (in (0, 1]); exact answers have P 0 or 1.
+  double min_feasible_probability = 0.5;
+  // Occupancy cell of the fine patches' footprint (metres, >= 0); 0
+  // (default) = twice each patch's mean point spacing.
+  double fine_patch_cell_m = 0;
+  // Slope bins of the catch model (catch_model.h): step and range, radians.
+  double catch_model_slope_step_rad = 0.04363323129985824;  // 2.5 degrees
+  double catch_model_max_slope_rad = 1.0471975511965976;    // 60 degrees
   // Limit on searched poses (centres x yaws), >= 1; more is RESOURCE_EXHAUSTED.
   std::size_t max_poses = 20'000'000;
   // Discriminator threads (0 = hardware concurrency) and relative tolerance.
@@ -120,23 +130,49 @@ struct PosePlannerOptions {
 // OK, or INVALID_ARGUMENT naming the bad field (see each field above).
 Status ValidatePosePlannerOptions(const PosePlannerOptions& options);
 
+// Where a hook's answer comes from.
+enum class CatchSource {
+  kScan = 0,       // exact: the claw-scale scan (single-cloud plans: always)
+  kFinePatch = 1,  // exact: a fine patch holds the path up to the catch (or all of it)
+  kModel = 2,      // estimated: the catch model for the path outside the fine patches
+};
+const char* CatchSourceName(CatchSource source);  // "scan", "fine_patch", "model"
+
 struct HookResult {
   int hook = 0;                                       // index in the row
   Eigen::Vector2d rest_xy = Eigen::Vector2d::Zero();  // wall frame, metres
   bool path_covered = true;
-  HookCatch contact;            // caught?, where, travel, theta
+  // Exact catch (source kScan or kFinePatch): caught?, where, travel, theta.
+  // For kModel, contact.caught is false unless a fine patch further along
+  // the path catches for sure (then travel is where, an upper bound).
+  HookCatch contact;
   double stroke_reserve_m = 0;  // stroke - travel (0 if not caught)
   double angle_margin_rad = 0;  // (pi/2 - theta) - theta_min (0 if not caught)
   bool self_locking = false;    // Eq. 1 (false if not caught)
+  CatchSource source = CatchSource::kScan;
+  int fine_patch = -1;  // index into PlanningScene.fine_patches, kFinePatch (or the sure catch)
+  // P(catch within stroke): 1 or 0 for exact answers; for kModel, with its
+  // 95 % interval, the share of those catches expected to self-lock, and
+  // the travel the model was applied over (metres).
+  double catch_probability = 0;
+  double catch_probability_low = 0, catch_probability_high = 0;
+  double locking_share = 0;
+  double model_travel_m = 0;
+  bool extrapolated = false;  // a macro slope beyond the model's bins
 };
 
 struct SecondaryClawResult {
   SecondaryClawId id = SecondaryClawId::kUpper;
   Eigen::Vector2d drag_wall = Eigen::Vector2d::Zero();  // unit, wall frame
   std::vector<HookResult> hooks;
-  int caught_hooks = 0;
+  int caught_hooks = 0;        // exact catches
   int locking_hooks = 0;
-  double holding_force_n = 0;  // H_c of holding_force.h
+  double holding_force_n = 0;  // H_c of holding_force.h (expected, multi-scale)
+  // Sum of the hooks' P(catch), and P(at least min_longitudinal_hooks catch)
+  // (row_catch.h); integers and 0 / 1 for exact answers.
+  double expected_caught_hooks = 0;
+  double enough_hooks_probability = 0;
+  double any_hook_probability = 0;  // P(at least one catches)
 };
 
 struct ClawPose {
@@ -148,9 +184,14 @@ struct ClawPose {
   int caught_hooks = 0;
   double min_stroke_reserve_m = 0;  // over caught hooks; 0 if none
   double min_angle_margin_rad = 0;  // over caught hooks; 0 if none
-  HoldingEstimate holding;
+  HoldingEstimate holding;  // expected, for multi-scale plans
   std::array<SecondaryClawResult, kSecondaryClawCount> claws;
   std::string infeasible_reason;  // empty when feasible
+  // P(feasible): upper and lower claws each catch enough hooks and the
+  // holding force given that exceeds weight x safety factor (0 or 1 for
+  // exact answers); hooks answered by the catch model.
+  double feasible_probability = 0;
+  int estimated_hooks = 0;
 };
 
 struct PosePlannerSummary {
@@ -161,6 +202,14 @@ struct PosePlannerSummary {
   std::size_t feasible_poses = 0;
   int yaws = 0;
   double position_step_m = 0, lateral_tolerance_m = 0, nms_min_distance_m = 0;
+  // Multi-scale plans: fine patches, their contacts, the catch model.
+  std::size_t fine_patches = 0;
+  std::size_t fine_patch_points = 0;
+  std::size_t fine_patch_contacts = 0;
+  double fine_patch_cell_m = 0;  // occupancy cell used (largest over patches)
+  CatchModelSummary catch_model;
+  double fine_patches_s = 0;  // FindContacts and grasp tests on the patches
+  double catch_model_s = 0;
   double contacts_s = 0;  // FindContacts (0 when contacts were given)
   double grasp_s = 0;     // all EvaluateGrasp calls
   double sweep_s = 0;     // index building, coverage, sweeps, ranking
@@ -185,5 +234,47 @@ Result<PosePlan> PlanClawPoses(PointsView points, const ClawModel& claw,
 Result<PosePlan> PlanClawPosesWithContacts(PointsView points, const ContactSet& contacts,
                                            const ClawModel& claw,
                                            const PosePlannerOptions& options);
+
+// A fine patch: micrometre-spaced points of a small area (a laser
+// profiler's few mm^2 under an arm), in the coordinates of the claw-scale
+// scan (same wall frame, same origin).
+struct FinePatch {
+  std::string name;  // names the patch in messages
+  PointsView points;
+};
+
+// What a multi-scale plan plans on: one claw-scale scan (any spacing) and
+// zero or more fine patches inside it.
+struct PlanningScene {
+  PointsView claw_scale;
+  std::vector<FinePatch> fine_patches;
+  // Contacts already found on claw_scale (as PlanClawPosesWithContacts),
+  // or null to find them.
+  const ContactSet* claw_scale_contacts = nullptr;
+};
+
+// The multi-scale planner (docs/multiscale.md). Without fine patches it is
+// PlanClawPoses / PlanClawPosesWithContacts on claw_scale, bit for bit.
+// With fine patches:
+//  - each patch is discriminated once (FindContacts, occupancy footprint of
+//    cell fine_patch_cell_m); the part of a hook path whose band (lateral
+//    tolerance + 2 r on either side) lies in a patch is swept exactly on it;
+//    a hook that catches there before leaving any patch, or whose whole path
+//    lies in patches, is exact (kFinePatch);
+//  - the rest of every path is answered by the catch model learned from all
+//    patches (catch_model.h) along the claw-scale surface's slope
+//    (slope_field.h): P(catch) = 1 - exp(-sum lambda(slope) ds) (kModel);
+//    a catch on the claw-scale scan itself stays exact (kScan);
+//  - per secondary claw P(enough hooks) (row_catch.h), and per pose
+//    P(feasible) = P(upper enough) P(lower enough) [H | both > W x SF],
+//    where H | both uses the expected locking share of each claw; poses rank
+//    by P(feasible), coverage, expected claws catching, expected caught
+//    hooks, reserve, margin, expected holding force, tie key.
+// Errors: as PlanClawPoses, and INVALID_ARGUMENT naming the patch for a
+// patch with fewer than 3 points or non-finite ones, outside the claw-scale
+// scan's bounding box, overlapping another patch, or with no two points
+// within 2 r (too coarse for the tip radius).
+Result<PosePlan> PlanClawPoses(const PlanningScene& scene, const ClawModel& claw,
+                               const PosePlannerOptions& options);
 
 }  // namespace clawplan

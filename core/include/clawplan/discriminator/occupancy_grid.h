@@ -30,6 +30,9 @@ class OccupancyGrid {
   // kMaxOccupancyCells cells (the message gives the count and the cell).
   static Result<OccupancyGrid> Build(PointsView points, double cell_m);
 
+  // A grid with no occupied cell (everything is near an empty cell).
+  OccupancyGrid() = default;
+
   double cell_m() const { return cell_; }
   std::size_t cells_x() const { return nx_; }
   std::size_t cells_y() const { return ny_; }
@@ -40,7 +43,6 @@ class OccupancyGrid {
   bool NearEmptyCell(double x, double y, double radius) const;
 
  private:
-  OccupancyGrid() = default;
   bool Occupied(double i, double j) const;  // false outside the grid
 
   double x_min_ = 0, y_min_ = 0, cell_ = 0;

@@ -1,0 +1,1 @@
+clawplan_add_test(multiscale_test slope_field_test.cc row_catch_test.cc catch_model_test.cc)
