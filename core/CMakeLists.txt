@@ -62,9 +62,11 @@ clawplan_core_library(claw_json SOURCES claw/claw_model_json.cc
   DEPENDS claw base EXTERNAL nlohmann_json::nlohmann_json)
 
 # Bitwise reproducible synthetic walls across compilers: no fused
-# multiply-add contraction in them or in the plane fit they use (GCC in ISO
-# mode already defaults to off; Clang does not).
+# multiply-add contraction in them or in the plane fit, grid detection and
+# bicubic interpolation they use (GCC in ISO mode already defaults to off;
+# Clang does not).
 set_source_files_properties(roughness/least_squares_plane.cc synth/synthetic_wall.cc
+  resample/regular_grid.cc resample/bicubic.cc
   PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-ffp-contract=off>")
 
 # clawplan::core: the whole core (every concept above but claw_json).
