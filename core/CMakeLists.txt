@@ -12,7 +12,7 @@
 #   discriminator  the 3D discriminator (-> geometry, patch)
 #   profile        2D profiles and the 2D discriminator (-> patch)
 #   roughness      least squares references, Gaussian filter, height parameters (-> patch)
-#   synth          seeded synthetic walls (-> roughness)
+#   synth          seeded synthetic walls, two-scale walls (-> resample, roughness)
 #   pipeline       crop -> frame -> resample -> discriminator -> roughness
 #   tiling         exact tiling of the discriminator (-> discriminator)
 #   multiscale     claw-scale slope field, catch model from fine patches, row catch
@@ -44,7 +44,8 @@ clawplan_core_library(profile
 clawplan_core_library(roughness
   SOURCES roughness/least_squares_plane.cc roughness/gaussian_filter.cc roughness/roughness.cc
   DEPENDS patch base)
-clawplan_core_library(synth SOURCES synth/synthetic_wall.cc DEPENDS roughness patch base)
+clawplan_core_library(synth SOURCES synth/synthetic_wall.cc synth/two_scale_wall.cc
+  DEPENDS resample roughness patch base)
 clawplan_core_library(pipeline SOURCES pipeline/analysis.cc
   DEPENDS discriminator frame resample roughness patch base)
 clawplan_core_library(tiling SOURCES tiling/tile_layout.cc tiling/tiled_discriminator.cc
@@ -66,7 +67,7 @@ clawplan_core_library(claw_json SOURCES claw/claw_model_json.cc
 # bicubic interpolation they use (GCC in ISO mode already defaults to off;
 # Clang does not).
 set_source_files_properties(roughness/least_squares_plane.cc synth/synthetic_wall.cc
-  resample/regular_grid.cc resample/bicubic.cc
+  synth/two_scale_wall.cc resample/regular_grid.cc resample/bicubic.cc
   PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-ffp-contract=off>")
 
 # clawplan::core: the whole core (every concept above but claw_json).

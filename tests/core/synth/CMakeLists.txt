@@ -1,1 +1,2 @@
 clawplan_add_test(synthetic_wall_test synthetic_wall_test.cc)
+clawplan_add_test(two_scale_wall_test two_scale_wall_test.cc)
