@@ -26,6 +26,7 @@ target_compile_options(clawplan_oracle PRIVATE -O2)
 
 add_subdirectory(support)
 add_subdirectory(core)
+add_subdirectory(calibration)
 add_subdirectory(proto)
 add_subdirectory(flags)
 add_subdirectory(server)

@@ -40,24 +40,27 @@ struct Run {
   double a = 0, b = 0;
 };
 
-// Angle normalised to (-pi, pi].
-double Wrap(double x) {
-  x = std::remainder(x, 2 * kPi);
-  return x <= -kPi ? x + 2 * kPi : x;
+// Contacts whose normal has a z component below this are vertical (the
+// faces of a scanned grid's ledges) or face down: the height shear of
+// step 2 leaves them unchanged.
+constexpr double kVerticalNormalZ = 1e-9;
+
+// The first slope bin (bins at -max_slope + i step) whose tan(beta) is >=
+// `tan_min`; `bins` when there is none.
+int FirstBinFrom(double tan_min, double max_slope, double step, int bins) {
+  if (std::isnan(tan_min)) return bins;
+  const double beta = std::atan(tan_min);
+  const double i = std::ceil((beta + max_slope) / step - 1e-9);
+  if (i <= 0) return 0;
+  return i >= bins ? bins : static_cast<int>(i);
 }
 
-// Bins whose slope lies in [c - half, c + half] (mod 2 pi): one contiguous
-// range, since the bins span less than pi and half <= pi / 2.
-void BinRange(double c, double half, double max_slope, double step, int bins, int& lo, int& hi) {
-  lo = 0;
-  hi = -1;
-  for (double shift : {0.0, 2 * kPi, -2 * kPi}) {
-    const double from = c + shift - half, to = c + shift + half;
-    if (to < -max_slope - 1e-12 || from > max_slope + 1e-12) continue;
-    lo = std::max(0, static_cast<int>(std::ceil((from + max_slope) / step - 1e-9)));
-    hi = std::min(bins - 1, static_cast<int>(std::floor((to + max_slope) / step + 1e-9)));
-    return;
-  }
+// The same for tan(beta) > `tan_min` (the strict test of Eq. 1); bins are
+// decided on the bin's own slope, so equality at a bin is excluded.
+int FirstBinAbove(double tan_min, double max_slope, double step, int bins) {
+  int i = FirstBinFrom(tan_min, max_slope, step, bins);
+  if (i < bins && std::tan(-max_slope + i * step) <= tan_min) ++i;
+  return i;
 }
 
 Status ValidateOptions(const CatchModelOptions& o) {
@@ -188,6 +191,7 @@ Result<CatchModel> CatchModel::Build(std::span<const FinePatchSample> patches,
   const double step = options.slope_step_rad, max_slope = options.max_slope_rad;
   const int bins = static_cast<int>(std::floor(2 * max_slope / step + 1e-9)) + 1;
   const double sin_min = std::sin(options.theta_min_rad);
+  const double cos_min = std::cos(options.theta_min_rad);
   // Eq. 1: self-locking iff theta < pi/2 + atan(mu) - alpha.
   const double theta_lock =
       kPi / 2 + std::atan(options.friction_coefficient) - options.grasp_force_angle_rad;
@@ -240,25 +244,34 @@ Result<CatchModel> CatchModel::Build(std::span<const FinePatchSample> patches,
         lt.lane = static_cast<std::size_t>(l / w);
         if (lt.lane >= lanes) continue;
         lt.s = t.o.dot(d);
-        const double beta_local = std::atan(t.slope.dot(d));
-        const double a = -t.n.head<2>().dot(d), b = t.n.z();
-        const double rho = std::hypot(a, b);
-        if (!(rho >= sin_min) || rho == 0) continue;
-        const double c = Wrap(beta_local + std::atan2(b, a));
-        BinRange(c, std::acos(std::min(1.0, sin_min / rho)), max_slope, step, bins, lt.grasp_lo,
-                 lt.grasp_hi);
-        if (lt.grasp_lo > lt.grasp_hi) continue;
-        if (theta_lock >= kPi) {
-          lt.lock_lo = lt.grasp_lo;
-          lt.lock_hi = lt.grasp_hi;
-        } else if (theta_lock > 0) {
-          const double ct = std::cos(theta_lock) / rho;
-          if (ct < 1) {
-            // theta' < theta_lock iff rho cos(beta - c) > cos(theta_lock).
-            BinRange(c, std::acos(std::max(-1.0, ct)), max_slope, step, bins, lt.lock_lo,
-                     lt.lock_hi);
-            lt.lock_lo = std::max(lt.lock_lo, lt.grasp_lo);
-            lt.lock_hi = std::min(lt.lock_hi, lt.grasp_hi);
+        // Step 2 (the sheared normal): graspable iff the texture's slope
+        // along d plus the macro's change of slope reaches a threshold.
+        const double a = -t.n.head<2>().dot(d), nz = t.n.z();
+        if (nz > kVerticalNormalZ) {
+          const double gd = a / nz, gp = -t.n.head<2>().dot(p) / nz;
+          const double tan_local = t.slope.dot(d);
+          const double lift = std::sqrt(1 + gp * gp);
+          lt.grasp_lo = FirstBinFrom(tan_local + sin_min * lift / cos_min - gd, max_slope, step, bins);
+          lt.grasp_hi = bins - 1;
+          if (lt.grasp_lo > lt.grasp_hi) continue;
+          if (theta_lock >= kPi) {
+            lt.lock_lo = lt.grasp_lo;
+            lt.lock_hi = lt.grasp_hi;
+          } else if (theta_lock > 0) {
+            const double c = std::cos(theta_lock);
+            lt.lock_lo = std::max(lt.grasp_lo, FirstBinAbove(tan_local + c * lift /
+                                                                 std::sqrt(1 - c * c) - gd,
+                                                             max_slope, step, bins));
+            lt.lock_hi = bins - 1;
+          }
+        } else {
+          // Vertical or downward-facing: shearing heights leaves it as it is.
+          if (!(a >= sin_min)) continue;
+          lt.grasp_lo = 0;
+          lt.grasp_hi = bins - 1;
+          if (std::acos(std::clamp(a, -1.0, 1.0)) < theta_lock) {
+            lt.lock_lo = 0;
+            lt.lock_hi = bins - 1;
           }
         }
         pl.targets.push_back(lt);

@@ -69,7 +69,7 @@ Result<SlopeField> SlopeField::Build(PointsView points, double cell_m) {
   const double area = (x1 - x0) * (y1 - y0);
   if (!(area > 0)) return InvalidArgument("slope field: the points span no x-y area");
   SlopeField f;
-  f.cell_ = cell_m > 0 ? cell_m : 2 * std::sqrt(area / static_cast<double>(points.size()));
+  f.cell_ = cell_m > 0 ? cell_m : std::sqrt(area / static_cast<double>(points.size()));
   const double nx = std::floor((x1 - x0) / f.cell_) + 1, ny = std::floor((y1 - y0) / f.cell_) + 1;
   if (!(nx * ny <= static_cast<double>(kMaxSlopeFieldCells))) {
     return ResourceExhausted("slope field of " + NumberTextDigits(nx * ny, 6) + " cells of " +

@@ -125,7 +125,7 @@ TEST(CatchModel, NeighbouringLanesAreCorrelatedAndTheSampleSizeSaysSo) {
   ASSERT_TRUE(model.ok());
   const CatchDirectionSummary& s = model->direction_summary(0);
   EXPECT_GT(s.lanes, 20u);
-  EXPECT_GT(s.reference_catches, 20u);
+  EXPECT_GE(s.reference_catches, 20u);
   EXPECT_GT(s.lane_correlation[0], 0.1);  // lanes 20 µm apart, texture correlation 30 µm
   EXPECT_LT(s.lane_correlation[kCorrelationLags - 1], s.lane_correlation[0]);
   EXPECT_GT(s.tau, 1.2);

@@ -12,19 +12,24 @@
 //  1. Targets: every contact of a fine patch (FindContacts on the patch, the
 //     planner's footprint; boundary contacts excluded), projected on the
 //     wall plane as s = o . d, l = o . p (o its ball centre).
-//  2. Tilt. The texture rides on the claw-scale surface. Where the macro
-//     surface rises along d by the angle beta (beta = atan(grad z . d), the
-//     SlopeField of the claw-scale scan), the texture's normals are the
-//     patch's normals rotated in the (d, z) plane by beta - beta_local, with
-//     beta_local the macro slope at the contact itself (the same SlopeField,
-//     which must cover the patch). With A = -n . d and B = n_z of the
-//     patch's normal, the rotated contact is graspable (spec step 8, drag d
-//     in the wall plane) iff A cos(D) + B sin(D) >= sin(theta_min),
-//     D = beta - beta_local. At beta = beta_local this is the spec's grasp
-//     test. Assumptions: the rotation keeps every contact a contact (the
-//     empty-ball test is rotation invariant; which side is "outer" and the
-//     footprint are not re-decided) and does not move it along s
-//     (foreshortening, a factor cos(beta) / cos(beta_local), is ignored).
+//  2. Slope. The texture rides on the claw-scale surface as heights add in
+//     surface metrology (ISO 25178 separates waviness and roughness
+//     additively in z): where the macro surface rises along d by beta
+//     (tan(beta) = grad z . d of the SlopeField of the claw-scale scan),
+//     the wall is the patch's texture with its heights sheared by
+//     tan(beta) - tan(beta_local) along d, beta_local being the macro slope
+//     at the contact itself (the same SlopeField, which must cover the
+//     patch). A contact whose normal n has n_z > 0 is a surface facet of
+//     slope g_d = -(n . d) / n_z along d and g_p = -(n . p) / n_z across;
+//     sheared, its slope along d is g_d + tan(beta) - tan(beta_local), and
+//     it is graspable (spec step 8, drag d in the wall plane) iff that
+//     reaches sin(theta_min) sqrt(1 + g_p^2) / cos(theta_min), i.e. for
+//     every beta from a threshold up. At beta = beta_local this is the
+//     spec's grasp test. Vertical (n_z = 0: the faces of a scanned grid's
+//     ledges) and downward-facing contacts keep their normal. Assumptions:
+//     the shear keeps every contact a contact at the same place (the
+//     empty-ball test is not re-run on the sheared points), and the macro
+//     slope across d does not matter.
 //  3. Lanes. The patch is cut into lanes parallel to d, of width 2 x the
 //     lateral tolerance (a hook at a lane's centre line sweeps exactly that
 //     lane's targets, hook_sweep.h). A lane is observed where its centre
