@@ -13,7 +13,8 @@
 #   profile        2D profiles and the 2D discriminator (-> patch)
 #   roughness      least squares references, Gaussian filter, height parameters (-> patch)
 #   synth          seeded synthetic walls, two-scale walls (-> resample, roughness)
-#   pipeline       crop -> frame -> resample -> discriminator -> roughness
+#   pipeline       crop -> frame -> resample -> discriminator -> roughness; fine patches
+#                  placed for the planner (-> claw)
 #   tiling         exact tiling of the discriminator (-> discriminator)
 #   multiscale     claw-scale slope field, catch model from fine patches, row catch
 #                  probability (-> discriminator)
@@ -46,8 +47,8 @@ clawplan_core_library(roughness
   DEPENDS patch base)
 clawplan_core_library(synth SOURCES synth/synthetic_wall.cc synth/two_scale_wall.cc
   DEPENDS resample roughness patch base)
-clawplan_core_library(pipeline SOURCES pipeline/analysis.cc
-  DEPENDS discriminator frame resample roughness patch base)
+clawplan_core_library(pipeline SOURCES pipeline/analysis.cc pipeline/fine_patches.cc
+  DEPENDS claw discriminator frame resample roughness patch base)
 clawplan_core_library(tiling SOURCES tiling/tile_layout.cc tiling/tiled_discriminator.cc
   DEPENDS discriminator patch base EXTERNAL Threads::Threads)
 clawplan_core_library(multiscale

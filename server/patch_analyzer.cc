@@ -12,6 +12,7 @@
 #include "api/tile_codec.h"
 #include "clawplan/claw/pose_planner.h"
 #include "clawplan/pipeline/analysis.h"
+#include "clawplan/pipeline/fine_patches.h"
 #include "clawplan/tiling/tiled_discriminator.h"
 
 namespace clawplan::service {
@@ -94,6 +95,12 @@ Status PatchAnalyzer::Run(const grasp::v1::AnalyzeRequest& request,
     }
     plan_job = std::move(decoded).value();
   }
+  if (!job->fine_patches.empty() && !plan_job) {
+    r.decode_s = SecondsSince(start);
+    return Prefixed(InvalidArgument("fine_patches: only the planner uses fine patches (set plan, or "
+                                    "call PlanGrasp)"),
+                    analysis_prefix);
+  }
   r.decode_s = SecondsSince(start);
 
   AnalysisOptions& options = job->options;
@@ -135,14 +142,18 @@ Status PatchAnalyzer::Run(const grasp::v1::AnalyzeRequest& request,
     const DiscriminatorOptions& d = options.discriminator;
     contacts_reused =
         d.hook_radius_m == plan_job->claw.hook_tip_radius_m && !d.include_boundary && !d.footprint;
-    Result<PosePlan> planned =
-        contacts_reused ? PlanClawPosesWithContacts(patch.points, report->discrimination.contacts,
-                                                    plan_job->claw, po)
-                        : PlanClawPoses(patch.points, plan_job->claw, po);
+    if (Status s = PlaceFinePatches(*report, job->fine_patches); !s.ok()) {
+      return Prefixed(s, analysis_prefix);
+    }
+    const PlanningScene scene = MakePlanningScene(*report, job->fine_patches, contacts_reused);
+    Result<PosePlan> planned = PlanClawPoses(scene, plan_job->claw, po);
     plan_s = SecondsSince(plan_start);
     if (!planned.ok()) {
       r.analysis_s = SecondsSince(start);
-      return cancel.Explain(planned.status());
+      // The planner names a bad fine patch by its field in the request.
+      Status st = planned.status();
+      if (st.message().rfind("fine_patches[", 0) == 0) st = Prefixed(st, analysis_prefix);
+      return cancel.Explain(st);
     }
     plan = std::move(planned).value();
   }
@@ -169,9 +180,10 @@ Status PatchAnalyzer::Run(const grasp::v1::AnalyzeRequest& request,
   }
   if (plan) {
     char text[160];
-    std::snprintf(text, sizeof text, "poses=%zu feasible=%zu contacts_reused=%s plan_s=%.6f",
+    std::snprintf(text, sizeof text,
+                  "poses=%zu feasible=%zu contacts_reused=%s fine_patches=%zu plan_s=%.6f",
                   plan->poses.size(), plan->summary.feasible_poses, contacts_reused ? "yes" : "no",
-                  plan_s);
+                  plan->summary.fine_patches, plan_s);
     r.extra = text;
   }
   if (tiled.tiles_run > 0 || job->tile) {

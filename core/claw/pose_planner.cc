@@ -276,10 +276,11 @@ DiscriminatorOptions PlannerDiscriminator(const ClawModel& claw, const PosePlann
   return d;
 }
 
-// "fine patch 'NAME'" (or its index when unnamed), for messages.
+// "fine_patches[i]" and the name, if any, for messages: the field of
+// PlanningScene and of the wire's AnalyzeRequest alike.
 std::string PatchLabel(const std::vector<FinePatch>& patches, std::size_t i) {
-  return patches[i].name.empty() ? "fine patch " + std::to_string(i)
-                                 : "fine patch '" + patches[i].name + "'";
+  const std::string index = "fine_patches[" + std::to_string(i) + "]";
+  return patches[i].name.empty() ? index : index + " ('" + patches[i].name + "')";
 }
 
 // The fine patches' checks that need no discrimination: size, finite

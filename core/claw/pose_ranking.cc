@@ -52,12 +52,6 @@ std::vector<PoseCandidate> SuppressNonMaxima(
     const std::vector<PoseCandidate>& ranked, int top_k, double min_distance,
     const std::function<Eigen::Vector2d(const PoseCandidate&)>& centre_of) {
   std::vector<PoseCandidate> kept;
-  if (min_distance <= kNoMinimumSeparation) {
-    // No minimum separation: poses at the same centre (other yaws) too.
-    kept.assign(ranked.begin(),
-                ranked.begin() + std::min<std::size_t>(ranked.size(), static_cast<std::size_t>(top_k)));
-    return kept;
-  }
   std::vector<Eigen::Vector2d> kept_centres;
   for (const PoseCandidate& cand : ranked) {
     if (static_cast<int>(kept.size()) >= top_k) break;

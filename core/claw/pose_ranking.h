@@ -48,9 +48,7 @@ void RankCandidates(std::vector<PoseCandidate>& candidates);
 
 // Non-maximum suppression down `ranked` (best first): a candidate is kept
 // when its centre (`centre_of`) is at least `min_distance` from every kept
-// one, until `top_k` are kept; min_distance <= kNoMinimumSeparation keeps
-// every candidate, several yaws at one centre included. The kept
-// candidates, best first.
+// one, until `top_k` are kept. The kept candidates, best first.
 std::vector<PoseCandidate> SuppressNonMaxima(
     const std::vector<PoseCandidate>& ranked, int top_k, double min_distance,
     const std::function<Eigen::Vector2d(const PoseCandidate&)>& centre_of);

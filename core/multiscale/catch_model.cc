@@ -166,8 +166,7 @@ Result<CatchModel> CatchModel::Build(std::span<const FinePatchSample> patches,
   for (std::size_t i = 0; i < patches.size(); ++i) {
     const FinePatchSample& fp = patches[i];
     if (fp.contacts == nullptr || fp.occupancy == nullptr || fp.points.empty()) {
-      return InvalidArgument("fine patch '" + fp.name +
-                             "': points, contacts and occupancy grid are required");
+      return InvalidArgument(fp.name + ": points, contacts and occupancy grid are required");
     }
     PatchTargets& pt = prepared[i];
     pt.patch = &fp;
@@ -231,7 +230,7 @@ Result<CatchModel> CatchModel::Build(std::span<const FinePatchSample> patches,
       PatchLanes& pl = lanes_of[pi];
       pl.runs = ObserveLanes(pt, d, p, w, l_min, lanes, s_min, s_max, margin);
       if (pl.runs.empty()) {
-        errors[k] = "fine patch '" + pt.patch->name + "': no lane along drag direction (" +
+        errors[k] = pt.patch->name + ": no lane along drag direction (" +
                     NumberTextDigits(d.x(), 6) + ", " + NumberTextDigits(d.y(), 6) +
                     ") is observed over 4 samples (patch narrower than the hook's lateral "
                     "tolerance plus 2 tip radii from its edges?)";

@@ -221,6 +221,30 @@ Result<PlanJob> DecodePlanJob(const grasp::v1::ClawModel& claw, const grasp::v1:
     }
     o.coverage_cell_m = s.coverage_cell_m();
   }
+  if (s.has_min_feasible_probability()) {
+    const double v = s.min_feasible_probability();
+    if (!(v > 0 && v <= 1)) return FieldOutOfRange(p + "min_feasible_probability", "in (0, 1]", v);
+    o.min_feasible_probability = v;
+  }
+  if (s.has_fine_patch_cell_m()) {
+    if (!Positive(s.fine_patch_cell_m())) {
+      return FieldOutOfRange(p + "fine_patch_cell_m", "finite and > 0", s.fine_patch_cell_m());
+    }
+    o.fine_patch_cell_m = s.fine_patch_cell_m();
+  }
+  if (s.has_catch_model_max_slope_deg()) {
+    const double v = s.catch_model_max_slope_deg();
+    if (!(v > 0 && v <= 80)) return FieldOutOfRange(p + "catch_model_max_slope_deg", "in (0, 80]", v);
+    o.catch_model_max_slope_rad = DegToRad(v);
+  }
+  if (s.has_catch_model_slope_step_deg()) {
+    const double v = s.catch_model_slope_step_deg();
+    if (!(std::isfinite(v) && v > 0 && DegToRad(v) <= o.catch_model_max_slope_rad)) {
+      return FieldOutOfRange(p + "catch_model_slope_step_deg", "in (0, catch_model_max_slope_deg]",
+                             v);
+    }
+    o.catch_model_slope_step_rad = DegToRad(v);
+  }
   if (Status st = ValidatePosePlannerOptions(job.RelativeTo(Eigen::Vector3d::Zero())); !st.ok()) {
     return InvalidArgument(search_field + ": " + st.message());
   }
@@ -282,7 +306,23 @@ grasp::v1::PoseSearch EncodePoseSearch(const PosePlannerOptions& o) {
   s.set_return_infeasible(o.return_infeasible);
   if (o.lateral_tolerance_m > 0) s.set_lateral_tolerance_m(o.lateral_tolerance_m);
   if (o.coverage_cell_m > 0) s.set_coverage_cell_m(o.coverage_cell_m);
+  s.set_min_feasible_probability(o.min_feasible_probability);
+  if (o.fine_patch_cell_m > 0) s.set_fine_patch_cell_m(o.fine_patch_cell_m);
+  s.set_catch_model_slope_step_deg(RadToDegRoundTrip(o.catch_model_slope_step_rad));
+  s.set_catch_model_max_slope_deg(RadToDegRoundTrip(o.catch_model_max_slope_rad));
   return s;
+}
+
+grasp::v1::CatchSource EncodeCatchSource(CatchSource source) {
+  switch (source) {
+    case CatchSource::kScan:
+      return grasp::v1::CATCH_SOURCE_SCAN;
+    case CatchSource::kFinePatch:
+      return grasp::v1::CATCH_SOURCE_FINE_PATCH;
+    case CatchSource::kModel:
+      return grasp::v1::CATCH_SOURCE_MODEL;
+  }
+  return grasp::v1::CATCH_SOURCE_UNSPECIFIED;
 }
 
 void EncodePosePlan(const PosePlan& plan, const Eigen::Vector3d& origin, bool contacts_reused,
@@ -313,6 +353,9 @@ void EncodePosePlan(const PosePlan& plan, const Eigen::Vector3d& origin, bool co
         wc->set_caught_hooks(static_cast<std::uint32_t>(c.caught_hooks));
         wc->set_locking_hooks(static_cast<std::uint32_t>(c.locking_hooks));
         wc->set_holding_force_n(c.holding_force_n);
+        wc->set_expected_caught_hooks(c.expected_caught_hooks);
+        wc->set_enough_hooks_probability(c.enough_hooks_probability);
+        wc->set_any_hook_probability(c.any_hook_probability);
         for (const HookResult& h : c.hooks) {
           grasp::v1::HookCatch* wh = wc->add_hooks();
           wh->set_hook(static_cast<std::uint32_t>(h.hook));
@@ -320,6 +363,14 @@ void EncodePosePlan(const PosePlan& plan, const Eigen::Vector3d& origin, bool co
           wh->set_rest_y_m(origin.y() + h.rest_xy.y());
           wh->set_caught(h.contact.caught);
           wh->set_path_covered(h.path_covered);
+          wh->set_source(EncodeCatchSource(h.source));
+          wh->set_fine_patch(h.fine_patch);
+          wh->set_catch_probability(h.catch_probability);
+          wh->set_catch_probability_low(h.catch_probability_low);
+          wh->set_catch_probability_high(h.catch_probability_high);
+          wh->set_locking_share(h.locking_share);
+          wh->set_model_travel_m(h.model_travel_m);
+          wh->set_extrapolated(h.extrapolated);
           if (!h.contact.caught) continue;
           wh->set_travel_m(h.contact.travel_m);
           wh->set_lateral_offset_m(h.contact.lateral_offset_m);
@@ -334,6 +385,8 @@ void EncodePosePlan(const PosePlan& plan, const Eigen::Vector3d& origin, bool co
       w->set_column(static_cast<std::uint32_t>(p.column));
       w->set_row(static_cast<std::uint32_t>(p.row));
       w->set_yaw_index(static_cast<std::uint32_t>(p.yaw_index));
+      w->set_feasible_probability(p.feasible_probability);
+      w->set_estimated_hooks(static_cast<std::uint32_t>(p.estimated_hooks));
     }
   }
   if (reason != nullptr) *reason = plan.summary.reason;
@@ -353,6 +406,20 @@ void EncodePosePlan(const PosePlan& plan, const Eigen::Vector3d& origin, bool co
     summary->set_grasp_s(s.grasp_s);
     summary->set_sweep_s(s.sweep_s);
     summary->set_total_s(s.total_s);
+    summary->set_fine_patches(static_cast<std::uint32_t>(s.fine_patches));
+    summary->set_fine_patch_points(s.fine_patch_points);
+    summary->set_fine_patch_contacts(s.fine_patch_contacts);
+    summary->set_fine_patch_cell_m(s.fine_patch_cell_m);
+    summary->set_fine_patches_s(s.fine_patches_s);
+    summary->set_catch_model_s(s.catch_model_s);
+    if (s.fine_patches > 0) {
+      grasp::v1::CatchModelSummary* m = summary->mutable_catch_model();
+      m->set_targets(s.catch_model.targets);
+      m->set_targets_without_slope(s.catch_model.targets_without_slope);
+      m->set_lane_width_m(s.catch_model.lane_width_m);
+      m->set_min_effective_sample_size(s.catch_model.min_effective_sample_size);
+      m->set_build_s(s.catch_model.build_s);
+    }
   }
 }
 

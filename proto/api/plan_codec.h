@@ -60,6 +60,9 @@ Result<std::optional<PlanJob>> DecodeAnalyzePlanOption(const grasp::v1::AnalyzeR
 grasp::v1::ClawModel EncodeClawModel(const ClawModel& claw);
 grasp::v1::PoseSearch EncodePoseSearch(const PosePlannerOptions& options);
 
+// The wire form of a hook's answer source.
+grasp::v1::CatchSource EncodeCatchSource(CatchSource source);
+
 // `plan` (computed on points relative to `origin`) into `poses`, `reason`
 // and `summary` (each may be null). `contacts_reused` goes into the summary.
 void EncodePosePlan(const PosePlan& plan, const Eigen::Vector3d& origin, bool contacts_reused,

@@ -93,6 +93,70 @@ Status DecodeCloud(const grasp::v1::PointCloud& cloud, const RequestLimits& limi
   return Status::Ok();
 }
 
+void EncodeCloud(const PointPatch& patch, bool use_float, grasp::v1::PointCloud* cloud) {
+  ToProto(patch.origin, cloud->mutable_origin_m());
+  if (use_float) {
+    cloud->mutable_xyz()->Reserve(static_cast<int>(3 * patch.size()));
+    for (const Eigen::Vector3d& p : patch.points) {
+      cloud->add_xyz(static_cast<float>(p.x()));
+      cloud->add_xyz(static_cast<float>(p.y()));
+      cloud->add_xyz(static_cast<float>(p.z()));
+    }
+  } else {
+    cloud->mutable_xyz_f64()->Reserve(static_cast<int>(3 * patch.size()));
+    for (const Eigen::Vector3d& p : patch.points) {
+      cloud->add_xyz_f64(p.x());
+      cloud->add_xyz_f64(p.y());
+      cloud->add_xyz_f64(p.z());
+    }
+  }
+  if (patch.organized()) {
+    cloud->set_width(static_cast<std::uint32_t>(patch.width));
+    cloud->set_height(static_cast<std::uint32_t>(patch.height));
+  }
+}
+
+// request.fine_patches into job.fine_patches; `points` is the running total
+// of points against limits.max_points.
+Status DecodeFinePatches(const AnalyzeRequest& request, const RequestLimits& limits,
+                         std::size_t points, AnalysisJob& job) {
+  if (request.fine_patches_size() == 0) return Status::Ok();
+  if (request.has_tile()) {
+    return InvalidArgument("fine_patches: not with tile (a tile is part of one scan's analysis)");
+  }
+  const auto kind = [](grasp::v1::FrameKind k) {
+    return k == grasp::v1::FRAME_KIND_UNSPECIFIED ? grasp::v1::FRAME_KIND_WALL : k;
+  };
+  for (int i = 0; i < request.fine_patches_size(); ++i) {
+    const grasp::v1::FinePatch& fp = request.fine_patches(i);
+    const std::string label = "fine_patches[" + std::to_string(i) + "]" +
+                              (fp.name().empty() ? "" : " ('" + fp.name() + "')");
+    NamedFinePatch out;
+    out.name = fp.name();
+    RequestLimits left = limits;
+    left.max_points = limits.max_points > points ? limits.max_points - points : 0;
+    Status s = DecodeCloud(fp.cloud(), left, out.patch);
+    if (!s.ok()) {
+      if (s.code() == StatusCode::kResourceExhausted) {
+        return ResourceExhausted(label + ": the cloud and the fine patches hold more than the "
+                                 "limit of " + std::to_string(limits.max_points) + " points");
+      }
+      return Status(s.code(), label + "." + s.message());
+    }
+    if (kind(fp.cloud().frame().kind()) != kind(request.cloud().frame().kind())) {
+      return InvalidArgument(label + ".cloud.frame.kind: " +
+                             grasp::v1::FrameKind_Name(fp.cloud().frame().kind()) +
+                             " does not match cloud.frame.kind " +
+                             grasp::v1::FrameKind_Name(request.cloud().frame().kind()) +
+                             " (a fine patch must be in the cloud's frame)");
+    }
+    points += out.patch.size();
+    out.patch.source = label;
+    job.fine_patches.push_back(std::move(out));
+  }
+  return Status::Ok();
+}
+
 Status DecodeDiscriminator(const grasp::v1::DiscriminatorParams& p, DiscriminatorOptions& o) {
   if (p.has_hook_radius_m()) {
     if (!std::isfinite(p.hook_radius_m()) || p.hook_radius_m() <= 0) {
@@ -234,7 +298,19 @@ Result<AnalysisJob> DecodeAnalyzeRequest(const AnalyzeRequest& request,
   }
   job.detail = request.detail();
   if (request.has_tile()) CLAWPLAN_RETURN_IF_ERROR(DecodeTile(request, job));
+  CLAWPLAN_RETURN_IF_ERROR(DecodeFinePatches(request, limits, job.patch.size(), job));
   return job;
+}
+
+void AddFinePatches(const std::vector<NamedFinePatch>& patches, bool use_float,
+                    grasp::v1::AnalyzeRequest* request) {
+  for (const NamedFinePatch& fp : patches) {
+    grasp::v1::FinePatch* out = request->add_fine_patches();
+    out->set_name(fp.name);
+    EncodeCloud(fp.patch, use_float, out->mutable_cloud());
+    *out->mutable_cloud()->mutable_frame() = request->cloud().frame();
+    out->mutable_cloud()->mutable_frame()->set_frame_id(fp.patch.source);
+  }
 }
 
 grasp::v1::AnalyzeRequest EncodeAnalyzeRequest(const PointPatch& patch, const AnalysisOptions& o,
@@ -242,26 +318,7 @@ grasp::v1::AnalyzeRequest EncodeAnalyzeRequest(const PointPatch& patch, const An
                                                bool use_float) {
   AnalyzeRequest request;
   grasp::v1::PointCloud* cloud = request.mutable_cloud();
-  ToProto(patch.origin, cloud->mutable_origin_m());
-  if (use_float) {
-    cloud->mutable_xyz()->Reserve(static_cast<int>(3 * patch.size()));
-    for (const Eigen::Vector3d& p : patch.points) {
-      cloud->add_xyz(static_cast<float>(p.x()));
-      cloud->add_xyz(static_cast<float>(p.y()));
-      cloud->add_xyz(static_cast<float>(p.z()));
-    }
-  } else {
-    cloud->mutable_xyz_f64()->Reserve(static_cast<int>(3 * patch.size()));
-    for (const Eigen::Vector3d& p : patch.points) {
-      cloud->add_xyz_f64(p.x());
-      cloud->add_xyz_f64(p.y());
-      cloud->add_xyz_f64(p.z());
-    }
-  }
-  if (patch.organized()) {
-    cloud->set_width(static_cast<std::uint32_t>(patch.width));
-    cloud->set_height(static_cast<std::uint32_t>(patch.height));
-  }
+  EncodeCloud(patch, use_float, cloud);
   cloud->mutable_frame()->set_kind(o.estimate_wall_frame ? grasp::v1::FRAME_KIND_SENSOR
                                                          : grasp::v1::FRAME_KIND_WALL);
   cloud->mutable_frame()->set_frame_id(patch.source);

@@ -8,6 +8,7 @@
 #include <cstddef>
 
 #include "clawplan/pipeline/analysis.h"
+#include "clawplan/pipeline/fine_patches.h"
 #include "clawplan/point_patch.h"
 #include "clawplan/status.h"
 #include "grasp/v1/grasp.pb.h"
@@ -25,6 +26,10 @@ struct AnalysisJob {
   PointPatch patch;
   AnalysisOptions options;
   grasp::v1::ResultDetail detail;
+  // request.fine_patches, in the cloud's input frame (PlaceFinePatches
+  // puts them in the analysed cloud's coordinates); names as given (maybe
+  // empty: messages then say "fine_patches[i]").
+  std::vector<NamedFinePatch> fine_patches;
   // A tile of a fanned-out scan (request.tile set): options.find_contacts
   // is then FindOwnedContacts with the tile's ownership flags, roughness is
   // off, and the answer must carry AnalyzeResponse.tile_contacts.
@@ -43,8 +48,13 @@ struct AnalysisJob {
 //                     tile: combined with wall_frame / crop / resample /
 //                     plan / claw, without discriminator.footprint, or a
 //                     bad tile.core_mask (see tile_codec.h)
-//   RESOURCE_EXHAUSTED more points than limits.max_points, or a resample
-//                     grid that would be larger (checked before allocating)
+//                     fine_patches[i]: the cloud errors above with the
+//                     patch named ("fine_patches[1] ('left arm').cloud.xyz:
+//                     point 3 has a non-finite coordinate"), a frame kind
+//                     other than the cloud's, combined with tile
+//   RESOURCE_EXHAUSTED more points than limits.max_points (the cloud and its
+//                     fine patches together), or a resample grid that would
+//                     be larger (checked before allocating)
 Result<AnalysisJob> DecodeAnalyzeRequest(const grasp::v1::AnalyzeRequest& request,
                                          const RequestLimits& limits);
 
@@ -55,6 +65,12 @@ grasp::v1::AnalyzeRequest EncodeAnalyzeRequest(const PointPatch& patch,
                                                const AnalysisOptions& options,
                                                const grasp::v1::ResultDetail& detail,
                                                bool use_float = false);
+
+// Appends `patches` to request.fine_patches, encoded as the cloud is (xyz_f64
+// relative to each patch's origin, or xyz as float), in the frame kind of
+// request.cloud.
+void AddFinePatches(const std::vector<NamedFinePatch>& patches, bool use_float,
+                    grasp::v1::AnalyzeRequest* request);
 
 // The server's defaults, as GetServerInfo reports them.
 grasp::v1::DiscriminatorParams DefaultDiscriminatorParams();

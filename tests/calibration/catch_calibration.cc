@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
-#include <cstdlib>
 
 #include "clawplan/claw/hook_sweep.h"
 #include "clawplan/claw/pose_planner.h"
@@ -69,7 +68,7 @@ Result<CalibrationReport> RunCatchCalibration(const CalibrationOptions& o) {
     if (!truth.ok()) return truth.status();
 
     PlanningScene scene;
-    scene.claw_scale = std::getenv("CAL_MACRO") ? wall->macro.points : wall->claw_scale.points;
+    scene.claw_scale = wall->claw_scale.points;
     for (std::size_t k = 0; k < wall->patches.size(); ++k) {
       scene.fine_patches.push_back({"patch " + std::to_string(k), wall->patches[k].patch.points});
     }
@@ -80,17 +79,25 @@ Result<CalibrationReport> RunCatchCalibration(const CalibrationOptions& o) {
     if (!(half > 0)) return InvalidArgument("calibration claw does not fit the wall");
     po.position_range = PositionRange{-half, half, -half, half};
     po.position_step_m = o.position_step_m;
-    po.yaw_min_rad = -o.yaw_max_deg * kDeg;
-    po.yaw_max_rad = o.yaw_max_deg * kDeg;
-    po.yaw_step_rad = o.yaw_step_deg * kDeg;
     po.return_infeasible = true;
     po.top_k = 1 << 30;
-    po.nms_min_distance_m = kNoMinimumSeparation;
+    po.nms_min_distance_m = kNoMinimumSeparation;  // one pose per centre and yaw
     po.num_threads = o.threads;
-    Result<PosePlan> plan = PlanClawPoses(scene, claw, po);
-    if (!plan.ok()) return plan.status();
-    const double tol = plan->summary.lateral_tolerance_m;
-    sum_ess += plan->summary.catch_model.min_effective_sample_size;
+    // One plan per yaw: every evaluated pose is returned and scored (the
+    // planner keeps one yaw per centre when it searches several).
+    std::vector<ClawPose> poses;
+    double tol = 0, min_ess = INFINITY, plan_s = 0;
+    const int yaws = static_cast<int>(std::floor(2 * o.yaw_max_deg / o.yaw_step_deg + 1e-9)) + 1;
+    for (int y = 0; y < yaws; ++y) {
+      po.yaw_min_rad = po.yaw_max_rad = (-o.yaw_max_deg + y * o.yaw_step_deg) * kDeg;
+      Result<PosePlan> plan = PlanClawPoses(scene, claw, po);
+      if (!plan.ok()) return plan.status();
+      tol = plan->summary.lateral_tolerance_m;
+      min_ess = std::min(min_ess, plan->summary.catch_model.min_effective_sample_size);
+      plan_s += plan->summary.total_s;
+      poses.insert(poses.end(), plan->poses.begin(), plan->poses.end());
+    }
+    sum_ess += min_ess;
 
     // Exact sweeps of the ground truth, per drag direction.
     std::map<std::pair<double, double>, HookSweepIndex> index;
@@ -106,13 +113,12 @@ Result<CalibrationReport> RunCatchCalibration(const CalibrationOptions& o) {
       return it->second;
     };
     std::size_t wall_hooks = 0;
-    for (const ClawPose& pose : plan->poses) {
+    for (const ClawPose& pose : poses) {
       ++report.poses;
       for (const SecondaryClawResult& c : pose.claws) {
         const HookSweepIndex& exact = truth_index(c.drag_wall);
         for (const HookResult& h : c.hooks) {
           const HookCatch t = exact.Sweep(h.rest_xy, claw.stroke_m, tol);
-          if (std::getenv("CAL_DEBUG")) std::fprintf(stderr, "H %.9g %.9g %.6f %d %d %d %.6f\n", pose.x_m, pose.y_m, pose.yaw_rad, static_cast<int>(c.id), h.hook, static_cast<int>(h.source), h.model_travel_m);
           if (h.source == CatchSource::kFinePatch) {
             ++report.exact_hooks;
             if (t.caught != h.contact.caught ||
@@ -141,8 +147,7 @@ Result<CalibrationReport> RunCatchCalibration(const CalibrationOptions& o) {
                    "wall %d (seed %llu): slope rms %.3f, %zu poses, %zu estimated hooks, min ESS "
                    "%.1f, plan %.2f s\n",
                    w, static_cast<unsigned long long>(seed), wall->macro_slope_rms_x,
-                   plan->poses.size(), wall_hooks, plan->summary.catch_model.min_effective_sample_size,
-                   plan->summary.total_s);
+                   poses.size(), wall_hooks, min_ess, plan_s);
     }
   }
   const double n = static_cast<double>(report.estimated_hooks);

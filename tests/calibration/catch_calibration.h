@@ -29,7 +29,7 @@ struct CalibrationOptions {
   std::size_t claw_scale_stride = 25;  // claw-scale spacing = stride x 4 µm
   double patch_side_m = 0.8e-3;
   int patches = 2;                     // on the wall's diagonal
-  double stroke_m = 150e-6;
+  double stroke_m = 250e-6;
   double arm_m = 1.0e-3;
   int hooks = 3;
   double hook_spacing_m = 120e-6;

@@ -177,24 +177,24 @@ TEST(MultiScalePlanner, BadFinePatchesAreNamed) {
   for (Eigen::Vector3d& p : shifted.points) p.x() += 0.3e-3;
   Status s = plan_with({{"far", shifted.points}});
   EXPECT_EQ(s.code(), StatusCode::kInvalidArgument);
-  EXPECT_THAT(s.message(), HasSubstr("fine patch 'far': points: x-y box"));
+  EXPECT_THAT(s.message(), HasSubstr("fine_patches[0] ('far'): points: x-y box"));
   EXPECT_THAT(s.message(), HasSubstr("not inside the claw-scale scan"));
   // Overlapping.
   const PointPatch a = Texture(24, 40), b = Texture(25, 40);
   s = plan_with({{"a", a.points}, {"b", b.points}});
-  EXPECT_THAT(s.message(), HasSubstr("fine patch 'b': points overlap fine patch 'a'"));
+  EXPECT_THAT(s.message(), HasSubstr("fine_patches[1] ('b'): points overlap fine_patches[0] ('a')"));
   // Too coarse for the tip radius: 24 µm spacing, no pair within 20 µm.
   const PointPatch coarse_patch = FlatClawScale(9, 24e-6);
   s = plan_with({{"coarse", coarse_patch.points}});
-  EXPECT_THAT(s.message(), HasSubstr("fine patch 'coarse': points: no two points lie within 2 r"));
+  EXPECT_THAT(s.message(), HasSubstr("fine_patches[0] ('coarse'): points: no two points lie within 2 r"));
   // NaN and too few points.
   PointPatch nan = Texture(26, 40);
   nan.points[17].z() = NAN;
   s = plan_with({{"nan", nan.points}});
-  EXPECT_THAT(s.message(), HasSubstr("fine patch 'nan': points[17] is not finite"));
+  EXPECT_THAT(s.message(), HasSubstr("fine_patches[0] ('nan'): points[17] is not finite"));
   std::vector<Eigen::Vector3d> two = {{0, 0, 0}, {1e-6, 0, 0}};
   s = plan_with({{"", two}});
-  EXPECT_THAT(s.message(), HasSubstr("fine patch 0: points: needs at least 3 points"));
+  EXPECT_THAT(s.message(), HasSubstr("fine_patches[0]: points: needs at least 3 points"));
   // Bad multi-scale options.
   PlanningScene scene;
   scene.claw_scale = coarse.points;

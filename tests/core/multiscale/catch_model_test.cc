@@ -156,14 +156,14 @@ TEST(CatchModel, RejectsBadInputNamingIt) {
               HasSubstr("slope_step_rad"));
   samples[0].contacts = nullptr;
   EXPECT_THAT(CatchModel::Build(samples, tp.flat, drags, Options()).status().message(),
-              HasSubstr("'texture'"));
+              HasSubstr("texture: points, contacts"));
   // A band wider than the patch: no observed lane.
   samples = {tp.Sample()};
   o = Options();
   o.lateral_tolerance_m = 100e-6;
   Result<CatchModel> narrow = CatchModel::Build(samples, tp.flat, drags, o);
   EXPECT_EQ(narrow.status().code(), StatusCode::kInvalidArgument);
-  EXPECT_THAT(narrow.status().message(), HasSubstr("fine patch 'texture': no lane"));
+  EXPECT_THAT(narrow.status().message(), HasSubstr("texture: no lane"));
 }
 
 }  // namespace

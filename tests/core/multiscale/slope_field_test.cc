@@ -23,7 +23,7 @@ TEST(SlopeField, PlaneGivesItsGradientEverywhereInside) {
   const PointPatch wall = MakePlaneWall(o);
   Result<SlopeField> f = SlopeField::Build(wall.points);
   ASSERT_TRUE(f.ok()) << f.status().ToString();
-  EXPECT_NEAR(f->cell_m(), 2 * 0.5e-3, 1e-4);
+  EXPECT_NEAR(f->cell_m(), 0.5e-3, 1e-4);  // the mean spacing
   for (double x : {-12e-3, 0.0, 3.3e-3, 14.7e-3}) {
     for (double y : {-9e-3, 0.0, 4.1e-3}) {
       std::optional<Eigen::Vector2d> g = f->Gradient(x, y);

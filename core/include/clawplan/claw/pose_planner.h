@@ -103,8 +103,8 @@ struct PosePlannerOptions {
   double coverage_cell_m = 0;
   // Poses returned (>= 1) and their minimum centre distance (metres, >= 0);
   // nms_min_distance_m 0 (default) = stroke_m; a negative value is invalid.
-  // kNoMinimumSeparation keeps poses at any distance, several yaws at one
-  // centre included (what the API's and the CLI's "min separation 0" mean).
+  // kNoMinimumSeparation keeps poses at any distance (what the API's and
+  // the CLI's "min separation 0" mean).
   int top_k = 5;
   double nms_min_distance_m = 0;
   // Also return the best infeasible poses (after every feasible one).

@@ -84,7 +84,7 @@ inline constexpr int kCorrelationLags = 8;
 
 // One fine patch as the model reads it. The pointers must outlive Build().
 struct FinePatchSample {
-  std::string name;                           // for messages
+  std::string name;                           // starts its messages
   PointsView points;                          // wall frame, the claw-scale scan's coordinates
   const ContactSet* contacts = nullptr;       // FindContacts on `points`
   const OccupancyGrid* occupancy = nullptr;   // the patch's footprint grid
@@ -141,7 +141,7 @@ class CatchModel {
   // Measures the model for every direction in `drags` (unit or not; finite,
   // non-zero). INVALID_ARGUMENT for bad options (field named), no patch, a
   // patch without contacts or occupancy, a bad direction, or a patch with no
-  // observed lane for some direction (named: "fine patch 'NAME': no lane ...");
+  // observed lane for some direction (named: "NAME: no lane ...");
   // CANCELLED when options.should_stop says so.
   static Result<CatchModel> Build(std::span<const FinePatchSample> patches,
                                   const SlopeField& macro, std::span<const Eigen::Vector2d> drags,

@@ -16,8 +16,11 @@
 // cell centres around (x, y); a missing centre drops out and the weights of
 // the others are renormalised, and the answer is missing only when all four
 // are. The fit window (3c) sets the scale of "the claw-scale surface": with
-// the default c (twice the mean point spacing) it is six spacings wide, so
-// µm texture sampled by a coarse scan averages out.
+// the default c (the mean point spacing) it is three spacings wide, about 9
+// points. A wider window smooths the macro slope, and since the catch rate
+// grows faster than linearly with the slope, smoothing under-predicts
+// catches (seen in the calibration, tests/calibration, with 2 spacings:
+// mid-range deciles 0.1 low).
 #pragma once
 
 #include <cstddef>
@@ -38,8 +41,8 @@ class SlopeField {
  public:
   SlopeField() = default;
 
-  // The field of `points` with cells of side `cell_m` (metres; 0 = twice the
-  // mean point spacing sqrt(bounding-box area / points)). INVALID_ARGUMENT
+  // The field of `points` with cells of side `cell_m` (metres; 0 = the mean
+  // point spacing sqrt(bounding-box area / points)). INVALID_ARGUMENT
   // for fewer than 6 points, non-finite coordinates, a zero-area bounding
   // box, or cell_m negative or not finite; RESOURCE_EXHAUSTED beyond
   // kMaxSlopeFieldCells cells.
