@@ -29,12 +29,11 @@ std::string KnownList(std::initializer_list<const char*> known) {
   return s;
 }
 
-// INVALID_ARGUMENT for any key of `object` not in `known` ("$comment" is
-// always allowed).
+// INVALID_ARGUMENT for any key of `object` not in `known` ("$comment"
+// included).
 Status CheckKeys(const std::string& prefix, const std::string& path, const Json& object,
                  std::initializer_list<const char*> known) {
   for (const auto& item : object.items()) {
-    if (item.key() == "$comment") continue;
     bool found = false;
     for (const char* k : known) found = found || item.key() == k;
     if (!found) {

@@ -73,7 +73,7 @@ TEST(ClawModelJson, EveryKeyIsOptional) {
   ExpectEqualModels(ClawModel(), *empty);
 
   Result<ClawModel> part = ParseClawModelJson(
-      R"({"stroke_m": 4e-5, "theta_min_deg": 30, "$comment": "test",
+      R"({"stroke_m": 4e-5, "theta_min_deg": 30,
           "arms": {"lower": {"hook_count": 3}}})",
       "part");
   ASSERT_TRUE(part.ok()) << part.status().ToString();
@@ -95,6 +95,24 @@ TEST(ClawModelJson, UnknownKeysAreNamed) {
   EXPECT_THAT(Error(R"({"arms": {"top": {}}})"), HasSubstr("unknown key 'arms.top'"));
   EXPECT_THAT(Error(R"({"arms": {"upper": {"hooks": 3}}})"),
               HasSubstr("unknown key 'arms.upper.hooks'"));
+}
+
+// Every key must mean something: there is no comment key.
+TEST(ClawModelJson, CommentKeyIsRefused) {
+  EXPECT_THAT(Error(R"({"$comment": "the paper's claw", "stroke_m": 1e-3})"),
+              HasSubstr("unknown key '$comment'"));
+  EXPECT_THAT(Error(R"({"arms": {"left": {"$comment": "x", "hook_count": 2}}})"),
+              HasSubstr("unknown key 'arms.left.$comment'"));
+  EXPECT_THAT(Error(R"({"arms": {"$comment": {}}})"), HasSubstr("unknown key 'arms.$comment'"));
+}
+
+// The claw files bundled with the demo (deploy/sample) parse as they are.
+TEST(ClawModelJson, BundledClawFilesParse) {
+  for (const char* file : {"rock_demo_claw.json", "paper_scale_claw.json"}) {
+    const std::string path = std::string(CLAWPLAN_SAMPLE_DIR) + "/" + file;
+    Result<ClawModel> m = ReadClawModelFile(path);
+    EXPECT_TRUE(m.ok()) << m.status().ToString();
+  }
 }
 
 TEST(ClawModelJson, WrongTypesNameTheKeyPath) {

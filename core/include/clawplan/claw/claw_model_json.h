@@ -19,11 +19,13 @@
 //     }
 //   }
 // Arm vectors are [u, v] in the claw frame (claw_model.h); an arm given in
-// part keeps the defaults of its missing keys. A "$comment" key (any JSON
-// value) is allowed at the top level and in every arm and is ignored.
+// part keeps the defaults of its missing keys.
 //
-// Strictness. A typo must not silently become a default: an unknown key is
+// Strictness. Every key means something, and a typo must not silently
+// become a default: an unknown key, at the top level or in an arm, is
 // INVALID_ARGUMENT naming it ("NAME: unknown key 'strok_m' (known: ...)").
+// There is no comment key: "$comment" is refused like any other unknown key
+// (describe a claw file beside it, e.g. in a README).
 // A value of the wrong type or out of range is INVALID_ARGUMENT naming the
 // key path ("NAME: arms.lower.hook_count: expected a whole number in [1,
 // 10000] (got 0)"). The parsed model is finally checked by
