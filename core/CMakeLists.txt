@@ -26,7 +26,7 @@ clawplan_core_library(io
   DEPENDS patch base)
 clawplan_core_library(frame SOURCES frame/wall_frame.cc DEPENDS patch base)
 clawplan_core_library(resample
-  SOURCES resample/bicubic.cc resample/crop.cc resample/grid_resampler.cc
+  SOURCES resample/bicubic.cc resample/crop.cc resample/grid_resampler.cc resample/grid_shape.cc
           resample/neighbour_grid.cc resample/regular_grid.cc resample/scattered_interpolation.cc
   DEPENDS patch base)
 clawplan_core_library(discriminator

@@ -18,17 +18,28 @@ std::optional<RegularGrid> Reject(std::string* why_not, std::string reason) {
 std::optional<RegularGrid> DetectRegularGrid(const PointPatch& patch, double relative_tolerance,
                                              std::string* why_not) {
   if (!patch.organized()) return Reject(why_not, "the patch is not organized");
-  const std::size_t w = patch.width, h = patch.height;
+  return DetectRegularGrid(patch.points, patch.width, patch.height, relative_tolerance, why_not);
+}
+
+std::optional<RegularGrid> DetectRegularGrid(const std::vector<Eigen::Vector3d>& points,
+                                             std::size_t width, std::size_t height,
+                                             double relative_tolerance, std::string* why_not) {
+  const std::size_t n = points.size();
+  // width * height == n, without overflow.
+  if (width == 0 || height == 0 || n % width != 0 || n / width != height) {
+    return Reject(why_not, std::to_string(n) + " points do not fill a " + std::to_string(width) +
+                               " x " + std::to_string(height) + " grid");
+  }
+  const std::size_t w = width, h = height;
   if (w < 2 || h < 2) {
     return Reject(why_not, "the grid is " + std::to_string(w) + " x " + std::to_string(h) +
                                ", at least 2 x 2 is needed");
   }
-  const std::size_t n = patch.points.size();
   // Least-squares fit of xy = origin + col * a + row * b. On a complete grid
   // the centred column and row indices are orthogonal, so the fit separates.
   Eigen::Vector2d mean = Eigen::Vector2d::Zero();
   for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Vector3d& p = patch.points[i];
+    const Eigen::Vector3d& p = points[i];
     if (!p.allFinite()) {
       return Reject(why_not, "point " + std::to_string(i) + " is not finite");
     }
@@ -40,7 +51,7 @@ std::optional<RegularGrid> DetectRegularGrid(const PointPatch& patch, double rel
   Eigen::Vector2d cov_c = Eigen::Vector2d::Zero(), cov_r = Eigen::Vector2d::Zero();
   for (std::size_t row = 0; row < h; ++row) {
     for (std::size_t col = 0; col < w; ++col) {
-      const Eigen::Vector2d d = patch.points[row * w + col].head<2>() - mean;
+      const Eigen::Vector2d d = points[row * w + col].head<2>() - mean;
       cov_c += (static_cast<double>(col) - mc) * d;
       cov_r += (static_cast<double>(row) - mr) * d;
     }
@@ -73,7 +84,7 @@ std::optional<RegularGrid> DetectRegularGrid(const PointPatch& patch, double rel
       const std::size_t i = row * w + col;
       const Eigen::Vector2d nominal = grid.origin + static_cast<double>(col) * grid.col_step +
                                       static_cast<double>(row) * grid.row_step;
-      const double dev = (patch.points[i].head<2>() - nominal).norm();
+      const double dev = (points[i].head<2>() - nominal).norm();
       if (!(dev <= tol)) {
         char buf[160];
         std::snprintf(buf, sizeof buf,

@@ -6,5 +6,6 @@ clawplan_add_test(resample_test
   neighbour_grid_test.cc
   scattered_interpolation_test.cc
   grid_resampler_test.cc
+  grid_shape_test.cc
   rock_scan_test.cc
 )

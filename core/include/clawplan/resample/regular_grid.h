@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -47,6 +48,16 @@ inline constexpr double kDefaultGridTolerance = 1e-4;
 // stores a one-line reason there (e.g. "point 17 is 0.03 steps off the
 // grid"). Never fails otherwise; O(size).
 std::optional<RegularGrid> DetectRegularGrid(const PointPatch& patch, double relative_tolerance,
+                                             std::string* why_not = nullptr);
+
+// The same test on `points` taken as a `width` x `height` grid, row-major
+// (point (col, row) is points[row * width + col]), whatever shape their
+// patch declares; rejected ("N points do not fill a W x H grid") when width
+// or height is 0 or width * height differs from points.size(). Never fails
+// otherwise; O(size).
+std::optional<RegularGrid> DetectRegularGrid(const std::vector<Eigen::Vector3d>& points,
+                                             std::size_t width, std::size_t height,
+                                             double relative_tolerance,
                                              std::string* why_not = nullptr);
 
 }  // namespace clawplan
