@@ -6,9 +6,10 @@
 #   base           Status/Result, units, number text
 #   patch          PointPatch and PointsView (-> base)
 #   geometry       exact orientation predicate
-#   io             PCD, PLY, XYZ/CSV readers and the XYZ writer (-> patch)
+#   resample       cropping, regular grids and resampling onto them (-> patch)
+#   io             PCD, PLY, XYZ/CSV readers and the XYZ writer (-> resample for
+#                  the grid shape of XYZ and PLY files, patch)
 #   frame          wall-frame estimation (-> patch)
-#   resample       cropping and regular-grid resampling (-> patch)
 #   discriminator  the 3D discriminator (-> geometry, patch)
 #   profile        2D profiles and the 2D discriminator (-> patch)
 #   roughness      least squares references, Gaussian filter, height parameters (-> patch)
@@ -20,15 +21,15 @@
 clawplan_core_library(base SOURCES base/status.cc base/units.cc base/number_text.cc)
 clawplan_core_library(patch SOURCES patch/point_patch.cc DEPENDS base EXTERNAL Eigen3::Eigen)
 clawplan_core_library(geometry SOURCES geometry/orient2d.cc)
-clawplan_core_library(io
-  SOURCES io/lzf.cc io/patch_builder.cc io/pcd_reader.cc io/ply_reader.cc io/scan_reader.cc
-          io/xyz_reader.cc
-  DEPENDS patch base)
-clawplan_core_library(frame SOURCES frame/wall_frame.cc DEPENDS patch base)
 clawplan_core_library(resample
   SOURCES resample/bicubic.cc resample/crop.cc resample/grid_resampler.cc resample/grid_shape.cc
           resample/neighbour_grid.cc resample/regular_grid.cc resample/scattered_interpolation.cc
   DEPENDS patch base)
+clawplan_core_library(io
+  SOURCES io/lzf.cc io/patch_builder.cc io/pcd_reader.cc io/ply_reader.cc io/scan_reader.cc
+          io/xyz_reader.cc
+  DEPENDS resample patch base)
+clawplan_core_library(frame SOURCES frame/wall_frame.cc DEPENDS patch base)
 clawplan_core_library(discriminator
   SOURCES discriminator/contact_finder.cc discriminator/discriminator_3d.cc
           discriminator/discriminator_options.cc discriminator/grasp_evaluation.cc

@@ -7,6 +7,7 @@
 #include <type_traits>
 
 #include "clawplan/number_text.h"
+#include "clawplan/resample/grid_shape.h"
 
 namespace clawplan {
 namespace {
@@ -62,6 +63,17 @@ PointPatch PatchBuilder::Finish(std::size_t width, std::size_t height) && {
     patch.height = height;
   }
   return patch;
+}
+
+PointPatch PatchBuilder::FinishInferringGrid() && {
+  std::size_t width = 0, height = 0;
+  if (dropped_ == 0) {
+    if (const std::optional<RegularGrid> grid = InferGridShape(points_)) {
+      width = grid->width;
+      height = grid->height;
+    }
+  }
+  return std::move(*this).Finish(width, height);
 }
 
 std::string PatchBuilder::Where(std::size_t line) const { return ScanLocation(name_, line); }

@@ -47,6 +47,12 @@ class PatchBuilder {
   // patch is unorganized (0, 0).
   PointPatch Finish(std::size_t width, std::size_t height) &&;
 
+  // The patch of a format without a grid shape (PLY, XYZ): organized with
+  // the shape InferGridShape (clawplan/resample/grid_shape.h, default
+  // tolerance) finds in the points' file order, if no point was dropped and
+  // it finds one; otherwise unorganized (0, 0).
+  PointPatch FinishInferringGrid() &&;
+
   // "name" when line == 0, else "name:line"; the prefix of every message.
   std::string Where(std::size_t line = 0) const;
 

@@ -170,7 +170,7 @@ class PlyParser {
     } else {
       CLAWPLAN_RETURN_IF_ERROR(ReadBinary());
     }
-    return std::move(builder_).Finish(0, 0);
+    return std::move(builder_).FinishInferringGrid();
   }
 
  private:

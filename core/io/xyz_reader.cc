@@ -129,7 +129,7 @@ Result<PointPatch> ReadXyz(std::string_view bytes, const ScanReadOptions& option
     }
     return InvalidArgument(std::move(message));
   }
-  return std::move(builder).Finish(0, 0);
+  return std::move(builder).FinishInferringGrid();
 }
 
 }  // namespace clawplan

@@ -137,6 +137,35 @@ TEST_F(GraspClientTest, SvgAndPlyShowTheAnalysedCloud) {
   EXPECT_THAT(bad.err, HasSubstr("x.svg"));
 }
 
+// `grasp_client synth` writes a regular grid as XYZ; read back, it is
+// organized again: `organized` reports its shape and resampling is bicubic.
+// With x, y jitter it is scattered data.
+TEST_F(GraspClientTest, SynthFileIsAnalysedAsAnOrganizedGrid) {
+  const std::string wall = dir_.File("synth.xyz");
+  CommandRun r = Exec("synth " + wall + " --nx 24 --ny 18 --seed 3");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = Exec("analyze " + wall + " --local --no-roughness --json -");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  nlohmann::json doc = nlohmann::json::parse(r.out);
+  EXPECT_EQ(doc["organized"], (nlohmann::json{{"width", 24}, {"height", 18}})) << doc["organized"];
+  r = Exec("analyze " + wall + " --local --no-roughness --resample 5um --json -");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  doc = nlohmann::json::parse(r.out);
+  EXPECT_EQ(doc["resample"]["method"], "bicubic");
+
+  const std::string jittered = dir_.File("jittered.xyz");
+  r = Exec("synth " + jittered + " --nx 24 --ny 18 --seed 3 --jitter 0.4um");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = Exec("analyze " + jittered + " --local --no-roughness --json -");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  doc = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(doc["organized"].is_null()) << doc["organized"];
+  r = Exec("analyze " + jittered + " --local --no-roughness --resample 5um --json -");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  doc = nlohmann::json::parse(r.out);
+  EXPECT_EQ(doc["resample"]["method"], "scattered");
+}
+
 struct BadCase {
   std::string name;
   std::string file_content;  // empty name = no file written

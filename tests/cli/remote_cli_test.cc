@@ -168,6 +168,27 @@ TEST_F(RemoteCliTest, AnalyzeServerPrintsTheSummary) {
   EXPECT_THAT(r.out, HasSubstr("roughness: areal roughness, 400 samples"));
 }
 
+// A gridded XYZ file is read as organized by the client, which sends its
+// width and height: the server analyses (and reports) the same grid, and
+// resamples it bicubically as --local does.
+TEST_F(RemoteCliTest, GriddedXyzFileIsOrganizedOnTheServerToo) {
+  const fs::path wall = WallFile(dir_.File("wall.xyz"), 20, 2);
+  for (const char* mode : {"--local", "--server"}) {
+    SCOPED_TRACE(mode);
+    const std::string where = std::string(mode) == "--local" ? "--local" : "--server " + address();
+    CommandRun r =
+        Exec("analyze " + wall.string() + " " + where + " --units um --no-roughness --json -");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    json doc = json::parse(r.out);
+    EXPECT_EQ(doc["organized"], (json{{"width", 20}, {"height", 20}})) << doc["organized"];
+    r = Exec("analyze " + wall.string() + " " + where +
+             " --units um --no-roughness --resample 5um --json -");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    doc = json::parse(r.out);
+    EXPECT_EQ(doc["resample"]["method"], "bicubic");
+  }
+}
+
 TEST_F(RemoteCliTest, AnalyzeServerErrorsAreOneLineWithExitCodes) {
   const fs::path wall = WallFile(dir_.File("wall.xyz"), 10, 2);
   const std::string dead = test_support::UnusedLoopbackAddress();

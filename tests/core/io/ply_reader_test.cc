@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <string>
@@ -362,6 +363,71 @@ TEST(PlyReaderTest, MalformedAsciiVertices) {
               {"ends after 2 of 3 vertices"});
   ExpectError(Read(h + "1 2 3 4\n5 6 7 8\n9 10"), StatusCode::kDataLoss,
               {"mesh.ply:13:", "vertex 2: the last line ends after 2 values", "truncated"});
+}
+
+// Vertices of a cols x rows grid, row by row: node (c, r) at c * a + r * b
+// plus a small offset, z a little relief.
+std::vector<Eigen::Vector3d> GridVertices(std::size_t cols, std::size_t rows, Eigen::Vector2d a,
+                                          Eigen::Vector2d b) {
+  std::vector<Eigen::Vector3d> v;
+  for (std::size_t r = 0; r < rows; ++r) {
+    for (std::size_t c = 0; c < cols; ++c) {
+      const Eigen::Vector2d xy =
+          Eigen::Vector2d(2.0, -1.0) + static_cast<double>(c) * a + static_cast<double>(r) * b;
+      v.emplace_back(xy.x(), xy.y(), 0.125 * static_cast<double>((c + 2 * r) % 3));
+    }
+  }
+  return v;
+}
+
+std::string AsciiPly(const std::vector<Eigen::Vector3d>& v) {
+  std::string body;
+  for (const Eigen::Vector3d& p : v) {
+    char line[128];
+    std::snprintf(line, sizeof line, "%.17g %.17g %.17g\n", p.x(), p.y(), p.z());
+    body += line;
+  }
+  return HeaderFor("ascii", {{"double", "x"}, {"double", "y"}, {"double", "z"}}, v.size()) + body;
+}
+
+TEST(PlyGridShapeTest, GriddedVerticesAreOrganized) {
+  Result<PointPatch> r = Read(AsciiPly(GridVertices(6, 4, {1e-4, 0}, {0, 1e-4})));
+  ASSERT_TRUE(r.ok()) << r.status().ToString();
+  EXPECT_EQ(r->width, 6u);
+  EXPECT_EQ(r->height, 4u);
+
+  // Binary float32 (exact at these steps), y fastest, with faces after the
+  // vertices.
+  const std::vector<Eigen::Vector3d> v = GridVertices(5, 3, {0, -0.5}, {0.25, 0});
+  std::string body;
+  for (const Eigen::Vector3d& p : v) {
+    for (int k = 0; k < 3; ++k) Encode(&body, "float", p[k], false);
+  }
+  r = Read(HeaderFor("binary_little_endian", {{"float", "x"}, {"float", "y"}, {"float", "z"}},
+                     v.size(), "", kFaces) +
+           body + BinaryFaces(false));
+  ASSERT_TRUE(r.ok()) << r.status().ToString();
+  EXPECT_EQ(r->width, 5u);
+  EXPECT_EQ(r->height, 3u);
+}
+
+TEST(PlyGridShapeTest, RaggedJitteredOrDroppedVerticesAreUnorganized) {
+  std::vector<Eigen::Vector3d> missing = GridVertices(7, 5, {1e-4, 0}, {0, 1e-4});
+  missing.erase(missing.begin() + 9);
+  std::vector<Eigen::Vector3d> jittered = GridVertices(7, 5, {1e-4, 0}, {0, 1e-4});
+  jittered[30].y() += 0.01 * 1e-4;
+  std::vector<Eigen::Vector3d> with_nan = GridVertices(7, 5, {1e-4, 0}, {0, 1e-4});
+  with_nan[12].x() = std::numeric_limits<double>::quiet_NaN();
+  ScanReadOptions drop;
+  drop.drop_non_finite = true;
+  for (const auto& [v, expected_points] :
+       {std::pair{missing, 34u}, std::pair{jittered, 35u}, std::pair{with_nan, 34u}}) {
+    Result<PointPatch> r = Read(AsciiPly(v), drop);
+    ASSERT_TRUE(r.ok()) << r.status().ToString();
+    EXPECT_EQ(r->size(), expected_points);
+    EXPECT_EQ(r->width, 0u);
+    EXPECT_EQ(r->height, 0u);
+  }
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +16,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "clawplan/synth/synthetic_wall.h"
 #include "support/temp_dir.h"
 
 namespace clawplan {
@@ -184,6 +186,51 @@ TEST_F(ScanFileTest, WriteXyzRoundTripsExactly) {
   }
 }
 
+// `grasp_client synth`'s wall (MakeGaussianRoughWall, row-major, x fastest)
+// written as XYZ, CSV and PLY reads back organized with its shape.
+TEST_F(ScanFileTest, SynthGridRoundTripsOrganized) {
+  RoughWallOptions o;
+  o.nx = 30;
+  o.ny = 20;
+  o.seed = 4;
+  const PointPatch wall = MakeGaussianRoughWall(o);
+  ASSERT_EQ(wall.size(), 600u) << wall.source;
+
+  const std::string xyz = dir_.File("wall.xyz");
+  ASSERT_TRUE(WriteXyz(xyz, wall).ok());
+  std::string csv = "x,y,z\n", ply_body;
+  for (const Eigen::Vector3d& p : wall.points) {
+    char line[128];
+    std::snprintf(line, sizeof line, "%.17g,%.17g,%.17g\n", p.x(), p.y(), p.z());
+    csv += line;
+    std::snprintf(line, sizeof line, "%.17g %.17g %.17g\n", p.x(), p.y(), p.z());
+    ply_body += line;
+  }
+  const std::string ply =
+      "ply\nformat ascii 1.0\nelement vertex 600\nproperty double x\nproperty double y\n"
+      "property double z\nend_header\n" +
+      ply_body;
+  for (const std::string& path : {xyz, dir_.Write("wall.csv", csv), dir_.Write("wall.ply", ply)}) {
+    SCOPED_TRACE(path);
+    Result<PointPatch> r = ReadScan(path);
+    ASSERT_TRUE(r.ok()) << r.status().ToString();
+    EXPECT_TRUE(r->organized());
+    EXPECT_EQ(r->width, 30u);
+    EXPECT_EQ(r->height, 20u);
+    ASSERT_EQ(r->size(), wall.size());
+    for (std::size_t i = 0; i < wall.size(); ++i) ASSERT_EQ(r->points[i], wall.points[i]) << i;
+  }
+
+  // With x, y jitter of a tenth of the spacing it is scattered data.
+  o.xy_jitter_m = 0.1 * o.spacing_m;
+  const std::string jittered = dir_.File("jittered.xyz");
+  ASSERT_TRUE(WriteXyz(jittered, MakeGaussianRoughWall(o)).ok());
+  Result<PointPatch> r = ReadScan(jittered);
+  ASSERT_TRUE(r.ok()) << r.status().ToString();
+  EXPECT_EQ(r->size(), 600u);
+  EXPECT_FALSE(r->organized());
+}
+
 TEST_F(ScanFileTest, WriteXyzErrors) {
   PointPatch patch;
   patch.points.emplace_back(1, 2, 3);
@@ -238,6 +285,9 @@ TEST_F(ScanFileTest, MillionLineXyzReadsCompletely) {
   ASSERT_TRUE(r.ok()) << r.status().ToString();
   ASSERT_EQ(r->size(), static_cast<std::size_t>(kN));
   EXPECT_EQ(r->points[654321].x(), 1e-5 * 321);
+  // A 1000 x 1000 grid, x fastest, written with 6 decimals.
+  EXPECT_EQ(r->width, 1000u);
+  EXPECT_EQ(r->height, 1000u);
 }
 
 // Valid small inputs of every flavour, to be cut and mutated.

@@ -1,7 +1,9 @@
-// XYZ / CSV reader: the variants scanner software exports, and the line
-// that is garbage rather than a header.
+// XYZ / CSV reader: the variants scanner software exports, the line that
+// is garbage rather than a header, and the grid shape of gridded lists.
 #include "clawplan/io/xyz_reader.h"
 
+#include <cstdio>
+#include <functional>
 #include <limits>
 #include <string>
 
@@ -149,6 +151,111 @@ TEST(XyzReaderTest, HugeValuesOverflowToInfinity) {
   ExpectError(Read("1 2 3\n1e999 2 3\n"), StatusCode::kInvalidArgument,
               {"wall.xyz:2:", "non-finite"});
   ExpectPoints(Read("1e-400 2 3\n"), {{0, 2, 3}});
+}
+
+// A cols x rows grid written row by row, node (c, r) at c * a + r * b (in
+// file units), one "x<sep>y<sep>z" line each with 17 digits; `edit` may
+// change the node list before it is written.
+std::string GridText(std::size_t cols, std::size_t rows, Eigen::Vector2d a, Eigen::Vector2d b,
+                     const char* sep = " ",
+                     const std::function<void(std::vector<Eigen::Vector3d>&)>& edit = nullptr) {
+  std::vector<Eigen::Vector3d> nodes;
+  for (std::size_t r = 0; r < rows; ++r) {
+    for (std::size_t c = 0; c < cols; ++c) {
+      const Eigen::Vector2d xy =
+          Eigen::Vector2d(0.25, -0.5) + static_cast<double>(c) * a + static_cast<double>(r) * b;
+      nodes.emplace_back(xy.x(), xy.y(), 1e-3 * static_cast<double>((c * 7 + r * 3) % 5));
+    }
+  }
+  if (edit) edit(nodes);
+  std::string text = "# a gridded export\n";
+  for (const Eigen::Vector3d& n : nodes) {
+    char line[128];
+    std::snprintf(line, sizeof line, "%.17g%s%.17g%s%.17g\n", n.x(), sep, n.y(), sep, n.z());
+    text += line;
+  }
+  return text;
+}
+
+void ExpectShape(const Result<PointPatch>& r, std::size_t width, std::size_t height) {
+  ASSERT_TRUE(r.ok()) << r.status().ToString();
+  EXPECT_TRUE(r->organized());
+  EXPECT_EQ(r->width, width);
+  EXPECT_EQ(r->height, height);
+}
+
+void ExpectUnorganized(const Result<PointPatch>& r, std::size_t points) {
+  ASSERT_TRUE(r.ok()) << r.status().ToString();
+  EXPECT_EQ(r->size(), points);
+  EXPECT_EQ(r->width, 0u);
+  EXPECT_EQ(r->height, 0u);
+}
+
+TEST(XyzGridShapeTest, RowMajorGridIsOrganized) {
+  ExpectShape(Read(GridText(8, 6, {1e-4, 0}, {0, 1e-4})), 8, 6);
+  // CSV with a header line and extra columns.
+  ExpectShape(ReadXyz("x,y,z,intensity\n0,0,1,9\n1,0,1,9\n2,0,1,9\n0,1,1,9\n1,1,1,9\n2,1,1,9\n", {},
+                      "grid.csv"),
+              3, 2);
+  ExpectShape(Read(GridText(8, 6, {1e-4, 0}, {0, 1e-4}, ", ")), 8, 6);
+  ExpectShape(Read(GridText(8, 6, {1e-4, 0}, {0, 1e-4}, ";")), 8, 6);
+}
+
+TEST(XyzGridShapeTest, YFastestNegativeStepsAndRotatedGridsAreOrganized) {
+  ExpectShape(Read(GridText(6, 9, {0, 2e-4}, {1e-4, 0})), 6, 9);    // y fastest
+  ExpectShape(Read(GridText(6, 9, {0, -2e-4}, {-1e-4, 0})), 6, 9);  // both steps negative
+  const Eigen::Vector2d a(0.8, 0.6), b(-0.6, 0.8);                  // ~37 degrees
+  ExpectShape(Read(GridText(7, 5, 3e-3 * a, 3e-3 * b)), 7, 5);
+}
+
+TEST(XyzGridShapeTest, UnitsKeepTheGrid) {
+  ScanReadOptions mm;
+  mm.units = LengthUnit::kMillimetre;
+  // 0.1 mm grid in millimetres with 6 decimals, as scanner software writes.
+  std::string text;
+  for (int r = 0; r < 5; ++r) {
+    for (int c = 0; c < 4; ++c) {
+      char line[64];
+      std::snprintf(line, sizeof line, "%.6f %.6f %.6f\n", 123.4 + 0.1 * c, -5.0 + 0.1 * r,
+                    0.01 * ((c + r) % 3));
+      text += line;
+    }
+  }
+  ExpectShape(Read(text, mm), 4, 5);
+}
+
+TEST(XyzGridShapeTest, JitterWithinToleranceIsOrganizedBeyondIsNot) {
+  const auto nudge = [](double steps) {
+    return [steps](std::vector<Eigen::Vector3d>& n) { n[20].x() += steps * 1e-4; };
+  };
+  ExpectShape(Read(GridText(8, 6, {1e-4, 0}, {0, 1e-4}, " ", nudge(0.5e-4))), 8, 6);
+  ExpectUnorganized(Read(GridText(8, 6, {1e-4, 0}, {0, 1e-4}, " ", nudge(3e-4))), 48);
+}
+
+TEST(XyzGridShapeTest, RaggedDuplicatedAndTinyListsAreUnorganized) {
+  const auto drop = [](std::size_t i) {
+    return [i](std::vector<Eigen::Vector3d>& n) {
+      n.erase(n.begin() + static_cast<std::ptrdiff_t>(i));
+    };
+  };
+  ExpectUnorganized(Read(GridText(7, 5, {1e-4, 0}, {0, 1e-4}, " ", drop(2))), 34);
+  ExpectUnorganized(Read(GridText(7, 5, {1e-4, 0}, {0, 1e-4}, " ", drop(19))), 34);
+  const auto repeat_last = [](std::vector<Eigen::Vector3d>& n) { n.push_back(n.back()); };
+  ExpectUnorganized(Read(GridText(7, 5, {1e-4, 0}, {0, 1e-4}, " ", repeat_last)), 36);
+  ExpectUnorganized(Read(GridText(2, 1, {1e-4, 0}, {0, 1e-4})), 2);    // two points
+  ExpectUnorganized(Read(GridText(40, 1, {1e-4, 0}, {0, 1e-4})), 40);  // one row
+}
+
+TEST(XyzGridShapeTest, DroppedNonFinitePointLeavesItUnorganized) {
+  const auto poison = [](std::vector<Eigen::Vector3d>& n) {
+    n[11].z() = std::numeric_limits<double>::quiet_NaN();
+  };
+  const std::string text = GridText(6, 4, {1e-4, 0}, {0, 1e-4}, " ", poison);
+  ScanReadOptions options;
+  options.drop_non_finite = true;
+  ExpectUnorganized(Read(text, options), 23);
+  // The same grid with the point intact is organized.
+  ExpectShape(Read(GridText(6, 4, {1e-4, 0}, {0, 1e-4})), 6, 4);
 }
 
 }  // namespace

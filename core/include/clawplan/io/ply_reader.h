@@ -13,7 +13,12 @@
 // walked in binary files); elements after it (faces, edges, ...) are not
 // read. The ascii body has one element instance per line (blank lines are
 // skipped); a vertex line must hold exactly the values its properties
-// declare. The result is unorganized.
+// declare.
+//
+// Grid shape: as for XYZ (xyz_reader.h), the result is organized when the
+// vertices, in file order, form a regular grid row by row as
+// InferGridShape (clawplan/resample/grid_shape.h) recognises it with the
+// default tolerance, and no vertex was dropped; otherwise unorganized.
 //
 // Errors (messages start with `name`): INVALID_ARGUMENT for an empty input,
 // a missing magic line, an unknown format or version, unknown keywords or

@@ -22,7 +22,11 @@
 //    With options.drop_non_finite they are dropped instead. An organized cloud
 //    that lost points this way is returned unorganized (width = height = 0),
 //    because its grid no longer matches the points.
-//  * Only PCD keeps a grid shape (HEIGHT > 1); PLY and XYZ are unorganized.
+//  * PCD keeps its declared grid shape (HEIGHT > 1; HEIGHT 1 is
+//    unorganized). PLY and XYZ declare none: they are organized when their
+//    points in file order form a regular grid row by row (x or y fastest,
+//    rotated allowed; InferGridShape in clawplan/resample/grid_shape.h,
+//    default tolerance) and no point was dropped, else unorganized.
 //  * A well-formed file that declares zero points yields an empty patch.
 //  * Malformed input never crashes or hangs, and declared sizes are checked
 //    against the bytes present before anything is allocated: memory stays
@@ -83,7 +87,10 @@ Result<PointPatch> ReadScanFromBuffer(std::string_view bytes, ScanFormat format,
 // Writes the patch as XYZ text: a few '#' comment lines, then one line
 // "x y z" per point with the absolute coordinates (origin + point) in metres,
 // 17 significant digits, so that ReadScan() of the file returns exactly these
-// doubles. The grid shape is not stored. Replaces an existing file. Errors:
+// doubles. The grid shape is not stored, but the row-major order is: an
+// organized patch that DetectRegularGrid (clawplan/resample/regular_grid.h)
+// accepts with kDefaultGridTolerance reads back organized with the same
+// width and height (see ReadScan). Replaces an existing file. Errors:
 // NOT_FOUND when the directory does not exist, UNAVAILABLE when the file
 // cannot be created or written completely.
 Status WriteXyz(const std::string& path, const PointPatch& patch);

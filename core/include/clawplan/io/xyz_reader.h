@@ -19,7 +19,16 @@
 // Errors (messages start with "name:line: " where a line is known):
 // INVALID_ARGUMENT for an empty input, no data line at all, a data line with
 // fewer than three values, an empty or non-numeric x / y / z after data
-// started. The result is unorganized.
+// started.
+//
+// Grid shape: the result is organized (width x height) when its points, in
+// file order, form a regular grid row by row, as InferGridShape
+// (clawplan/resample/grid_shape.h) recognises it with the default tolerance:
+// x or y fastest (or any rotated direction), steps of either sign, every
+// point within 1e-4 times the shorter grid step of its node. This is what
+// `grasp_client synth` and WriteXyz write for a grid. Otherwise (scattered,
+// jittered, a point missing or repeated, one row, or a point dropped as
+// non-finite) the result is unorganized.
 #pragma once
 
 #include <string_view>
