@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <string>
+#include <vector>
 
 #include "api/status_codec.h"
 #include "clawplan/client/planner_client.h"
@@ -85,43 +86,80 @@ Status AnalyzeStream::Send(std::uint64_t sequence_id, grasp::v1::AnalyzeRequest&
     return Status(StatusCode::kUnavailable, "stream is finished: no more patches can be sent");
   }
   if (write_failed_) return StreamClosed();
-  grasp::v1::PointCloud* cloud = request.mutable_cloud();
-  const bool has_float = cloud->xyz_size() > 0;
-  const bool has_double = cloud->xyz_f64_size() > 0;
-  if (has_float && has_double) {
-    return InvalidArgument("cloud: give the points in cloud.xyz or cloud.xyz_f64, not both");
+  // The clouds of the planning unit: the request's, then its fine
+  // patches' (PatchChunk.fine_patch 0, 1, ...), each emptied into `parts`.
+  struct Part {
+    std::uint32_t fine_patch = 0;
+    google::protobuf::RepeatedField<float> xyz;
+    google::protobuf::RepeatedField<double> xyz_f64;
+    std::size_t points = 0;
+  };
+  std::vector<Part> parts(static_cast<std::size_t>(request.fine_patches_size()) + 1);
+  int precision = 0;  // 1 float, 2 double
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    grasp::v1::PointCloud* cloud =
+        k == 0 ? request.mutable_cloud()
+               : request.mutable_fine_patches(static_cast<int>(k) - 1)->mutable_cloud();
+    const std::string field =
+        k == 0 ? "cloud" : "fine_patches[" + std::to_string(k - 1) + "].cloud";
+    const bool has_float = cloud->xyz_size() > 0;
+    const bool has_double = cloud->xyz_f64_size() > 0;
+    if (has_float && has_double) {
+      return InvalidArgument(field + ": give the points in " + field + ".xyz or " + field +
+                             ".xyz_f64, not both");
+    }
+    const std::size_t length = has_float ? cloud->xyz_size() : cloud->xyz_f64_size();
+    if (length % 3 != 0) {
+      return InvalidArgument(field + (has_float ? ".xyz" : ".xyz_f64") + ": length " +
+                             std::to_string(length) + " is not a multiple of 3 (x, y, z per point)");
+    }
+    if (has_float || has_double) {
+      const int p = has_float ? 1 : 2;
+      if (precision != 0 && precision != p) {
+        return InvalidArgument(field + ": points in " + (has_float ? "float" : "double") +
+                               " but the planning unit started in " +
+                               (has_float ? "double" : "float") + " (one precision per stream patch)");
+      }
+      precision = p;
+    }
+    Part& part = parts[k];
+    part.fine_patch = static_cast<std::uint32_t>(k);
+    part.points = length / 3;
+    part.xyz.Swap(cloud->mutable_xyz());
+    part.xyz_f64.Swap(cloud->mutable_xyz_f64());
   }
-  const std::size_t length = has_float ? cloud->xyz_size() : cloud->xyz_f64_size();
-  if (length % 3 != 0) {
-    return InvalidArgument(std::string(has_float ? "cloud.xyz" : "cloud.xyz_f64") + ": length " +
-                           std::to_string(length) + " is not a multiple of 3 (x, y, z per point)");
-  }
-  google::protobuf::RepeatedField<float> xyz;
-  google::protobuf::RepeatedField<double> xyz_f64;
-  xyz.Swap(cloud->mutable_xyz());
-  xyz_f64.Swap(cloud->mutable_xyz_f64());
 
-  const std::size_t n = length / 3;
-  std::size_t offset = 0;
   std::uint32_t index = 0;
   grasp::v1::PatchChunk chunk;
-  do {
-    chunk.Clear();
-    chunk.set_sequence_id(sequence_id);
-    chunk.set_chunk_index(index);
-    if (index == 0) *chunk.mutable_request() = std::move(request);
-    const std::size_t count = std::min(chunk_points_, n - offset);
-    const int begin = static_cast<int>(3 * offset), end = static_cast<int>(3 * (offset + count));
-    if (has_float) {
-      chunk.mutable_xyz()->Add(xyz.begin() + begin, xyz.begin() + end);
-    } else if (has_double) {
-      chunk.mutable_xyz_f64()->Add(xyz_f64.begin() + begin, xyz_f64.begin() + end);
-    }
-    offset += count;
-    chunk.set_last(offset >= n);
-    CLAWPLAN_RETURN_IF_ERROR(Write(chunk));
-    ++index;
-  } while (offset < n);
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    const Part& part = parts[k];
+    // The cloud always sends at least one chunk (it carries the request);
+    // an empty fine patch sends none.
+    if (k > 0 && part.points == 0) continue;
+    std::size_t offset = 0;
+    do {
+      chunk.Clear();
+      chunk.set_sequence_id(sequence_id);
+      chunk.set_chunk_index(index);
+      chunk.set_fine_patch(part.fine_patch);
+      if (index == 0) *chunk.mutable_request() = std::move(request);
+      const std::size_t count = std::min(chunk_points_, part.points - offset);
+      const int begin = static_cast<int>(3 * offset), end = static_cast<int>(3 * (offset + count));
+      if (!part.xyz.empty()) {
+        chunk.mutable_xyz()->Add(part.xyz.begin() + begin, part.xyz.begin() + end);
+      } else if (!part.xyz_f64.empty()) {
+        chunk.mutable_xyz_f64()->Add(part.xyz_f64.begin() + begin, part.xyz_f64.begin() + end);
+      }
+      offset += count;
+      bool last = offset >= part.points;
+      for (std::size_t later = k + 1; last && later < parts.size(); ++later) {
+        if (parts[later].points > 0) last = false;
+      }
+      chunk.set_last(last);
+      CLAWPLAN_RETURN_IF_ERROR(Write(chunk));
+      ++index;
+    } while (offset < part.points);
+  }
   return Status::Ok();
 }
 

@@ -43,14 +43,35 @@ Status PatchAssembler::Append(grasp::v1::PatchChunk& chunk) {
     }
     current_.request = std::move(*chunk.mutable_request());
   }
-  grasp::v1::PointCloud* cloud = current_.request.mutable_cloud();
   if (chunk.chunk_index() == 0) {
-    // Points that came inside request.cloud set the precision (both kinds
-    // there is DecodeAnalyzeRequest's error to report).
-    if (cloud->xyz_size() > 0 && cloud->xyz_f64_size() == 0) precision_ = Precision::kFloat;
-    if (cloud->xyz_f64_size() > 0 && cloud->xyz_size() == 0) precision_ = Precision::kDouble;
-    values_ = static_cast<std::size_t>(cloud->xyz_size()) + cloud->xyz_f64_size();
+    // Points that came inside request.cloud (or its fine patches' clouds)
+    // set the precision (both kinds there is DecodeAnalyzeRequest's error
+    // to report).
+    const grasp::v1::AnalyzeRequest& r = current_.request;
+    values_ = 0;
+    for (int k = -1; k < r.fine_patches_size(); ++k) {
+      const grasp::v1::PointCloud& c = k < 0 ? r.cloud() : r.fine_patches(k).cloud();
+      if (precision_ == Precision::kUnknown && c.xyz_size() > 0 && c.xyz_f64_size() == 0) {
+        precision_ = Precision::kFloat;
+      }
+      if (precision_ == Precision::kUnknown && c.xyz_f64_size() > 0 && c.xyz_size() == 0) {
+        precision_ = Precision::kDouble;
+      }
+      values_ += static_cast<std::size_t>(c.xyz_size()) + c.xyz_f64_size();
+    }
   }
+  // Whose points: the cloud, or fine_patches[fine_patch - 1].
+  if (chunk.fine_patch() > static_cast<std::uint32_t>(current_.request.fine_patches_size())) {
+    return InvalidArgument("fine_patch: " + where + " appends to fine patch " +
+                           std::to_string(chunk.fine_patch()) + " but chunk 0's request has " +
+                           std::to_string(current_.request.fine_patches_size()) +
+                           " fine_patches (1-based; 0 is the cloud)");
+  }
+  grasp::v1::PointCloud* cloud =
+      chunk.fine_patch() == 0
+          ? current_.request.mutable_cloud()
+          : current_.request.mutable_fine_patches(static_cast<int>(chunk.fine_patch()) - 1)
+                ->mutable_cloud();
   const bool has_float = chunk.xyz_size() > 0, has_double = chunk.xyz_f64_size() > 0;
   if (has_float && has_double) {
     return InvalidArgument("xyz, xyz_f64: " + where + " holds both; send one precision");

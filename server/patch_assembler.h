@@ -6,7 +6,9 @@
 // sequence_id, chunk_index 0, 1, 2, ... up to the chunk with last = true.
 // Chunk 0 may carry `request` (parameters, cloud metadata, optionally the
 // first points in request.cloud); every chunk appends its xyz or xyz_f64
-// to the cloud, in the precision the patch started with.
+// to the cloud, or with fine_patch = k > 0 to request.fine_patches[k - 1]'s
+// cloud (a multi-scale planning unit), in the precision the patch started
+// with.
 //
 // A protocol error fails the patch it happens in, never the stream:
 //   INVALID_ARGUMENT  chunk_index out of order; `request` in a chunk other
@@ -14,8 +16,10 @@
 //                     (or both in one chunk); a chunk of another
 //                     sequence_id before the patch's `last` (the unfinished
 //                     patch fails, the new chunk starts the next patch); the
-//                     stream ending before `last` (see Finish)
-//   RESOURCE_EXHAUSTED more than max_points points in the patch (the points
+//                     stream ending before `last` (see Finish); fine_patch
+//                     beyond chunk 0's fine_patches
+//   RESOURCE_EXHAUSTED more than max_points points in the patch, its fine
+//                     patches included (the points
 //                     received so far are freed at once)
 // After an error the patch's remaining chunks, up to its `last`, are
 // dropped; the patch is reported once, in stream order. Messages name the

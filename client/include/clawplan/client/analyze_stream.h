@@ -19,7 +19,11 @@
 // chunk's own xyz / xyz_f64 field; later chunks carry only points, in the
 // same precision (float when the request had cloud.xyz, double when it had
 // cloud.xyz_f64); the last chunk has last = true. A patch of at most
-// chunk_points points is one chunk.
+// chunk_points points is one chunk. A multi-scale planning unit (request
+// with fine_patches) is sent the same way: the cloud's chunks first, then
+// each fine patch's points in chunks with fine_patch = 1, 2, ... (its
+// metadata travels in chunk 0's request); every cloud of the unit must use
+// one precision (INVALID_ARGUMENT naming the field otherwise).
 //
 // Errors: a patch the server refuses comes back as a PatchResult with a
 // non-zero status_code (PatchStatus() converts it); the stream goes on.
