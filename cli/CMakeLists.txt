@@ -4,6 +4,8 @@
 add_library(clawplan_output STATIC
   output/graspability_ply.cc
   output/graspability_svg.cc
+  output/svg_plot.cc
+  output/svg_text.cc
 )
 target_include_directories(clawplan_output PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(clawplan_output PUBLIC clawplan_core)
