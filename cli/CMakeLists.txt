@@ -5,6 +5,7 @@ add_library(clawplan_output STATIC
   output/graspability_ply.cc
   output/graspability_svg.cc
   output/svg_plot.cc
+  output/svg_poses.cc
   output/svg_text.cc
 )
 target_include_directories(clawplan_output PUBLIC ${PROJECT_SOURCE_DIR})

@@ -155,6 +155,27 @@ Json PlanJson(const std::string& file, const AnalysisReport& report, const ClawM
           {"poses", std::move(poses)}};
 }
 
+// How the SVG draws hook `h` of claw `c`: an exact answer (scan or fine
+// patch) is a catch at the contact centre or a miss; the catch model's is
+// estimated with its P(catch), 1 when a fine patch further along catches
+// for sure.
+DrawnHook DrawnHookOf(const HookResult& h, const SecondaryClawResult& c, const ClawModel& claw) {
+  DrawnHook d;
+  const Eigen::Vector2d end = h.rest_xy + claw.stroke_m * c.drag_wall;
+  d.rest = {h.rest_xy.x(), h.rest_xy.y(), 0};
+  d.end = {end.x(), end.y(), 0};
+  if (h.source == CatchSource::kModel) {
+    d.kind = DrawnHook::Kind::kEstimated;
+    d.probability = h.contact.caught ? 1.0 : std::clamp(h.catch_probability, 0.0, 1.0);
+  } else if (h.contact.caught) {
+    d.kind = DrawnHook::Kind::kExactCatch;
+    d.catch_point = h.contact.contact_centre;
+  } else {
+    d.kind = DrawnHook::Kind::kExactMiss;
+  }
+  return d;
+}
+
 Status WriteSvg(const std::string& out, const AnalysisReport& report, const ClawModel& claw,
                 const PosePlan& plan) {
   std::vector<DirectionPoints> sets;
@@ -171,13 +192,10 @@ Status WriteSvg(const std::string& out, const AnalysisReport& report, const Claw
     d.centre = {p.x_m, p.y_m, 0};
     d.yaw_rad = p.yaw_rad;
     d.rank = static_cast<int>(k + 1);
+    d.feasible = p.feasible;
+    d.feasible_probability = p.feasible_probability;
     for (const SecondaryClawResult& c : p.claws) {
-      for (const HookResult& h : c.hooks) {
-        const Eigen::Vector2d end = h.rest_xy + claw.stroke_m * c.drag_wall;
-        d.hook_paths.emplace_back(Eigen::Vector3d(h.rest_xy.x(), h.rest_xy.y(), 0),
-                                  Eigen::Vector3d(end.x(), end.y(), 0));
-        if (h.contact.caught) d.catches.push_back(h.contact.contact_centre);
-      }
+      for (const HookResult& h : c.hooks) d.hooks.push_back(DrawnHookOf(h, c, claw));
     }
     svg.poses.push_back(std::move(d));
   }

@@ -9,6 +9,7 @@
 #include <system_error>
 
 #include "cli/output/svg_plot.h"
+#include "cli/output/svg_poses.h"
 #include "cli/output/svg_text.h"
 
 namespace clawplan::svg {
@@ -39,66 +40,44 @@ Status WriteAll(const std::string& path, const std::string& bytes) {
   return Status();
 }
 
-// One <g id="pose-RANK"> group (see the header).
-std::string DrawPose(const DrawnPose& pose, const PlotView& view) {
-  const double cx = pose.centre.x(), cy = pose.centre.y();
-  // Arm length: the farthest hook rest position, else 5% of the view.
-  double arm = 0;
-  for (const auto& path : pose.hook_paths) {
-    arm = std::max(arm, std::hypot(path.first.x() - cx, path.first.y() - cy));
-  }
-  if (!(arm > 0)) arm = 0.05 * std::max(view.xr_eff, view.yr_eff);
-  const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad);
-  std::string cross;
-  AppendPoint(cross, view, 'M', cx - arm * c, cy - arm * s);
-  AppendPoint(cross, view, 'L', cx + arm * c, cy + arm * s);
-  AppendPoint(cross, view, 'M', cx + arm * s, cy - arm * c);
-  AppendPoint(cross, view, 'L', cx - arm * s, cy + arm * c);
-  std::string hooks;
-  for (const auto& [a, b] : pose.hook_paths) {
-    AppendPoint(hooks, view, 'M', a.x(), a.y());
-    AppendPoint(hooks, view, 'L', b.x(), b.y());
-  }
-  std::string catches;
-  for (const Eigen::Vector3d& q : pose.catches) {
-    AppendPoint(catches, view, 'M', q.x(), q.y());
-    catches += "h0";
-  }
-  const std::string rank = std::to_string(pose.rank);
-  std::string out = "<g id=\"pose-" + rank + "\" class=\"pose\">\n";
-  out += "<path stroke=\"#ffffff\" stroke-width=\"4\" d=\"" + cross + "\"/>\n";
-  out +=
-      "<path class=\"claw-cross\" stroke=\"#000000\" stroke-width=\"1.5\" d=\"" + cross + "\"/>\n";
-  if (!hooks.empty()) {
-    out += "<path class=\"hook-paths\" stroke=\"#1f50ff\" stroke-width=\"1.2\" d=\"" + hooks +
-           "\"/>\n";
-  }
-  if (!catches.empty()) {
-    out += "<path stroke=\"#000000\" stroke-width=\"6\" d=\"" + catches + "\"/>\n";
-    out +=
-        "<path class=\"catches\" stroke=\"#00ff00\" stroke-width=\"4\" d=\"" + catches + "\"/>\n";
-  }
-  const double label_r = std::max(arm * view.scale * 0.25, 6.0);  // px
-  out += "<text class=\"pose-label\" x=\"" + Tenths(view.X(cx) + label_r) + "\" y=\"" +
-         Tenths(view.Y(cy) - label_r) +
-         "\" font-size=\"12\" font-weight=\"bold\" fill=\"#000000\" stroke=\"#ffffff\" "
-         "stroke-width=\"0.6\">#" +
-         rank + "</text>\n";
-  out += "</g>\n";
-  return out;
-}
+bool IsProbability(double p) { return p >= 0 && p <= 1; }  // false for NaN
 
-// The <g id="poses"> group (see the header), worst rank first so that the
-// best is drawn on top.
-std::string DrawPoses(const std::vector<DrawnPose>& poses, const PlotView& view) {
-  std::vector<const DrawnPose*> order;
-  for (const DrawnPose& p : poses) order.push_back(&p);
-  std::stable_sort(order.begin(), order.end(),
-                   [](const DrawnPose* a, const DrawnPose* b) { return a->rank > b->rank; });
-  std::string out = "<g id=\"poses\" fill=\"none\" stroke-linecap=\"round\">\n";
-  for (const DrawnPose* pose : order) out += DrawPose(*pose, view);
-  out += "</g>\n";
-  return out;
+// The INVALID_ARGUMENT errors of one pose (see the header).
+Status ValidatePose(const DrawnPose& pose, const std::string& name) {
+  const std::string what = name + ": pose #" + std::to_string(pose.rank);
+  if (!pose.centre.allFinite() || !std::isfinite(pose.yaw_rad)) {
+    return InvalidArgument(what + " has a non-finite coordinate or yaw");
+  }
+  if (!IsProbability(pose.feasible_probability)) {
+    return InvalidArgument(what + ": feasible_probability must be in [0, 1] (got " +
+                           Short(pose.feasible_probability) + ")");
+  }
+  for (std::size_t i = 0; i < pose.hooks.size(); ++i) {
+    const DrawnHook& h = pose.hooks[i];
+    const std::string hook = what + " hook " + std::to_string(i);
+    if (!h.rest.allFinite() || !h.end.allFinite()) {
+      return InvalidArgument(hook + " has a non-finite coordinate");
+    }
+    switch (h.kind) {
+      case DrawnHook::Kind::kExactCatch:
+        if (!h.catch_point.allFinite()) {
+          return InvalidArgument(hook + " (exact catch) has a non-finite catch point");
+        }
+        break;
+      case DrawnHook::Kind::kExactMiss:
+        break;
+      case DrawnHook::Kind::kEstimated:
+        if (!IsProbability(h.probability)) {
+          return InvalidArgument(hook + " (estimated): probability must be in [0, 1] (got " +
+                                 Short(h.probability) + ")");
+        }
+        break;
+      default:
+        return InvalidArgument(hook + " has an unknown kind " +
+                               std::to_string(static_cast<int>(h.kind)));
+    }
+  }
+  return Status();
 }
 
 // The INVALID_ARGUMENT errors of RenderGraspabilitySvg (see the header).
@@ -112,15 +91,7 @@ Status ValidateSvgInput(const PointPatch& analysed, const std::vector<DirectionP
   if (options.max_markers_per_direction == 0) {
     return InvalidArgument(name + ": max_markers_per_direction must be >= 1");
   }
-  for (const DrawnPose& pose : options.poses) {
-    bool finite = pose.centre.allFinite() && std::isfinite(pose.yaw_rad);
-    for (const auto& [a, b] : pose.hook_paths) finite = finite && a.allFinite() && b.allFinite();
-    for (const Eigen::Vector3d& c : pose.catches) finite = finite && c.allFinite();
-    if (!finite) {
-      return InvalidArgument(name + ": pose #" + std::to_string(pose.rank) +
-                             " has a non-finite coordinate or yaw");
-    }
-  }
+  for (const DrawnPose& pose : options.poses) CLAWPLAN_RETURN_IF_ERROR(ValidatePose(pose, name));
   return Status();
 }
 
@@ -149,23 +120,24 @@ struct LegendEntry {
 };
 
 // The <g id="graspable"> group: one marker path per direction. Returns the
-// legend entries.
+// legend entries (their markers at `legend_marker_size`).
 std::vector<LegendEntry> AppendMarkers(std::string& body, const PointPatch& analysed,
                                        const std::vector<DirectionPoints>& directions,
-                                       std::size_t cap, const PlotView& view, double marker_size) {
+                                       std::size_t cap, const PlotView& view, double marker_size,
+                                       double legend_marker_size, MarkerLook look) {
   std::vector<LegendEntry> legend;
   body += "<g id=\"graspable\" stroke-width=\"0.4\" stroke-linejoin=\"round\">\n";
   for (std::size_t k = 0; k < directions.size(); ++k) {
     const MarkerSet set =
         AppendMarkerPath(body, "id=\"markers-" + std::to_string(k) + "\"", analysed, directions[k],
-                         k, cap, view, marker_size, MarkerLook::kOpaque);
+                         k, cap, view, marker_size, look);
     std::string line = "drag " + FormatDirection(directions[k].direction) + ": " +
                        std::to_string(set.count) + (set.count == 1 ? " point" : " points");
     if (set.stride > 1) {
       line +=
           " (every " + Ordinal(set.stride) + " shown: " + std::to_string(set.drawn) + " markers)";
     }
-    legend.push_back({set.shape, XmlText(line)});
+    legend.push_back({ShapeFor(directions[k].direction, legend_marker_size), XmlText(line)});
   }
   body += "</g>\n";
   return legend;
@@ -218,10 +190,9 @@ void AppendDotNote(std::string& body, double y, std::size_t n, const DotLayout& 
           "\" font-size=\"12\" fill=\"#444444\">" + XmlText(note) + "</text>\n";
 }
 
-// The <g id="legend"> group below y (px), one line per direction, then the
-// poses' line when there are poses. Returns the y of the last line.
-double AppendLegend(std::string& body, double y, const std::vector<LegendEntry>& legend,
-                    std::size_t n_poses) {
+// The <g id="legend"> group below y (px), one line per direction. Returns
+// the y of the last line.
+double AppendLegend(std::string& body, double y, const std::vector<LegendEntry>& legend) {
   body += "<g id=\"legend\" stroke-width=\"0.4\" stroke-linejoin=\"round\">\n";
   for (std::size_t k = 0; k < legend.size(); ++k) {
     y += 20;
@@ -234,14 +205,6 @@ double AppendLegend(std::string& body, double y, const std::vector<LegendEntry>&
             "\" font-size=\"12\" stroke=\"none\">" + legend[k].line + "</text>\n";
   }
   body += "</g>\n";
-  if (n_poses > 0) {
-    y += 20;
-    body += "<text id=\"poses-legend\" x=\"" + Tenths(kMargin) + "\" y=\"" + Tenths(y) +
-            "\" font-size=\"12\">" +
-            XmlText("claw poses: " + std::to_string(n_poses) + " drawn (cross: claw axes, " +
-                    "blue: hook paths, green dots: catches)") +
-            "</text>\n";
-  }
   return y;
 }
 
@@ -265,23 +228,31 @@ std::string Render(const PointPatch& analysed, const std::vector<DirectionPoints
   const PlotView view = FitPlotView(box, width, kMargin + kFramePad, kPlotTop + kFramePad,
                                     width - 2 * (kMargin + kFramePad), 1.5 * width);
   const DotLayout layout = MakeDotLayout(analysed.size(), options.max_dots, view);
+  const bool poses = !options.poses.empty();
+  const MarkerLook look = poses ? MarkerLook::kPale : MarkerLook::kOpaque;
 
   std::string body;
   body.reserve(layout.dots * 14 + 4096);
   AppendTitleAndFrame(body, analysed, options, view);
-  AppendHeightDots(body, "id=\"heights\"", analysed, box, view, layout);
-  const std::vector<LegendEntry> legend = AppendMarkers(
-      body, analysed, directions, options.max_markers_per_direction, view, layout.marker_size);
-  if (!options.poses.empty()) body += DrawPoses(options.poses, view);
+  AppendHeightDots(body,
+                   poses ? "id=\"heights\" opacity=\"" + Fixed(kPaleHeightsOpacity, 2) + "\""
+                         : std::string("id=\"heights\""),
+                   analysed, box, view, layout);
+  const double marker_size = poses ? PaleMarkerSize(layout.marker_size) : layout.marker_size;
+  const std::vector<LegendEntry> legend =
+      AppendMarkers(body, analysed, directions, options.max_markers_per_direction, view,
+                    marker_size, layout.marker_size, look);
+  if (poses) AppendPoses(body, options.poses, view);
 
-  // Below the plot: scale bar, colour bar, notes, legend.
+  // Below the plot: scale bar, colour bar, notes, legends.
   double y = view.top + view.content_h + kFramePad + 26;
   AppendScaleBar(body, "id=\"scale-bar\"", kMargin, y, view, 12);
   y += 22;
   AppendColourBar(body, y, analysed, box);
   y += 46;
   AppendDotNote(body, y, analysed.size(), layout);
-  y = AppendLegend(body, y, legend, options.poses.size());
+  y = AppendLegend(body, y, legend);
+  if (poses) y = AppendPoseLegend(body, y, options.poses.size());
   return WrapSvg(width, std::ceil(y + kMargin), body);
 }
 

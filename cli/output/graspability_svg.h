@@ -1,5 +1,6 @@
 // Top-view SVG of an analysed patch and its graspable points, in the style
-// of Figs. 12-14 of Xu et al. (2020).
+// of Figs. 12-14 of Xu et al. (2020), optionally with a claw plan on top:
+// ranked claw poses and each hook's answer.
 //
 // The drawing (x to the right, y UP: the SVG y axis is flipped) shows:
 //  * every analysed point as a small dot coloured by its height z on a
@@ -12,53 +13,72 @@
 //  * a title, a scale bar (µm, mm or m), a horizontal colour bar with the
 //    absolute z range in µm, a note on how many height dots are drawn, and a
 //    legend line per direction: "drag (0,-1,0): 123 points".
-// Coordinates are absolute (origin + point); the view is the bounding box of
-// the points' x and y.
+// The view is the bounding box of the points' x and y. Without poses
+// nothing else is drawn.
 //
-// Structure (stable, for tools and tests): the file starts with "<svg"; the
-// height dots are <path> elements (one per colour bucket, each dot a
-// zero-length "M x yh0" subpath with round caps) inside <g id="heights">;
-// the markers of direction k are one <path id="markers-k">, one "M" subpath
-// per marker. Coordinates are rounded to 0.1 px.
+// With claw poses (SvgOptions::poses, e.g. from the pose planner) the
+// graspable ground becomes a light layer and the poses read on top:
+//  * the height dots are drawn at opacity 0.55, the markers smaller, pale
+//    (fill-opacity 0.4) and without outline;
+//  * each pose: its claw cross (the two axes through the centre, rotated by
+//    the yaw; dashed for an infeasible pose) and each hook's path (rest to
+//    end of stroke) coloured by its answer: an exact catch is a blue path
+//    with a solid blue dot at the catch point, an exact miss a thin grey
+//    path, an estimated hook a thicker path on a light-orange (P(catch) 0)
+//    to dark-red (1) ramp with "P(catch) = 0.42" in its tooltip;
+//  * poses are drawn worst rank first, so that #1 lies on top, and then all
+//    rank labels ("#1", bold, white halo; tooltip "pose #1: feasible,
+//    P(feasible) = 0.83") over every pose;
+//  * a legend of these colours below the direction legend.
+// The poses and hooks use coordinates relative to the analysed patch's
+// origin, like its points.
 //
-// Claw poses (optional, SvgOptions::poses, e.g. from the pose planner) are
-// drawn over the markers inside <g id="poses">, one <g id="pose-RANK"
-// class="pose"> each, drawn worst first so that rank 1 lies on top. A pose
-// group holds: <path class="claw-cross"> (the claw's two axes through its
-// centre, rotated by the yaw), <path class="hook-paths"> (one "M..L.."
-// segment per hook, rest to end of stroke), <path class="catches"> (one green
-// dot per catch point, a zero-length subpath with round caps, over a black
-// halo path) and <text
-// class="pose-label"> ("#RANK"). A legend line "claw poses: N drawn" follows
-// the direction legend. Without poses the output is exactly as before.
+// Structure (stable, for tools and tests): the file starts with "<svg";
+// coordinates are rounded to 0.1 px; in document order:
+//  <g id="heights">      one <path> per colour bucket, each dot a zero-length
+//                        "M x yh0" subpath with round caps (opacity="0.55"
+//                        on the group with poses);
+//  <g id="graspable">    <path id="markers-k"> per direction k, one "M"
+//                        subpath per marker (with poses: fill-opacity="0.40"
+//                        stroke="none");
+//  <g id="poses">        per pose, worst first: <g id="pose-RANK" class="pose">
+//                        (class "pose infeasible" when not feasible) holding
+//                        <path class="claw-cross-halo">, <path
+//                        class="claw-cross">, then its hooks: <path
+//                        class="hook-halo"> (under the estimated and caught
+//                        paths), <path class="hook-miss"> (the exact misses),
+//                        <path class="hook-estimated"
+//                        stroke="ramp colour"><title>...</title></path> per
+//                        estimated hook, <path class="hook-catch"> (the exact
+//                        catches' paths), <path class="catch-halo"> and <path
+//                        class="catch-dot"> (one "M x yh0" dot per catch); a
+//                        path whose set is empty is left out;
+//  <g id="pose-labels">  per pose, worst first: <g id="pose-label-RANK"
+//                        class="pose-label"> with <title>, <text
+//                        class="pose-label-halo"> and <text class="pose-rank">
+//                        ("#RANK");
+//  the scale bar (<g id="scale-bar">), colour bar (<text id="z-min">,
+//  <text id="z-max">), dot note and <g id="legend"> (one marker and line per
+//  direction);
+//  <g id="pose-legend">  with poses: <text id="poses-legend"> ("claw poses:
+//                        N drawn, ..."), then <g class="legend-claw-cross">,
+//                        <g class="legend-exact-catch">, <g
+//                        class="legend-exact-miss">, <g class="legend-estimated">
+//                        (the ramp as <linearGradient id="pramp">).
 #pragma once
 
 #include <cstddef>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "clawplan/point_patch.h"
 #include "clawplan/status.h"
+#include "cli/output/drawn_plan.h"
 #include "cli/output/graspable_sets.h"
 
 namespace clawplan {
-
-// One claw pose to draw. Coordinates are those of the patch's points
-// (relative to its origin, metres); z is ignored.
-struct DrawnPose {
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // claw centre
-  double yaw_rad = 0;  // counter-clockwise; yaw 0 draws the axes along x and y
-  // Each hook's path: rest position, end of stroke.
-  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> hook_paths;
-  // Where hooks caught.
-  std::vector<Eigen::Vector3d> catches;
-  // The label ("#rank"); also the group's id ("pose-rank"), so keep ranks
-  // distinct.
-  int rank = 1;
-};
 
 struct SvgOptions {
   // Drawn at the top; empty draws "Graspable points". Escaped for XML.
@@ -74,7 +94,7 @@ struct SvgOptions {
   // of its (sorted, de-duplicated) points and the legend says so.
   std::size_t max_markers_per_direction = 100000;
   // Claw poses drawn over the markers (see above); every coordinate and yaw
-  // must be finite. Empty by default.
+  // must be finite, every probability in [0, 1]. Empty by default.
   std::vector<DrawnPose> poses;
 };
 
@@ -85,10 +105,11 @@ struct SvgOptions {
 //
 // Errors (messages start with `path`): INVALID_ARGUMENT for an empty patch,
 // a non-finite point, origin or direction, an index out of range (naming the
-// direction, the position and the index), options out of range or a pose
-// with a non-finite coordinate or yaw (naming the pose's rank);
-// UNAVAILABLE when the file cannot be created or written completely (a
-// partly written file is removed). Nothing is written on INVALID_ARGUMENT.
+// direction, the position and the index), options out of range, a pose with
+// a non-finite coordinate or yaw, a hook with a non-finite point, an unknown
+// kind or a probability outside [0, 1] (naming the pose's rank and the
+// hook); UNAVAILABLE when the file cannot be created or written completely
+// (a partly written file is removed). Nothing is written on INVALID_ARGUMENT.
 Status WriteGraspabilitySvg(const std::string& path, const PointPatch& analysed,
                             const std::vector<DirectionPoints>& directions,
                             const SvgOptions& options = {});

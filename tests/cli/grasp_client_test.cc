@@ -333,14 +333,18 @@ TEST_F(GraspClientTest, PlanOnTwoBandWallFindsPosesCatchingOnBothBands) {
   }
   EXPECT_GT(doc["summary"]["feasible_poses"].get<int>(), 0);
 
-  // The map with the poses drawn: one group per reported pose, best on top.
+  // The map with the poses drawn: one group per reported pose, best on top;
+  // a single-cloud plan's hooks are exact (scan): catches with their dots,
+  // nothing estimated.
   const std::string picture = ReadFile(svg);
   ASSERT_EQ(picture.rfind("<svg", 0), 0u);
   EXPECT_THAT(picture, HasSubstr("<g id=\"poses\""));
   EXPECT_THAT(picture, HasSubstr("<g id=\"pose-1\" class=\"pose\">"));
   EXPECT_THAT(picture, HasSubstr("class=\"claw-cross\""));
-  EXPECT_THAT(picture, HasSubstr("class=\"hook-paths\""));
-  EXPECT_THAT(picture, HasSubstr("class=\"catches\""));
+  EXPECT_THAT(picture, HasSubstr("class=\"hook-catch\""));
+  EXPECT_THAT(picture, HasSubstr("class=\"catch-dot\""));
+  EXPECT_THAT(picture, ::testing::Not(HasSubstr("class=\"hook-estimated\"")));
+  EXPECT_THAT(picture, HasSubstr("<g id=\"pose-label-1\" class=\"pose-label\">"));
   EXPECT_THAT(picture, HasSubstr("claw poses: " + std::to_string(doc["poses"].size()) + " drawn"));
   EXPECT_LT(picture.find("id=\"pose-" + std::to_string(doc["poses"].size()) + "\""),
             picture.find("id=\"pose-1\""));

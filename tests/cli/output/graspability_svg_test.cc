@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -22,9 +23,9 @@
 namespace clawplan {
 namespace {
 
-using ::testing::HasSubstr;
 using test_support::ReadFile;
 using test_support::TempDir;
+using ::testing::HasSubstr;
 
 // ---------------------------------------------------------------------------
 // A minimal strict XML parser: enough to prove the document is well-formed
@@ -244,6 +245,69 @@ bool HasText(const ParsedXml& xml, const std::string& text) {
   return std::find(texts.begin(), texts.end(), text) != texts.end();
 }
 
+// Whether the element's class list holds `cls`.
+bool HasClass(const Element& e, const std::string& cls) {
+  auto it = e.attrs.find("class");
+  if (it == e.attrs.end()) return false;
+  std::istringstream in(it->second);
+  for (std::string word; in >> word;) {
+    if (word == cls) return true;
+  }
+  return false;
+}
+
+// Position in document order of the element with this id, -1 if none.
+long IndexOfId(const ParsedXml& xml, const std::string& id) {
+  for (std::size_t i = 0; i < xml.elements.size(); ++i) {
+    auto it = xml.elements[i].attrs.find("id");
+    if (it != xml.elements[i].attrs.end() && it->second == id) return static_cast<long>(i);
+  }
+  return -1;
+}
+
+// The elements inside the element with this id (empty if none), in order.
+std::vector<const Element*> Inside(const ParsedXml& xml, const std::string& id) {
+  std::vector<const Element*> out;
+  const long at = IndexOfId(xml, id);
+  if (at < 0) return out;
+  const int depth = xml.elements[at].depth;
+  for (std::size_t i = at + 1; i < xml.elements.size() && xml.elements[i].depth > depth; ++i) {
+    out.push_back(&xml.elements[i]);
+  }
+  return out;
+}
+
+// Those of `elements` with class `cls`.
+std::vector<const Element*> WithClass(const std::vector<const Element*>& elements,
+                                      const std::string& cls) {
+  std::vector<const Element*> out;
+  for (const Element* e : elements) {
+    if (HasClass(*e, cls)) out.push_back(e);
+  }
+  return out;
+}
+
+// The <title> right after `e` in document order (its first child), or "".
+std::string TitleOf(const ParsedXml& xml, const Element* e) {
+  const std::size_t i = static_cast<std::size_t>(e - xml.elements.data());
+  if (i + 1 < xml.elements.size() && xml.elements[i + 1].name == "title" &&
+      xml.elements[i + 1].depth == e->depth + 1) {
+    return xml.elements[i + 1].text;
+  }
+  return "";
+}
+
+// Sum of |offsets| of the first marker's relative outline ("M x yl a b c dz"):
+// a measure of its size.
+double FirstMarkerExtent(const std::string& d) {
+  const std::size_t l = d.find('l'), z = d.find('z');
+  if (l == std::string::npos || z == std::string::npos || z < l) return -1;
+  std::istringstream in(d.substr(l + 1, z - l - 1));
+  double sum = 0;
+  for (double v; in >> v;) sum += std::abs(v);
+  return sum;
+}
+
 // ---------------------------------------------------------------------------
 
 // nx x ny grid at `spacing` metres, z = 10 µm * (col + row), origin offset.
@@ -443,8 +507,9 @@ TEST(GraspabilitySvgTest, EscapesTitleAndSource) {
   const ParsedXml xml = ParseXml(*doc);
   ASSERT_EQ(xml.error, "");
   EXPECT_TRUE(HasText(xml, "Wall <A> & 'B'"));
-  EXPECT_TRUE(
-      HasText(xml, "we<ird>&\"name ?\xc3\xa9.xyz: 9 points analysed, top view (x right, y up)"));
+  EXPECT_TRUE(HasText(xml,
+                      "we<ird>&\"name ?\xc3\xa9.xyz: 9 points analysed, "
+                      "top view (x right, y up)"));
   EXPECT_EQ(doc->find("\xff"), std::string::npos);
 }
 
@@ -514,6 +579,273 @@ TEST(GraspabilitySvgTest, Errors) {
   { std::ofstream(path) << "old content that is long enough to notice"; }
   ASSERT_TRUE(WriteGraspabilitySvg(path, patch, {}).ok());
   EXPECT_EQ(ReadFile(path).rfind("<svg", 0), 0u);
+}
+
+// ---------------------------------------------------------------------------
+// Claw poses.
+
+using Kind = DrawnHook::Kind;
+
+// A hook from rest to end; an exact catch catches half-way.
+DrawnHook Hook(Kind kind, const Eigen::Vector3d& rest, const Eigen::Vector3d& end,
+               double probability = 0) {
+  DrawnHook h;
+  h.rest = rest;
+  h.end = end;
+  h.kind = kind;
+  h.catch_point = (rest + end) / 2;
+  h.probability = probability;
+  return h;
+}
+
+// The two ends of a one-segment path "Mx yLx y".
+std::pair<std::pair<double, double>, std::pair<double, double>> Segment(const std::string& d) {
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  EXPECT_EQ(std::sscanf(d.c_str(), "M%lf %lfL%lf %lf", &x0, &y0, &x1, &y1), 4) << d;
+  return {{x0, y0}, {x1, y1}};
+}
+
+// Relative luminance-like brightness of "#rrggbb".
+double Brightness(const std::string& hex) {
+  const unsigned long v = std::stoul(hex.substr(1), nullptr, 16);
+  return 0.299 * ((v >> 16) & 255) + 0.587 * ((v >> 8) & 255) + 0.114 * (v & 255);
+}
+
+TEST(GraspabilitySvgTest, PosesLieOverPaleMarkers) {
+  const PointPatch patch = Grid(20, 20);  // 19 mm square
+  const std::vector<DirectionPoints> dirs = {{Eigen::Vector3d(0, -1, 0), Range(40)},
+                                             {Eigen::Vector3d(1, 0, 0), {5}}};
+  Result<std::string> plain_doc = RenderGraspabilitySvg(patch, dirs);
+  ASSERT_TRUE(plain_doc.ok()) << plain_doc.status().ToString();
+  const ParsedXml plain = ParseXml(*plain_doc);
+  ASSERT_EQ(plain.error, "");
+
+  SvgOptions options;
+  DrawnPose best;
+  best.centre = {9e-3, 9e-3, 0};
+  best.rank = 1;
+  best.feasible_probability = 0.83;
+  best.hooks = {Hook(Kind::kExactCatch, {9e-3, 14e-3, 0}, {9e-3, 11e-3, 0})};
+  DrawnPose second;
+  second.centre = {4e-3, 4e-3, 0};
+  second.rank = 2;
+  second.feasible = false;
+  second.feasible_probability = 0.2;
+  options.poses = {best, second};
+  Result<std::string> doc = RenderGraspabilitySvg(patch, dirs, options);
+  ASSERT_TRUE(doc.ok()) << doc.status().ToString();
+  const ParsedXml xml = ParseXml(*doc);
+  ASSERT_EQ(xml.error, "");
+
+  // Without poses: opaque outlined markers, full-opacity heights, no pose
+  // layer.
+  const Element* opaque = plain.WithId("markers-0");
+  ASSERT_NE(opaque, nullptr);
+  EXPECT_EQ(opaque->attrs.count("fill-opacity"), 0u);
+  EXPECT_EQ(opaque->attrs.at("stroke"), "#000000");
+  EXPECT_EQ(plain.WithId("heights")->attrs.count("opacity"), 0u);
+  for (const char* id : {"poses", "pose-labels", "pose-legend", "poses-legend"}) {
+    EXPECT_EQ(plain.WithId(id), nullptr) << id;
+  }
+
+  // With poses: the markers are pale, smaller and without outline, all still
+  // there; the heights are lighter.
+  const Element* pale = xml.WithId("markers-0");
+  ASSERT_NE(pale, nullptr);
+  EXPECT_EQ(pale->attrs.at("fill-opacity"), "0.40");
+  EXPECT_EQ(pale->attrs.at("stroke"), "none");
+  EXPECT_EQ(pale->attrs.at("fill"), opaque->attrs.at("fill"));
+  EXPECT_LT(FirstMarkerExtent(pale->attrs.at("d")), FirstMarkerExtent(opaque->attrs.at("d")));
+  EXPECT_EQ(CountMarkers(xml, 0), 40u);
+  EXPECT_EQ(CountMarkers(xml, 1), 1u);
+  EXPECT_EQ(xml.WithId("heights")->attrs.at("opacity"), "0.55");
+  EXPECT_EQ(CountDots(xml), 400u);
+
+  // Layers: heights, markers, poses (worst first), then every label (worst
+  // first).
+  EXPECT_LT(IndexOfId(xml, "heights"), IndexOfId(xml, "graspable"));
+  EXPECT_LT(IndexOfId(xml, "markers-1"), IndexOfId(xml, "poses"));
+  EXPECT_LT(IndexOfId(xml, "pose-2"), IndexOfId(xml, "pose-1"));
+  EXPECT_LT(IndexOfId(xml, "pose-1"), IndexOfId(xml, "pose-labels"));
+  EXPECT_LT(IndexOfId(xml, "pose-label-2"), IndexOfId(xml, "pose-label-1"));
+
+  // Labels: the number over a white halo, P(feasible) in the tooltip.
+  const auto label = Inside(xml, "pose-label-1");
+  const auto halo = WithClass(label, "pose-label-halo"), rank = WithClass(label, "pose-rank");
+  ASSERT_EQ(halo.size(), 1u);
+  ASSERT_EQ(rank.size(), 1u);
+  EXPECT_LT(halo[0], rank[0]);
+  EXPECT_EQ(halo[0]->attrs.at("stroke"), "#ffffff");
+  EXPECT_EQ(rank[0]->text, "#1");
+  EXPECT_EQ(halo[0]->text, "#1");
+  EXPECT_EQ(TitleOf(xml, xml.WithId("pose-label-1")), "pose #1: feasible, P(feasible) = 0.83");
+  EXPECT_EQ(TitleOf(xml, xml.WithId("pose-label-2")), "pose #2: infeasible, P(feasible) = 0.20");
+
+  // The infeasible pose's cross is dashed; the cross is centred on the claw.
+  EXPECT_TRUE(HasClass(*xml.WithId("pose-2"), "infeasible"));
+  EXPECT_FALSE(HasClass(*xml.WithId("pose-1"), "infeasible"));
+  const auto cross1 = WithClass(Inside(xml, "pose-1"), "claw-cross");
+  const auto cross2 = WithClass(Inside(xml, "pose-2"), "claw-cross");
+  ASSERT_EQ(cross1.size(), 1u);
+  ASSERT_EQ(cross2.size(), 1u);
+  EXPECT_EQ(cross1[0]->attrs.count("stroke-dasharray"), 0u);
+  EXPECT_EQ(cross2[0]->attrs.count("stroke-dasharray"), 1u);
+  // Pose 1's second axis (yaw 0: vertical) ends at its hook's rest, 5 mm up.
+  const std::string& d = cross1[0]->attrs.at("d");
+  ASSERT_EQ(MoveTos(d).size(), 2u);
+  const auto vertical = Segment(d.substr(d.find('M', 1)));
+  const auto catch_path = WithClass(Inside(xml, "pose-1"), "hook-catch");
+  ASSERT_EQ(catch_path.size(), 1u);
+  const auto hook = Segment(catch_path[0]->attrs.at("d"));
+  EXPECT_NEAR(vertical.second.first, hook.first.first, 0.11);
+  EXPECT_NEAR(vertical.second.second, hook.first.second, 0.11);
+  EXPECT_NEAR(vertical.second.second - vertical.first.second, -2 * 5e-3 * 840 / 19e-3, 0.2);
+
+  const Element* legend = xml.WithId("poses-legend");
+  ASSERT_NE(legend, nullptr);
+  EXPECT_EQ(legend->text.rfind("claw poses: 2 drawn", 0), 0u) << legend->text;
+}
+
+TEST(GraspabilitySvgTest, EveryHookKindIsDrawnWithItsClass) {
+  const PointPatch patch = Grid(20, 20);
+  SvgOptions options;
+  DrawnPose pose;
+  pose.centre = {9e-3, 9e-3, 0};
+  pose.hooks = {Hook(Kind::kExactCatch, {9e-3, 15e-3, 0}, {9e-3, 11e-3, 0}),
+                Hook(Kind::kExactMiss, {9e-3, 3e-3, 0}, {9e-3, 7e-3, 0}),
+                Hook(Kind::kEstimated, {3e-3, 9e-3, 0}, {7e-3, 9e-3, 0}, 0.25),
+                Hook(Kind::kEstimated, {15e-3, 9e-3, 0}, {11e-3, 9e-3, 0}, 0.9)};
+  options.poses = {pose};
+  Result<std::string> doc = RenderGraspabilitySvg(patch, {}, options);
+  ASSERT_TRUE(doc.ok()) << doc.status().ToString();
+  const ParsedXml xml = ParseXml(*doc);
+  ASSERT_EQ(xml.error, "");
+  const auto in = Inside(xml, "pose-1");
+
+  // Exact catch: its path and a dot half-way along it, over a halo.
+  const auto catches = WithClass(in, "hook-catch");
+  const auto dots = WithClass(in, "catch-dot");
+  const auto dot_halos = WithClass(in, "catch-halo");
+  ASSERT_EQ(catches.size(), 1u);
+  ASSERT_EQ(dots.size(), 1u);
+  ASSERT_EQ(dot_halos.size(), 1u);
+  EXPECT_LT(dot_halos[0], dots[0]);
+  const auto [rest, end] = Segment(catches[0]->attrs.at("d"));
+  const auto dot = MoveTos(dots[0]->attrs.at("d"));
+  ASSERT_EQ(dot.size(), 1u);
+  EXPECT_NEAR(dot[0].first, (rest.first + end.first) / 2, 0.11);
+  EXPECT_NEAR(dot[0].second, (rest.second + end.second) / 2, 0.11);
+  EXPECT_LT(rest.second, end.second);  // rest 15 mm up, drawn higher
+  EXPECT_EQ(catches[0]->attrs.at("stroke"), dots[0]->attrs.at("stroke"));
+
+  // Exact miss: one thin grey path.
+  const auto misses = WithClass(in, "hook-miss");
+  ASSERT_EQ(misses.size(), 1u);
+  EXPECT_EQ(MoveTos(misses[0]->attrs.at("d")).size(), 1u);
+  EXPECT_EQ(misses[0]->attrs.at("stroke"), "#787878");
+
+  // Estimated: one path each, ramp-coloured, P in the tooltip.
+  const auto estimated = WithClass(in, "hook-estimated");
+  ASSERT_EQ(estimated.size(), 2u);
+  EXPECT_EQ(TitleOf(xml, estimated[0]), "pose #1, hook 2: estimated P(catch) = 0.25");
+  EXPECT_EQ(TitleOf(xml, estimated[1]), "pose #1, hook 3: estimated P(catch) = 0.90");
+  EXPECT_GT(std::stod(estimated[0]->attrs.at("stroke-width")),
+            std::stod(misses[0]->attrs.at("stroke-width")));
+  for (const Element* e : estimated) {
+    EXPECT_NE(e->attrs.at("stroke"), catches[0]->attrs.at("stroke"));
+    EXPECT_NE(e->attrs.at("stroke"), misses[0]->attrs.at("stroke"));
+  }
+
+  // One white halo under the caught and estimated paths (not the miss), first.
+  const auto halos = WithClass(in, "hook-halo");
+  ASSERT_EQ(halos.size(), 1u);
+  EXPECT_EQ(MoveTos(halos[0]->attrs.at("d")).size(), 3u);
+  EXPECT_LT(halos[0], misses[0]);
+  EXPECT_LT(misses[0], estimated[0]);
+  EXPECT_LT(estimated[1], catches[0]);
+
+  // The legend explains each kind and shows the ramp.
+  for (const char* cls :
+       {"legend-claw-cross", "legend-exact-catch", "legend-exact-miss", "legend-estimated"}) {
+    EXPECT_EQ(WithClass(Inside(xml, "pose-legend"), cls).size(), 1u) << cls;
+  }
+  std::vector<std::string> stops;
+  for (const Element* e : Inside(xml, "pramp")) stops.push_back(e->attrs.at("stop-color"));
+  ASSERT_GE(stops.size(), 2u);
+  EXPECT_EQ(stops.front(), "#fdbb84");
+  EXPECT_EQ(stops.back(), "#7f0000");
+}
+
+TEST(GraspabilitySvgTest, RampColourChangesWithProbability) {
+  const PointPatch patch = Grid(20, 20);
+  SvgOptions options;
+  DrawnPose pose;
+  pose.centre = {9e-3, 9e-3, 0};
+  const std::vector<double> ps = {0, 0.25, 0.5, 0.75, 1};
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    const double x = 2e-3 + 3e-3 * static_cast<double>(i);
+    pose.hooks.push_back(Hook(Kind::kEstimated, {x, 2e-3, 0}, {x, 8e-3, 0}, ps[i]));
+  }
+  options.poses = {pose};
+  Result<std::string> doc = RenderGraspabilitySvg(patch, {}, options);
+  ASSERT_TRUE(doc.ok()) << doc.status().ToString();
+  const ParsedXml xml = ParseXml(*doc);
+  ASSERT_EQ(xml.error, "");
+  const auto estimated = WithClass(Inside(xml, "pose-1"), "hook-estimated");
+  ASSERT_EQ(estimated.size(), ps.size());
+  EXPECT_EQ(estimated.front()->attrs.at("stroke"), "#fdbb84");  // light at P = 0
+  EXPECT_EQ(estimated.back()->attrs.at("stroke"),
+            "#7f0000");  // dark red at P = 1
+  for (std::size_t i = 1; i < estimated.size(); ++i) {
+    EXPECT_LT(Brightness(estimated[i]->attrs.at("stroke")),
+              Brightness(estimated[i - 1]->attrs.at("stroke")))
+        << "P " << ps[i - 1] << " -> " << ps[i];
+  }
+}
+
+TEST(GraspabilitySvgTest, BadPoseIsInvalidArgumentAndWritesNothing) {
+  TempDir tmp;
+  const PointPatch patch = Grid(6, 6);
+  const std::string path = tmp.File("bad.svg");
+  auto expect_bad = [&](const SvgOptions& options, const std::vector<std::string>& parts) {
+    const Status st = WriteGraspabilitySvg(path, patch, {}, options);
+    EXPECT_EQ(st.code(), StatusCode::kInvalidArgument) << st.ToString();
+    EXPECT_THAT(st.message(), HasSubstr(path));
+    for (const std::string& part : parts) EXPECT_THAT(st.message(), HasSubstr(part));
+    EXPECT_FALSE(std::filesystem::exists(path));
+  };
+
+  // Poses: each bad field named with the rank and the hook.
+  SvgOptions options;
+  DrawnPose pose;
+  pose.rank = 3;
+  pose.hooks = {Hook(Kind::kExactMiss, {0, 0, 0}, {1e-3, 0, 0}),
+                Hook(Kind::kEstimated, {0, 0, 0}, {1e-3, 0, 0}, std::nan(""))};
+  options.poses = {pose};
+  expect_bad(options, {"pose #3 hook 1", "probability"});
+  options.poses[0].hooks[1].probability = 1.5;
+  expect_bad(options, {"pose #3 hook 1", "[0, 1]"});
+  options.poses[0].hooks[1] = Hook(Kind::kExactCatch, {0, 0, 0}, {1e-3, 0, 0});
+  options.poses[0].hooks[1].catch_point.x() = std::numeric_limits<double>::infinity();
+  expect_bad(options, {"pose #3 hook 1", "catch point"});
+  options.poses[0].hooks[1] = Hook(static_cast<Kind>(7), {0, 0, 0}, {1e-3, 0, 0});
+  expect_bad(options, {"pose #3 hook 1", "unknown kind"});
+  options.poses[0].hooks.resize(1);
+  options.poses[0].hooks[0].end.y() = std::nan("");
+  expect_bad(options, {"pose #3 hook 0", "non-finite"});
+  options.poses[0].hooks.clear();
+  options.poses[0].feasible_probability = -0.1;
+  expect_bad(options, {"pose #3", "feasible_probability"});
+  options.poses[0].feasible_probability = 1;
+  options.poses[0].yaw_rad = std::numeric_limits<double>::infinity();
+  expect_bad(options, {"pose #3", "yaw"});
+
+  // The same pose without the faults is fine.
+  options = SvgOptions();
+  pose.hooks.resize(1);
+  options.poses = {pose};
+  ASSERT_TRUE(WriteGraspabilitySvg(path, patch, {}, options).ok());
+  EXPECT_TRUE(std::filesystem::exists(path));
 }
 
 }  // namespace
