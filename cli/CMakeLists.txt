@@ -4,6 +4,7 @@
 add_library(clawplan_output STATIC
   output/graspability_ply.cc
   output/graspability_svg.cc
+  output/svg_fine_patches.cc
   output/svg_plot.cc
   output/svg_poses.cc
   output/svg_text.cc

@@ -1,14 +1,21 @@
 // What the SVG top view (graspability_svg.h) draws of a claw plan: ranked
-// claw poses with each hook's path and answer. Plain data; the writer checks
-// it (see WriteGraspabilitySvg).
+// claw poses with each hook's path and answer, and the fine patches the plan
+// used. Plain data; the writer checks it (see WriteGraspabilitySvg).
 //
 // Coordinates: a pose's and its hooks' are those of the analysed patch's
-// points (metres, relative to the analysed patch's origin); z is ignored.
+// points (metres, relative to the analysed patch's origin); a fine patch's
+// points are relative to its own origin like any PointPatch (absolute =
+// origin + point). The writer places both by their absolute position.
+// z is ignored everywhere.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
+
+#include "clawplan/point_patch.h"
+#include "cli/output/graspable_sets.h"
 
 namespace clawplan {
 
@@ -37,6 +44,15 @@ struct DrawnPose {
   // Shown in the label's tooltip; an infeasible pose's cross is dashed.
   bool feasible = true;
   double feasible_probability = 1;  // P(feasible), in [0, 1]
+};
+
+// A fine patch to outline on the main plot and to show zoomed in an inset.
+struct DrawnFinePatch {
+  std::string name;                   // labels the outline and the inset
+  const PointPatch* patch = nullptr;  // not owned; non-empty, finite
+  // Its graspable points per drag direction (indices into *patch); set k is
+  // drawn in the colour of direction k of the main plot.
+  std::vector<DirectionPoints> graspable;
 };
 
 }  // namespace clawplan

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <system_error>
 
+#include "cli/output/svg_fine_patches.h"
 #include "cli/output/svg_plot.h"
 #include "cli/output/svg_poses.h"
 #include "cli/output/svg_text.h"
@@ -16,6 +17,7 @@ namespace clawplan::svg {
 namespace {
 
 constexpr double kMinWidth = 200, kMaxWidth = 20000;
+constexpr double kMinInsetWidth = 100;
 
 // Removes what a failed write left behind, but only a regular file (never,
 // say, /dev/full).
@@ -91,7 +93,17 @@ Status ValidateSvgInput(const PointPatch& analysed, const std::vector<DirectionP
   if (options.max_markers_per_direction == 0) {
     return InvalidArgument(name + ": max_markers_per_direction must be >= 1");
   }
+  if (!(options.inset_width_px >= kMinInsetWidth && options.inset_width_px <= kMaxWidth)) {
+    return InvalidArgument(name + ": inset_width_px must be in [100, 20000] (got " +
+                           Short(options.inset_width_px) + ")");
+  }
   for (const DrawnPose& pose : options.poses) CLAWPLAN_RETURN_IF_ERROR(ValidatePose(pose, name));
+  for (std::size_t k = 0; k < options.fine_patches.size(); ++k) {
+    const DrawnFinePatch& fp = options.fine_patches[k];
+    const std::string what = name + ": fine patch " + std::to_string(k) + " '" + fp.name + "'";
+    if (fp.patch == nullptr) return InvalidArgument(what + " has no patch (null)");
+    CLAWPLAN_RETURN_IF_ERROR(ValidateGraspableSets(what, *fp.patch, fp.graspable));
+  }
   return Status();
 }
 
@@ -242,9 +254,12 @@ std::string Render(const PointPatch& analysed, const std::vector<DirectionPoints
   const std::vector<LegendEntry> legend =
       AppendMarkers(body, analysed, directions, options.max_markers_per_direction, view,
                     marker_size, layout.marker_size, look);
+  if (!options.fine_patches.empty()) {
+    AppendFinePatchOutlines(body, options.fine_patches, analysed.origin, view);
+  }
   if (poses) AppendPoses(body, options.poses, view);
 
-  // Below the plot: scale bar, colour bar, notes, legends.
+  // Below the plot: scale bar, colour bar, notes, legends, insets.
   double y = view.top + view.content_h + kFramePad + 26;
   AppendScaleBar(body, "id=\"scale-bar\"", kMargin, y, view, 12);
   y += 22;
@@ -253,6 +268,15 @@ std::string Render(const PointPatch& analysed, const std::vector<DirectionPoints
   AppendDotNote(body, y, analysed.size(), layout);
   y = AppendLegend(body, y, legend);
   if (poses) y = AppendPoseLegend(body, y, options.poses.size());
+  if (!options.fine_patches.empty()) {
+    InsetLayout inset;
+    inset.drawing_width = width;
+    inset.inset_width = options.inset_width_px;
+    inset.max_dots = options.max_inset_dots;
+    inset.max_markers_per_direction = options.max_markers_per_direction;
+    inset.look = look;
+    y = AppendFinePatchInsets(body, y, options.fine_patches, options.poses, analysed.origin, inset);
+  }
   return WrapSvg(width, std::ceil(y + kMargin), body);
 }
 

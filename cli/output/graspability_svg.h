@@ -1,6 +1,6 @@
 // Top-view SVG of an analysed patch and its graspable points, in the style
 // of Figs. 12-14 of Xu et al. (2020), optionally with a claw plan on top:
-// ranked claw poses and each hook's answer.
+// ranked claw poses, each hook's answer, and the fine patches it used.
 //
 // The drawing (x to the right, y UP: the SVG y axis is flipped) shows:
 //  * every analysed point as a small dot coloured by its height z on a
@@ -13,8 +13,8 @@
 //  * a title, a scale bar (µm, mm or m), a horizontal colour bar with the
 //    absolute z range in µm, a note on how many height dots are drawn, and a
 //    legend line per direction: "drag (0,-1,0): 123 points".
-// The view is the bounding box of the points' x and y. Without poses
-// nothing else is drawn.
+// The view is the bounding box of the points' x and y. Without poses and
+// fine patches nothing else is drawn.
 //
 // With claw poses (SvgOptions::poses, e.g. from the pose planner) the
 // graspable ground becomes a light layer and the poses read on top:
@@ -30,8 +30,15 @@
 //    rank labels ("#1", bold, white halo; tooltip "pose #1: feasible,
 //    P(feasible) = 0.83") over every pose;
 //  * a legend of these colours below the direction legend.
-// The poses and hooks use coordinates relative to the analysed patch's
-// origin, like its points.
+// With fine patches (SvgOptions::fine_patches): each patch's bounding box is
+// outlined (dashed, at least 4 px) on the main plot with its name, and below
+// the legend an inset per patch shows it zoomed: its own height dots
+// (coloured over its own z range), its graspable markers (both light as above
+// when there are poses), the hooks whose path crosses its bounding box (as
+// above, clipped to the inset), its scale bar and a caption.
+// Positions: the analysed patch, the poses and the hooks use coordinates
+// relative to the analysed patch's origin, each fine patch relative to its
+// own; everything is placed by its absolute position (origin + point).
 //
 // Structure (stable, for tools and tests): the file starts with "<svg";
 // coordinates are rounded to 0.1 px; in document order:
@@ -41,6 +48,10 @@
 //  <g id="graspable">    <path id="markers-k"> per direction k, one "M"
 //                        subpath per marker (with poses: fill-opacity="0.40"
 //                        stroke="none");
+//  <g id="fine-patches"> per fine patch k: <rect class="fine-patch-halo">,
+//                        <rect id="fine-patch-k" class="fine-patch-outline">,
+//                        <text class="fine-patch-label-halo"> and <text
+//                        class="fine-patch-label"> (its name);
 //  <g id="poses">        per pose, worst first: <g id="pose-RANK" class="pose">
 //                        (class "pose infeasible" when not feasible) holding
 //                        <path class="claw-cross-halo">, <path
@@ -64,7 +75,17 @@
 //                        N drawn, ..."), then <g class="legend-claw-cross">,
 //                        <g class="legend-exact-catch">, <g
 //                        class="legend-exact-miss">, <g class="legend-estimated">
-//                        (the ramp as <linearGradient id="pramp">).
+//                        (the ramp as <linearGradient id="pramp">);
+//  <g id="insets">       with fine patches: <text id="insets-heading">, then per
+//                        patch k <g id="inset-k" class="fine-patch-inset">:
+//                        <text class="inset-title"> (its name), <clipPath
+//                        id="inset-clip-k">, a clipped group of <g
+//                        class="inset-heights">, <g class="inset-graspable">
+//                        (<path class="inset-markers-j"> per set j) and <g
+//                        class="inset-hooks"> (hook elements as above, when a
+//                        hook crosses), <rect class="inset-frame">, <g
+//                        class="inset-scale-bar"> with its label, and two <text
+//                        class="inset-caption">.
 #pragma once
 
 #include <cstddef>
@@ -91,11 +112,19 @@ struct SvgOptions {
   // no height dots.
   std::size_t max_dots = 200000;
   // At most this many markers per direction: a larger set draws every k-th
-  // of its (sorted, de-duplicated) points and the legend says so.
+  // of its (sorted, de-duplicated) points and the legend says so. Also the
+  // cap of each fine patch's sets in its inset.
   std::size_t max_markers_per_direction = 100000;
   // Claw poses drawn over the markers (see above); every coordinate and yaw
   // must be finite, every probability in [0, 1]. Empty by default.
   std::vector<DrawnPose> poses;
+  // Fine patches outlined and shown in insets (see above). Empty by default.
+  std::vector<DrawnFinePatch> fine_patches;
+  // Width of each inset's frame in px, in [100, 20000] (at most the
+  // drawing's width minus its margins is used).
+  double inset_width_px = 280;
+  // At most this many height dots per inset (as max_dots).
+  std::size_t max_inset_dots = 40000;
 };
 
 // Writes the top view of `analysed` with the graspable points of each entry
@@ -108,8 +137,11 @@ struct SvgOptions {
 // direction, the position and the index), options out of range, a pose with
 // a non-finite coordinate or yaw, a hook with a non-finite point, an unknown
 // kind or a probability outside [0, 1] (naming the pose's rank and the
-// hook); UNAVAILABLE when the file cannot be created or written completely
-// (a partly written file is removed). Nothing is written on INVALID_ARGUMENT.
+// hook), or a bad fine patch: null, empty, a non-finite point or origin, a
+// set with a non-finite direction or an index out of range (naming the fine
+// patch's position and name); UNAVAILABLE when the file cannot be created or
+// written completely (a partly written file is removed). Nothing is written
+// on INVALID_ARGUMENT.
 Status WriteGraspabilitySvg(const std::string& path, const PointPatch& analysed,
                             const std::vector<DirectionPoints>& directions,
                             const SvgOptions& options = {});

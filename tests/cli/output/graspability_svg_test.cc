@@ -582,7 +582,7 @@ TEST(GraspabilitySvgTest, Errors) {
 }
 
 // ---------------------------------------------------------------------------
-// Claw poses.
+// Claw poses and fine patches.
 
 using Kind = DrawnHook::Kind;
 
@@ -644,7 +644,8 @@ TEST(GraspabilitySvgTest, PosesLieOverPaleMarkers) {
   EXPECT_EQ(opaque->attrs.count("fill-opacity"), 0u);
   EXPECT_EQ(opaque->attrs.at("stroke"), "#000000");
   EXPECT_EQ(plain.WithId("heights")->attrs.count("opacity"), 0u);
-  for (const char* id : {"poses", "pose-labels", "pose-legend", "poses-legend"}) {
+  for (const char* id :
+       {"poses", "pose-labels", "pose-legend", "poses-legend", "fine-patches", "insets"}) {
     EXPECT_EQ(plain.WithId(id), nullptr) << id;
   }
 
@@ -803,6 +804,154 @@ TEST(GraspabilitySvgTest, RampColourChangesWithProbability) {
   }
 }
 
+TEST(GraspabilitySvgTest, FinePatchOutlineAndInset) {
+  const PointPatch patch = Grid(20, 20);  // origin (0.1, 0.2, 0.003), 19 mm square
+  // A 1.8 mm fine patch with its own origin, 5 mm right and 6 mm up of the
+  // analysed patch's, 0.1 mm higher; a second one that no hook crosses.
+  PointPatch fine = Grid(10, 10, 2e-4);
+  fine.origin = patch.origin + Eigen::Vector3d(5e-3, 6e-3, 1e-4);
+  PointPatch other = Grid(5, 5, 2e-4);
+  other.origin = patch.origin + Eigen::Vector3d(14e-3, 14e-3, 0);
+  SvgOptions options;
+  options.fine_patches = {{"left arm", &fine, {{Eigen::Vector3d(0, -1, 0), {3, 4, 50}}}},
+                          {"right arm", &other, {}}};
+  // A pose centred on the fine patch's lower-left corner; one hook catches
+  // inside the patch at (0.9, 0.5) mm of it, one misses far away.
+  DrawnPose pose;
+  pose.centre = {5e-3, 6e-3, 0};
+  pose.hooks = {Hook(Kind::kExactCatch, {5.9e-3, 7.5e-3, 0}, {5.9e-3, 5.5e-3, 0}),
+                Hook(Kind::kExactMiss, {1e-3, 1e-3, 0}, {2e-3, 1e-3, 0})};
+  options.poses = {pose};
+  Result<std::string> doc = RenderGraspabilitySvg(patch, {}, options);
+  ASSERT_TRUE(doc.ok()) << doc.status().ToString();
+  const ParsedXml xml = ParseXml(*doc);
+  ASSERT_EQ(xml.error, "");
+
+  // Outline at the claw scale, placed by absolute position: its lower-left
+  // corner on the claw centre; 1.8 mm of 19 mm across 840 px.
+  const Element* outline = xml.WithId("fine-patch-0");
+  ASSERT_NE(outline, nullptr);
+  EXPECT_TRUE(HasClass(*outline, "fine-patch-outline"));
+  const auto cross = WithClass(Inside(xml, "pose-1"), "claw-cross");
+  ASSERT_EQ(cross.size(), 1u);
+  const std::string& d = cross[0]->attrs.at("d");
+  ASSERT_EQ(MoveTos(d).size(), 2u);
+  const auto [a0, a1] = Segment(d.substr(0, d.find('M', 1)));
+  const double cx = (a0.first + a1.first) / 2, cy = (a0.second + a1.second) / 2;
+  EXPECT_NEAR(std::stod(outline->attrs.at("x")), cx, 0.15);
+  EXPECT_NEAR(std::stod(outline->attrs.at("y")) + std::stod(outline->attrs.at("height")), cy, 0.15);
+  EXPECT_NEAR(std::stod(outline->attrs.at("width")), 1.8e-3 * 840 / 19e-3, 0.15);
+  EXPECT_NEAR(std::stod(outline->attrs.at("height")), 1.8e-3 * 840 / 19e-3, 0.15);
+  ASSERT_NE(xml.WithId("fine-patch-1"), nullptr);
+  std::vector<std::string> labels;
+  for (const Element* e : WithClass(Inside(xml, "fine-patches"), "fine-patch-label")) {
+    labels.push_back(e->text);
+  }
+  EXPECT_EQ(labels, (std::vector<std::string>{"left arm", "right arm"}));
+  EXPECT_LT(IndexOfId(xml, "graspable"), IndexOfId(xml, "fine-patches"));
+  EXPECT_LT(IndexOfId(xml, "fine-patches"), IndexOfId(xml, "poses"));
+
+  // The insets: name, own heights and markers, the crossing hook, scale bar,
+  // caption.
+  const Element* inset = xml.WithId("inset-0");
+  ASSERT_NE(inset, nullptr);
+  EXPECT_TRUE(HasClass(*inset, "fine-patch-inset"));
+  ASSERT_NE(xml.WithId("inset-1"), nullptr);
+  ASSERT_NE(xml.WithId("insets-heading"), nullptr);
+  const auto in0 = Inside(xml, "inset-0"), in1 = Inside(xml, "inset-1");
+  const auto title0 = WithClass(in0, "inset-title"), title1 = WithClass(in1, "inset-title");
+  ASSERT_EQ(title0.size(), 1u);
+  ASSERT_EQ(title1.size(), 1u);
+  EXPECT_EQ(title0[0]->text, "left arm");
+  EXPECT_EQ(title1[0]->text, "right arm");
+  std::size_t dots = 0;
+  bool heights = false;
+  for (const Element* e : in0) {
+    if (HasClass(*e, "inset-heights")) {
+      heights = true;
+      EXPECT_EQ(e->attrs.at("opacity"), "0.55");  // light under the hooks
+    }
+  }
+  EXPECT_TRUE(heights);
+  const int heights_depth = WithClass(in0, "inset-heights").at(0)->depth;
+  for (const Element* e : in0) {
+    if (e->name == "path" && e->depth == heights_depth + 1 &&
+        e > WithClass(in0, "inset-heights")[0] && e < WithClass(in0, "inset-graspable")[0]) {
+      dots += MoveTos(e->attrs.at("d")).size();
+    }
+  }
+  EXPECT_EQ(dots, 100u);
+  const auto markers = WithClass(in0, "inset-markers-0");
+  ASSERT_EQ(markers.size(), 1u);
+  EXPECT_EQ(MoveTos(markers[0]->attrs.at("d")).size(), 3u);
+  EXPECT_EQ(markers[0]->attrs.at("fill"), "#e41a1c");
+  EXPECT_EQ(markers[0]->attrs.at("fill-opacity"), "0.40");
+
+  ASSERT_EQ(WithClass(in0, "inset-hooks").size(), 1u);
+  EXPECT_TRUE(WithClass(in0, "hook-miss").empty());  // the far hook does not cross
+  EXPECT_TRUE(WithClass(in1, "inset-hooks").empty());
+  const auto dot = WithClass(in0, "catch-dot");
+  ASSERT_EQ(dot.size(), 1u);
+  const auto at = MoveTos(dot[0]->attrs.at("d"));
+  ASSERT_EQ(at.size(), 1u);
+  // The frame is 280 px wide, the 1.8 mm patch 260 px inside its 10 px pad:
+  // (0.9, 0.5) mm of the patch is 140 px right of the frame's left, and
+  // 10 + 1.3 / 1.8 * 260 px below its top.
+  const auto frame = WithClass(in0, "inset-frame");
+  ASSERT_EQ(frame.size(), 1u);
+  const double fx = std::stod(frame[0]->attrs.at("x")), fy = std::stod(frame[0]->attrs.at("y"));
+  EXPECT_NEAR(std::stod(frame[0]->attrs.at("width")), 280, 0.05);
+  EXPECT_NEAR(at[0].first, fx + 140, 0.2);
+  EXPECT_NEAR(at[0].second, fy + 10 + 1.3 / 1.8 * 260, 0.2);
+  ASSERT_NE(xml.WithId("inset-clip-0"), nullptr);
+  EXPECT_EQ(WithClass(in0, "inset-scale-bar").size(), 1u);
+  std::vector<std::string> captions;
+  for (const Element* e : WithClass(in0, "inset-caption")) captions.push_back(e->text);
+  for (const Element* e : WithClass(in1, "inset-caption")) captions.push_back(e->text);
+  EXPECT_EQ(captions, (std::vector<std::string>{
+                          "100 points, 1 hook crosses",
+                          "colour: z 3100.0 \u00b5m to 3280.0 \u00b5m",
+                          "25 points, 0 hooks cross",
+                          "colour: z 3000.0 \u00b5m to 3080.0 \u00b5m",
+                      }));
+  EXPECT_TRUE(HasText(xml, "200 \u00b5m"));  // the inset's scale bar
+
+  // Without poses the fine patches are drawn too, markers opaque, no hooks.
+  options.poses.clear();
+  doc = RenderGraspabilitySvg(patch, {}, options);
+  ASSERT_TRUE(doc.ok()) << doc.status().ToString();
+  const ParsedXml no_poses = ParseXml(*doc);
+  ASSERT_EQ(no_poses.error, "");
+  ASSERT_NE(no_poses.WithId("fine-patch-0"), nullptr);
+  const auto opaque = WithClass(Inside(no_poses, "inset-0"), "inset-markers-0");
+  ASSERT_EQ(opaque.size(), 1u);
+  EXPECT_EQ(opaque[0]->attrs.count("fill-opacity"), 0u);
+  EXPECT_EQ(opaque[0]->attrs.at("stroke"), "#000000");
+  EXPECT_TRUE(WithClass(Inside(no_poses, "inset-0"), "inset-hooks").empty());
+  EXPECT_EQ(no_poses.WithId("poses"), nullptr);
+}
+
+TEST(GraspabilitySvgTest, EscapesFinePatchNames) {
+  const PointPatch patch = Grid(20, 20);
+  PointPatch fine = Grid(5, 5, 2e-4);
+  fine.origin = patch.origin + Eigen::Vector3d(5e-3, 5e-3, 0);
+  SvgOptions options;
+  options.fine_patches = {{"arm <1> & \"x\"\xff", &fine, {}}};
+  Result<std::string> doc = RenderGraspabilitySvg(patch, {}, options);
+  ASSERT_TRUE(doc.ok()) << doc.status().ToString();
+  const ParsedXml xml = ParseXml(*doc);
+  ASSERT_EQ(xml.error, "");
+  const std::string shown = "arm <1> & \"x\"?";
+  const auto labels = WithClass(Inside(xml, "fine-patches"), "fine-patch-label");
+  ASSERT_EQ(labels.size(), 1u);
+  EXPECT_EQ(labels[0]->text, shown);
+  const auto title = WithClass(Inside(xml, "inset-0"), "inset-title");
+  ASSERT_EQ(title.size(), 1u);
+  EXPECT_EQ(title[0]->text, shown);
+  EXPECT_THAT(*doc, HasSubstr("arm &lt;1&gt; &amp; &quot;x&quot;?"));
+  EXPECT_EQ(doc->find("\xff"), std::string::npos);
+}
+
 TEST(GraspabilitySvgTest, BadPoseIsInvalidArgumentAndWritesNothing) {
   TempDir tmp;
   const PointPatch patch = Grid(6, 6);
@@ -844,6 +993,49 @@ TEST(GraspabilitySvgTest, BadPoseIsInvalidArgumentAndWritesNothing) {
   options = SvgOptions();
   pose.hooks.resize(1);
   options.poses = {pose};
+  ASSERT_TRUE(WriteGraspabilitySvg(path, patch, {}, options).ok());
+  EXPECT_TRUE(std::filesystem::exists(path));
+}
+
+TEST(GraspabilitySvgTest, BadFinePatchIsInvalidArgumentNamingIt) {
+  TempDir tmp;
+  const PointPatch patch = Grid(6, 6);
+  const std::string path = tmp.File("bad.svg");
+  PointPatch good = Grid(4, 4, 1e-4);
+  good.origin = patch.origin;
+  auto expect_bad = [&](const SvgOptions& options, const std::vector<std::string>& parts) {
+    const Status st = WriteGraspabilitySvg(path, patch, {}, options);
+    EXPECT_EQ(st.code(), StatusCode::kInvalidArgument) << st.ToString();
+    EXPECT_THAT(st.message(), HasSubstr(path));
+    for (const std::string& part : parts) EXPECT_THAT(st.message(), HasSubstr(part));
+    EXPECT_FALSE(std::filesystem::exists(path));
+  };
+
+  SvgOptions options;
+  options.fine_patches = {{"good", &good, {}}, {"ghost", nullptr, {}}};
+  expect_bad(options, {"fine patch 1 'ghost'", "null"});
+  const PointPatch empty;
+  options.fine_patches = {{"hollow", &empty, {}}};
+  expect_bad(options, {"fine patch 0 'hollow'", "empty"});
+  PointPatch nan = good;
+  nan.points[3].x() = std::numeric_limits<double>::quiet_NaN();
+  options.fine_patches = {{"good", &good, {}}, {"speck", &nan, {}}};
+  expect_bad(options, {"fine patch 1 'speck'", "point 3", "non-finite"});
+  PointPatch far = good;
+  far.origin.y() = std::numeric_limits<double>::infinity();
+  options.fine_patches = {{"far", &far, {}}};
+  expect_bad(options, {"fine patch 0 'far'", "origin"});
+  options.fine_patches = {{"left", &good, {{Eigen::Vector3d(0, -1, 0), {2, 16}}}}};
+  expect_bad(options, {"fine patch 0 'left'", "point_indices[1] = 16", "16 points"});
+  options.fine_patches = {{"tilt", &good, {{Eigen::Vector3d(std::nan(""), 0, 0), {}}}}};
+  expect_bad(options, {"fine patch 0 'tilt'", "direction 0"});
+  options = SvgOptions();
+  options.inset_width_px = 50;
+  expect_bad(options, {"inset_width_px"});
+
+  // The same patch without the faults is fine.
+  options = SvgOptions();
+  options.fine_patches = {{"good", &good, {{Eigen::Vector3d(0, -1, 0), {2, 15}}}}};
   ASSERT_TRUE(WriteGraspabilitySvg(path, patch, {}, options).ok());
   EXPECT_TRUE(std::filesystem::exists(path));
 }
