@@ -20,19 +20,6 @@ std::string Micro(double metres) {
   return buf;
 }
 
-PointPatch AnalysedCloud(const grasp::v1::PointCloud& c, const std::string& file) {
-  PointPatch analysed;
-  analysed.origin = {c.origin_m().x(), c.origin_m().y(), c.origin_m().z()};
-  analysed.points.resize(static_cast<std::size_t>(c.xyz_f64_size()) / 3);
-  for (std::size_t i = 0; i < analysed.points.size(); ++i) {
-    analysed.points[i] = {c.xyz_f64(3 * i), c.xyz_f64(3 * i + 1), c.xyz_f64(3 * i + 2)};
-  }
-  analysed.width = c.width();
-  analysed.height = c.height();
-  analysed.source = file;
-  return analysed;
-}
-
 void PrintSummary(const std::string& file, const std::string& units,
                   const grasp::v1::AnalyzeResponse& r) {
   const grasp::v1::DiscriminatorParams& d = r.effective();
@@ -85,6 +72,20 @@ void PrintSummary(const std::string& file, const std::string& units,
 }
 
 }  // namespace
+
+PointPatch AnalysedCloud(const grasp::v1::PointCloud& c, const std::string& file) {
+  PointPatch analysed;
+  analysed.origin = {c.origin_m().x(), c.origin_m().y(), c.origin_m().z()};
+  analysed.points.resize(static_cast<std::size_t>(c.xyz_f64_size()) / 3);
+  for (std::size_t i = 0; i < analysed.points.size(); ++i) {
+    analysed.points[i] = {c.xyz_f64(3 * i), c.xyz_f64(3 * i + 1), c.xyz_f64(3 * i + 2)};
+  }
+  analysed.width = c.width();
+  analysed.height = c.height();
+  analysed.source = file;
+  return analysed;
+}
+
 
 void AddAnalyzeOutputFlags(flags::FlagParser& f) {
   f.AddValue("json", "OUT", "write the JSON report to OUT ('-' for standard output)");

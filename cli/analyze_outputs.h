@@ -19,6 +19,10 @@ void AddAnalyzeOutputFlags(flags::FlagParser& flags);
 // The optional parts the response must carry for the flags given.
 grasp::v1::ResultDetail DetailForOutputs(const flags::FlagParser& flags);
 
+// The analysed cloud a response carries (detail.analysed_cloud, xyz_f64),
+// named `file`.
+PointPatch AnalysedCloud(const grasp::v1::PointCloud& cloud, const std::string& file);
+
 // Writes every output the flags ask for and prints the summary on stdout
 // (unless --quiet or --json -). Errors name the file that could not be
 // written.

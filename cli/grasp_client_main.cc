@@ -2,7 +2,7 @@
 //   grasp_client analyze FILE --local [flags]   analyse a scan in-process
 //   grasp_client analyze FILE --server ADDR     ... on a grasp_server
 //   grasp_client stream|info|health|bench --server ADDR
-//   grasp_client plan FILE --local [flags]      recommended claw poses
+//   grasp_client plan FILE --local|--server A  recommended claw poses
 //   grasp_client profile FILE --local [flags]   2D discriminator on a profile
 //   grasp_client synth OUT.xyz [flags]          write a synthetic rough wall
 // Run `grasp_client help` or `grasp_client analyze --help` for the flags.
@@ -25,7 +25,7 @@ const char kUsage[] =
     "usage: grasp_client COMMAND [args]\n"
     "commands:\n"
     "  analyze FILE --local [flags]   find graspable points on a scanned wall\n"
-    "  plan FILE --local [flags]      recommended claw poses (centre, yaw) on a wall\n"
+    "  plan FILE --local|--server A    recommended claw poses (centre, yaw) on a wall\n"
     "  profile FILE --local [flags]   the paper's 2D method on a line of the wall\n"
     "  synth OUT.xyz [flags]          write a seeded Gaussian rough wall\n"
     "  analyze FILE --server ADDR     the same analysis on a grasp_server\n"

@@ -13,9 +13,16 @@
 #include "clawplan/claw/holding_force.h"
 #include "clawplan/claw/pose_planner.h"
 #include "clawplan/io/scan_reader.h"
+#include "api/plan_codec.h"
+#include "api/request_codec.h"
+#include "clawplan/client/planner_client.h"
+#include "clawplan/discriminator/discriminator_3d.h"
 #include "clawplan/pipeline/analysis.h"
+#include "clawplan/pipeline/fine_patches.h"
 #include "clawplan/units.h"
 #include "cli/analysis_flags.h"
+#include "cli/analyze_outputs.h"
+#include "cli/remote_common.h"
 #include "cli/command_line.h"
 #include "cli/output/graspability_svg.h"
 #include "cli/pose_json.h"
@@ -28,9 +35,18 @@ namespace {
 
 using Json = nlohmann::json;
 
+constexpr double kDefaultDeadlineS = 600;
+constexpr int kDefaultAttempts = 1;
+
 void DeclareFlags(flags::FlagParser& f) {
   f.AddSwitch("local", "run the analysis and the planner in this process");
+  AddConnectionFlags(f, kDefaultDeadlineS, kDefaultAttempts);
+  f.AddSwitch("float", "with --server: send coordinates as float (half the bytes, rounded)");
   AddAnalysisFlags(f);
+  f.AddValue("fine-patch", "FILE",
+             "a fine (um-spaced) scan of part of the wall, same frame as FILE: hooks are swept "
+             "exactly inside it and estimated elsewhere (repeatable)",
+             true);
   f.AddValue("claw", "FILE.json", "claw model (default: the paper's claw; see --print-claw)");
   f.AddValue("yaw-range", "DEG", "search yaws in [-DEG, DEG] (default 0: upper claw up the wall)");
   f.AddValue("yaw-step", "DEG", "yaw step of the search (default 5)");
@@ -114,7 +130,26 @@ std::string Ranking(const PosePlan& plan, const ClawModel& claw) {
 
 Json Vec(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
 
-Json PlanJson(const std::string& file, const AnalysisReport& report, const ClawModel& claw,
+// What the outputs need of the analysis, whether it ran here or on a
+// server.
+struct PlanInputs {
+  std::size_t input_points = 0, analysed_points = 0;
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();  // the analysed cloud's
+  PointPatch analysed;                     // --svg only (remote: asked for)
+  std::vector<DirectionPoints> graspable;  // --svg only, per drag direction
+  std::vector<NamedFinePatch> fine_patches;          // placed in the analysed frame
+  std::vector<std::vector<DirectionPoints>> fine_graspable;  // --svg, local only
+};
+
+Json FinePatchesJson(const PlanInputs& in) {
+  Json patches = Json::array();
+  for (const NamedFinePatch& fp : in.fine_patches) {
+    patches.push_back({{"name", fp.name}, {"points", fp.patch.size()}});
+  }
+  return patches;
+}
+
+Json PlanJson(const std::string& file, const PlanInputs& in, const ClawModel& claw,
               const PosePlannerOptions& o, const PosePlan& plan) {
   const PosePlannerSummary& s = plan.summary;
   Json poses = Json::array();
@@ -122,9 +157,10 @@ Json PlanJson(const std::string& file, const AnalysisReport& report, const ClawM
     poses.push_back(PlannedPoseJson(plan.poses[k], static_cast<int>(k + 1)));
   }
   return {{"file", file},
-          {"input_points", report.input_points},
-          {"points", report.analysed.size()},
-          {"origin_m", Vec(report.analysed.origin)},
+          {"input_points", in.input_points},
+          {"points", in.analysed_points},
+          {"origin_m", Vec(in.origin)},
+          {"fine_patches", FinePatchesJson(in)},
           {"coordinates",
            "x_m, y_m, rest_m and contact_centre_m are relative to origin_m, "
            "in the analysed cloud's frame"},
@@ -135,7 +171,8 @@ Json PlanJson(const std::string& file, const AnalysisReport& report, const ClawM
             {"yaw_step_deg", RadToDeg(o.yaw_step_rad)},
             {"top_k", o.top_k},
             {"safety_factor", o.safety_factor},
-            {"min_longitudinal_hooks", o.min_longitudinal_hooks}}},
+            {"min_longitudinal_hooks", o.min_longitudinal_hooks},
+            {"min_feasible_probability", o.min_feasible_probability}}},
           {"summary",
            {{"contacts", s.contacts},
             {"poses_searched", s.poses_searched},
@@ -146,6 +183,12 @@ Json PlanJson(const std::string& file, const AnalysisReport& report, const ClawM
             {"position_step_m", s.position_step_m},
             {"lateral_tolerance_m", s.lateral_tolerance_m},
             {"nms_min_distance_m", s.nms_min_distance_m},
+            {"fine_patch_points", s.fine_patch_points},
+            {"fine_patch_contacts", s.fine_patch_contacts},
+            {"fine_patch_cell_m", s.fine_patch_cell_m},
+            {"catch_model_min_effective_sample_size", s.catch_model.min_effective_sample_size},
+            {"fine_patches_s", s.fine_patches_s},
+            {"catch_model_s", s.catch_model_s},
             {"grasp_s", s.grasp_s},
             {"sweep_s", s.sweep_s},
             {"total_s", s.total_s}}},
@@ -176,12 +219,8 @@ DrawnHook DrawnHookOf(const HookResult& h, const SecondaryClawResult& c, const C
   return d;
 }
 
-Status WriteSvg(const std::string& out, const AnalysisReport& report, const ClawModel& claw,
+Status WriteSvg(const std::string& out, const PlanInputs& in, const ClawModel& claw,
                 const PosePlan& plan) {
-  std::vector<DirectionPoints> sets;
-  for (const DirectionResult& d : report.discrimination.directions) {
-    sets.push_back({d.direction, d.graspable_points});
-  }
   SvgOptions svg;
   svg.title = "Claw poses: r = " + Length(claw.hook_tip_radius_m) +
               ", theta_min = " + Format("%g", RadToDeg(claw.theta_min_rad)) + " deg, stroke " +
@@ -199,7 +238,14 @@ Status WriteSvg(const std::string& out, const AnalysisReport& report, const Claw
     }
     svg.poses.push_back(std::move(d));
   }
-  return WriteGraspabilitySvg(out, report.analysed, sets, svg);
+  for (std::size_t k = 0; k < in.fine_patches.size(); ++k) {
+    DrawnFinePatch f;
+    f.name = in.fine_patches[k].name;
+    f.patch = &in.fine_patches[k].patch;
+    if (k < in.fine_graspable.size()) f.graspable = in.fine_graspable[k];
+    svg.fine_patches.push_back(std::move(f));
+  }
+  return WriteGraspabilitySvg(out, in.analysed, in.graspable, svg);
 }
 
 // The claw of --claw (a bad file is an input error), else the paper's.
@@ -226,7 +272,12 @@ Status CheckPlanArguments(const flags::FlagParser& flags) {
   if (flags.positional().size() != 1) {
     return InvalidArgument("expected exactly one input FILE (see --help)");
   }
-  if (!flags.Has("local")) return InvalidArgument("give --local (plan runs in-process only)");
+  if (flags.Has("local") == flags.Has("server")) {
+    return InvalidArgument("give --local (in-process) or --server HOST:PORT, one of them");
+  }
+  if (flags.Has("float") && !flags.Has("server")) {
+    return InvalidArgument("--float goes with --server");
+  }
   return Status::Ok();
 }
 
@@ -300,10 +351,10 @@ void UseClawForAnalysis(const ClawModel& claw, bool quiet, AnalysisOptions& anal
 }
 
 // The text on stdout: counts, the claw, then the ranking or why no pose.
-std::string PlanText(const std::string& file, const AnalysisReport& report, const ClawModel& claw,
+std::string PlanText(const std::string& file, const PlanInputs& in, const ClawModel& claw,
                      const PosePlannerOptions& options, const PosePlan& plan) {
   const PosePlannerSummary& s = plan.summary;
-  std::string text = file + ": " + std::to_string(report.analysed.size()) + " points analysed, " +
+  std::string text = file + ": " + std::to_string(in.analysed_points) + " points analysed, " +
                      std::to_string(s.contacts) + " contacts; " + std::to_string(s.poses_searched) +
                      " poses searched (" + std::to_string(s.yaws) +
                      (s.yaws == 1 ? " yaw" : " yaws") + "), " + std::to_string(s.feasible_poses) +
@@ -313,6 +364,14 @@ std::string PlanText(const std::string& file, const AnalysisReport& report, cons
           " N per secondary claw, weight " + Format("%.2f", claw.mass_kg * kStandardGravityMps2) +
           " N (needs > " +
           Format("%.2f", claw.mass_kg * kStandardGravityMps2 * options.safety_factor) + " N)\n";
+  if (s.fine_patches > 0) {
+    text += std::to_string(s.fine_patches) + " fine patch" + (s.fine_patches == 1 ? "" : "es") +
+            " (" + std::to_string(s.fine_patch_points) + " points, " +
+            std::to_string(s.fine_patch_contacts) +
+            " contacts): hooks inside them are exact, the others estimated by the catch model "
+            "(smallest effective sample size " +
+            Format("%.1f", s.catch_model.min_effective_sample_size) + ")\n";
+  }
   if (plan.poses.empty()) {
     text += "no feasible pose: " + s.reason + "\n";
   } else {
@@ -322,14 +381,14 @@ std::string PlanText(const std::string& file, const AnalysisReport& report, cons
 }
 
 // --json and --svg, when given.
-Status WriteOutputs(const flags::FlagParser& flags, const std::string& file,
-                    const AnalysisReport& report, const ClawModel& claw,
-                    const PosePlannerOptions& options, const PosePlan& plan) {
+Status WriteOutputs(const flags::FlagParser& flags, const std::string& file, const PlanInputs& in,
+                    const ClawModel& claw, const PosePlannerOptions& options,
+                    const PosePlan& plan) {
   if (auto out = flags.Get("json")) {
-    const Json doc = PlanJson(file, report, claw, options, plan);
+    const Json doc = PlanJson(file, in, claw, options, plan);
     CLAWPLAN_RETURN_IF_ERROR(WriteTextOutput(*out, doc.dump(2) + "\n"));
   }
-  if (auto out = flags.Get("svg")) CLAWPLAN_RETURN_IF_ERROR(WriteSvg(*out, report, claw, plan));
+  if (auto out = flags.Get("svg")) CLAWPLAN_RETURN_IF_ERROR(WriteSvg(*out, in, claw, plan));
   return Status::Ok();
 }
 
@@ -338,15 +397,118 @@ Status WriteOutputs(const flags::FlagParser& flags, const std::string& file,
 std::string PlanHelp() {
   flags::FlagParser f;
   DeclareFlags(f);
-  return "usage: grasp_client plan FILE --local [flags]\n"
+  return "usage: grasp_client plan FILE --local|--server HOST:PORT [--fine-patch F]... [flags]\n"
          "       grasp_client plan --print-claw [--claw FILE.json]\n"
          "Recommends claw poses (centre, yaw) on the scanned wall in FILE: every secondary\n"
          "claw's hooks are dragged over the graspable ground; a pose is feasible when the\n"
          "upper and lower claws catch and the holding force exceeds weight x safety factor.\n"
          "The scan is prepared as by 'analyze' (--wall-frame, --crop, --resample);\n"
-         "--hook-radius and --theta-min override the claw file.\n\nflags:\n" +
+         "--hook-radius and --theta-min override the claw file.\n"
+         "--fine-patch FILE (repeatable) adds a fine scan of part of the wall (same frame):\n"
+         "hooks inside it are swept exactly, the others get P(catch) from a catch model\n"
+         "learned from the fine patches along the claw-scale scan's slope (docs/multiscale.md).\n"
+         "--server HOST:PORT plans on a grasp_server (PlanGrasp) with the same outputs.\n\nflags:\n" +
          f.Help();
 }
+
+namespace {
+
+// The graspable points of a placed fine patch for the claw's yaw-0 drag
+// directions, for the SVG inset (the planner computes its own, per yaw).
+Result<std::vector<DirectionPoints>> FineGraspable(const PointPatch& patch, const ClawModel& claw,
+                                                   const AnalysisOptions& analysis) {
+  DiscriminatorOptions d = analysis.discriminator;
+  d.on_progress = nullptr;
+  Result<DiscriminatorResult> r = Discriminate(patch.points, d);
+  if (!r.ok()) return r.status();
+  std::vector<DirectionPoints> sets;
+  for (const DirectionResult& dr : r->directions) sets.push_back({dr.direction, dr.graspable_points});
+  return sets;
+}
+
+// The plan in this process.
+Result<PosePlan> PlanHere(const flags::FlagParser& flags, PointPatch patch, const ClawModel& claw,
+                          const AnalysisOptions& analysis, const PosePlannerOptions& options,
+                          PlanInputs& in, bool& input_error) {
+  Result<AnalysisReport> report = RunAnalysis(std::move(patch), analysis);
+  if (!report.ok()) {
+    input_error = report.status().code() == StatusCode::kInvalidArgument &&
+                  report.status().message().find("points") != std::string::npos;
+    return report.status();
+  }
+  CLAWPLAN_RETURN_IF_ERROR(PlaceFinePatches(*report, in.fine_patches));
+  Result<PosePlan> plan =
+      PlanClawPoses(MakePlanningScene(*report, in.fine_patches, true), claw, options);
+  if (!plan.ok()) return plan.status();
+  in.input_points = report->input_points;
+  in.analysed_points = report->analysed.size();
+  in.origin = report->analysed.origin;
+  if (flags.Has("svg")) {
+    for (const DirectionResult& d : report->discrimination.directions) {
+      in.graspable.push_back({d.direction, d.graspable_points});
+    }
+    for (const NamedFinePatch& fp : in.fine_patches) {
+      Result<std::vector<DirectionPoints>> g = FineGraspable(fp.patch, claw, analysis);
+      if (!g.ok()) return g.status();
+      in.fine_graspable.push_back(std::move(*g));
+    }
+    in.analysed = std::move(report->analysed);
+  }
+  return plan;
+}
+
+// The plan on a grasp_server (PlanGrasp); errors say "server ADDR: ...".
+Result<PosePlan> PlanOnServer(const flags::FlagParser& flags, const PointPatch& patch,
+                              const ClawModel& claw, const AnalysisOptions& analysis,
+                              const PosePlannerOptions& options, PlanInputs& in,
+                              std::string& error) {
+  Result<client::ClientOptions> connection =
+      ParseConnectionFlags(flags, kDefaultDeadlineS, kDefaultAttempts);
+  if (!connection.ok()) return connection.status();
+  grasp::v1::ResultDetail detail;
+  detail.set_analysed_cloud(flags.Has("svg"));
+  grasp::v1::PlanGraspRequest request;
+  *request.mutable_analysis() =
+      api::EncodeAnalyzeRequest(patch, analysis, detail, flags.Has("float"));
+  api::AddFinePatches(in.fine_patches, flags.Has("float"), request.mutable_analysis());
+  *request.mutable_claw() = api::EncodeClawModel(claw);
+  *request.mutable_search() = api::EncodePoseSearch(options);
+  Result<std::unique_ptr<client::PlannerClient>> client =
+      client::PlannerClient::Connect(*connection);
+  if (!client.ok()) return client.status();
+  Result<grasp::v1::PlanGraspResponse> response = (*client)->PlanGrasp(request);
+  if (!response.ok()) {
+    error = ServerError(*connection, response.status());
+    return response.status();
+  }
+  Result<PosePlan> plan =
+      api::DecodePosePlan(response->poses(), response->no_pose_reason(), response->summary());
+  if (!plan.ok()) return plan.status();
+  const grasp::v1::AnalyzeResponse& a = response->analysis();
+  in.input_points = a.points_received();
+  in.analysed_points = a.points_analysed();
+  const grasp::v1::Vec3& o = response->summary().origin_m();
+  in.origin = {o.x(), o.y(), o.z()};
+  if (flags.Has("svg")) {
+    in.analysed = AnalysedCloud(a.analysed_cloud(), flags.positional()[0]);
+    for (const grasp::v1::DirectionResult& d : a.directions()) {
+      in.graspable.push_back({{d.direction().x(), d.direction().y(), d.direction().z()},
+                              {d.graspable_point_indices().begin(), d.graspable_point_indices().end()}});
+    }
+    // The fine patches in the analysed frame, for the drawing (the server
+    // placed its own copies the same way).
+    AnalysisReport placed;
+    placed.analysed.origin = in.analysed.origin;
+    if (a.has_wall_frame()) {
+      return Status(StatusCode::kUnimplemented,
+                    "--svg with --fine-patch and --wall-frame over --server: use --local");
+    }
+    CLAWPLAN_RETURN_IF_ERROR(PlaceFinePatches(placed, in.fine_patches));
+  }
+  return plan;
+}
+
+}  // namespace
 
 int RunPlanCommand(const std::vector<std::string>& args) {
   flags::FlagParser flags;
@@ -373,20 +535,32 @@ int RunPlanCommand(const std::vector<std::string>& args) {
   const bool quiet = flags.Has("quiet");
   Result<PointPatch> patch = ReadScan(file, config->read);
   if (!patch.ok()) return Fail(patch.status(), true);
-  UseClawForAnalysis(claw, quiet, analysis);
-  Result<AnalysisReport> report = RunAnalysis(std::move(patch).value(), analysis);
-  if (!report.ok()) {
-    return Fail(report.status(), report.status().code() == StatusCode::kInvalidArgument &&
-                                     report.status().message().find("points") != std::string::npos);
+  PlanInputs in;
+  for (const std::string& fine : flags.GetAll("fine-patch")) {
+    Result<PointPatch> fp = ReadScan(fine, config->read);
+    if (!fp.ok()) return Fail(fp.status(), true);
+    in.fine_patches.push_back({fine, std::move(fp).value()});
   }
-  Result<PosePlan> plan = PlanClawPosesWithContacts(
-      report->analysed.points, report->discrimination.contacts, claw, *options);
-  if (!plan.ok()) return Fail(plan.status(), false);
+  UseClawForAnalysis(claw, quiet, analysis);
+  bool input_error = false;
+  std::string server_error;
+  Result<PosePlan> plan =
+      flags.Has("server")
+          ? PlanOnServer(flags, *patch, claw, analysis, *options, in, server_error)
+          : PlanHere(flags, std::move(patch).value(), claw, analysis, *options, in, input_error);
+  if (!plan.ok()) {
+    if (!server_error.empty()) {
+      const Status& s = plan.status();
+      return PrintError("plan", server_error,
+                        flags::ExitCodeFor(s, s.code() == StatusCode::kInvalidArgument));
+    }
+    return Fail(plan.status(), input_error);
+  }
 
   if (!quiet && flags.Get("json") != std::optional<std::string>("-")) {
-    std::fputs(PlanText(file, *report, claw, *options, *plan).c_str(), stdout);
+    std::fputs(PlanText(file, in, claw, *options, *plan).c_str(), stdout);
   }
-  if (Status s = WriteOutputs(flags, file, *report, claw, *options, *plan); !s.ok()) {
+  if (Status s = WriteOutputs(flags, file, in, claw, *options, *plan); !s.ok()) {
     return Fail(s, false);
   }
   return flags::kExitOk;

@@ -17,7 +17,17 @@ Json HookJson(const HookResult& h) {
   Json j = {{"hook", h.hook},
             {"rest_m", Vec(h.rest_xy)},
             {"path_covered", h.path_covered},
-            {"caught", h.contact.caught}};
+            {"caught", h.contact.caught},
+            {"source", CatchSourceName(h.source)},
+            {"catch_probability", h.catch_probability}};
+  if (h.fine_patch >= 0) j["fine_patch"] = h.fine_patch;
+  if (h.source == CatchSource::kModel) {
+    j["catch_probability_low"] = h.catch_probability_low;
+    j["catch_probability_high"] = h.catch_probability_high;
+    j["locking_share"] = h.locking_share;
+    j["model_travel_m"] = h.model_travel_m;
+    j["extrapolated"] = h.extrapolated;
+  }
   if (h.contact.caught) {
     j["travel_m"] = h.contact.travel_m;
     j["lateral_offset_m"] = h.contact.lateral_offset_m;
@@ -41,7 +51,10 @@ Json ClawJson(const SecondaryClawResult& c) {
       {"name", SecondaryClawName(c.id)},      {"drag_wall", Vec(c.drag_wall)},
       {"caught_hooks", c.caught_hooks},       {"locking_hooks", c.locking_hooks},
       {"max_travel_m", f.max_travel_m},       {"min_angle_margin_deg", RadToDeg(f.min_margin_rad)},
-      {"holding_force_n", c.holding_force_n}, {"hooks", std::move(hooks)}};
+      {"holding_force_n", c.holding_force_n},
+      {"expected_caught_hooks", c.expected_caught_hooks},
+      {"enough_hooks_probability", c.enough_hooks_probability},
+      {"hooks", std::move(hooks)}};
 }
 
 }  // namespace
@@ -66,6 +79,8 @@ Json PlannedPoseJson(const ClawPose& p, int rank) {
           {"y_m", p.y_m},
           {"yaw_deg", RadToDeg(p.yaw_rad)},
           {"feasible", p.feasible},
+          {"feasible_probability", p.feasible_probability},
+          {"estimated_hooks", p.estimated_hooks},
           {"infeasible_reason", p.infeasible_reason},
           {"partial_coverage", p.partial_coverage},
           {"claws_catching", p.claws_catching},

@@ -53,7 +53,8 @@ clawplan_core_library(pipeline SOURCES pipeline/analysis.cc pipeline/fine_patche
 clawplan_core_library(tiling SOURCES tiling/tile_layout.cc tiling/tiled_discriminator.cc
   DEPENDS discriminator patch base EXTERNAL Threads::Threads)
 clawplan_core_library(multiscale
-  SOURCES multiscale/catch_model.cc multiscale/row_catch.cc multiscale/slope_field.cc
+  SOURCES multiscale/band_coverage.cc multiscale/catch_model.cc multiscale/row_catch.cc
+          multiscale/slope_field.cc
   DEPENDS discriminator patch base EXTERNAL Threads::Threads)
 clawplan_core_library(claw
   SOURCES claw/claw_model.cc claw/holding_force.cc claw/hook_sweep.cc claw/multiscale_hooks.cc

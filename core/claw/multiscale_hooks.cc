@@ -37,9 +37,8 @@ bool ClipToBox(const Eigen::Vector2d& rest, const Eigen::Vector2d& d, double lim
 // Appends to `out` the runs of travel in [t0, t1] where the path's band lies
 // in patch `index` (samples half a cell apart, ends included).
 void BandRuns(const MultiScaleSearch::Patch& patch, int index, const Eigen::Vector2d& rest,
-              const Eigen::Vector2d& d, double t0, double t1, double band,
-              std::vector<Segment>& out) {
-  const double h = 0.5 * patch.occupancy.cell_m();
+              const Eigen::Vector2d& d, double t0, double t1, std::vector<Segment>& out) {
+  const double h = 0.5 * patch.occupancy->cell_m();
   const double len = t1 - t0;
   const std::size_t n = static_cast<std::size_t>(std::ceil(len / h));
   bool open = false;
@@ -50,7 +49,7 @@ void BandRuns(const MultiScaleSearch::Patch& patch, int index, const Eigen::Vect
     if (k <= n) {
       s = n == 0 ? t0 : t0 + len * (static_cast<double>(k) / static_cast<double>(n));
       const Eigen::Vector2d q = rest + s * d;
-      in = !patch.occupancy.NearEmptyCell(q.x(), q.y(), band);
+      in = patch.band.Covered(q.x(), q.y());
     }
     if (in) {
       if (!open) first = s;
@@ -87,7 +86,7 @@ void AnswerHookMultiScale(const MultiScaleSearch& multi, const ClawModel& claw, 
     const MultiScaleSearch::Patch& patch = multi.patches[j];
     double t0 = 0, t1 = 0;
     if (!ClipToBox(rest, drag, limit, patch.lo, patch.hi, t0, t1)) continue;
-    BandRuns(patch, static_cast<int>(j), rest, drag, t0, t1, multi.band, segments);
+    BandRuns(patch, static_cast<int>(j), rest, drag, t0, t1, segments);
   }
   std::sort(segments.begin(), segments.end(),
             [](const Segment& a, const Segment& b) { return a.u < b.u; });

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,7 @@
 #include "clawplan/claw/hook_sweep.h"
 #include "clawplan/claw/pose_planner.h"
 #include "clawplan/discriminator/occupancy_grid.h"
+#include "clawplan/multiscale/band_coverage.h"
 #include "clawplan/multiscale/catch_model.h"
 #include "clawplan/multiscale/slope_field.h"
 
@@ -21,7 +23,8 @@ namespace clawplan {
 struct MultiScaleSearch {
   struct Patch {
     std::string name;
-    OccupancyGrid occupancy;  // the patch's footprint
+    std::unique_ptr<OccupancyGrid> occupancy;  // the patch's footprint (stable address)
+    BandCoverage band;                         // over *occupancy, radius `band` below
     Eigen::Vector2d lo = Eigen::Vector2d::Zero(), hi = Eigen::Vector2d::Zero();  // x-y box
     // [yaw][claw]: the exact grasp test of the patch along the drag.
     std::vector<std::array<HookSweepIndex, kSecondaryClawCount>> index;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <memory>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -353,7 +354,8 @@ Status BuildMultiScale(PointsView claw_scale, const std::vector<FinePatch>& patc
     }
     Result<OccupancyGrid> grid = OccupancyGrid::Build(pts, cell);
     if (!grid.ok()) return InvalidArgument(patch.name + ": " + grid.status().message());
-    patch.occupancy = std::move(*grid);
+    patch.occupancy = std::make_unique<OccupancyGrid>(std::move(*grid));
+    patch.band = BandCoverage(*patch.occupancy, search.tol + 2 * claw.hook_tip_radius_m);
     DiscriminatorOptions d = PlannerDiscriminator(claw, options);
     d.occupancy_cell_m = cell;
     Result<ContactSet> found = FindContacts(pts, d);
@@ -367,7 +369,7 @@ Status BuildMultiScale(PointsView claw_scale, const std::vector<FinePatch>& patc
                              " of each other (spacing too coarse for the hook tip radius)");
     }
     contacts[i] = std::move(*found);
-    samples[i] = {patch.name, pts, &contacts[i], &patch.occupancy};
+    samples[i] = {patch.name, pts, &contacts[i], patch.occupancy.get()};
     sum.fine_patch_points += pts.size();
     sum.fine_patch_contacts += contacts[i].contacts.size();
     sum.fine_patch_cell_m = std::max(sum.fine_patch_cell_m, cell);

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
+#include <span>
 
+#include "clawplan/multiscale/band_coverage.h"
 #include "clawplan/number_text.h"
 #include "discriminator/parallel_chunks.h"
 
@@ -45,23 +47,30 @@ struct Run {
 // step 2 leaves them unchanged.
 constexpr double kVerticalNormalZ = 1e-9;
 
-// The first slope bin (bins at -max_slope + i step) whose tan(beta) is >=
-// `tan_min`; `bins` when there is none.
-int FirstBinFrom(double tan_min, double max_slope, double step, int bins) {
-  if (std::isnan(tan_min)) return bins;
-  const double beta = std::atan(tan_min);
-  const double i = std::ceil((beta + max_slope) / step - 1e-9);
-  if (i <= 0) return 0;
-  return i >= bins ? bins : static_cast<int>(i);
-}
-
-// The same for tan(beta) > `tan_min` (the strict test of Eq. 1); bins are
-// decided on the bin's own slope, so equality at a bin is excluded.
-int FirstBinAbove(double tan_min, double max_slope, double step, int bins) {
-  int i = FirstBinFrom(tan_min, max_slope, step, bins);
-  if (i < bins && std::tan(-max_slope + i * step) <= tan_min) ++i;
-  return i;
-}
+// tan of every slope bin (bins at -max_slope + i step), and of each bin
+// nudged up by 1e-9 of a step (so a threshold within rounding of a bin's
+// slope keeps that bin): lookups replace an atan per contact.
+struct BinTangents {
+  std::vector<double> plain, nudged;
+  BinTangents(double max_slope, double step, int bins) {
+    for (int i = 0; i < bins; ++i) {
+      const double beta = -max_slope + i * step;
+      plain.push_back(std::tan(beta));
+      nudged.push_back(std::tan(beta + 1e-9 * step));
+    }
+  }
+  // The first bin with tan(beta) >= t (to the nudge); bins() when none.
+  int FirstFrom(double t) const {
+    if (std::isnan(t)) return static_cast<int>(plain.size());
+    return static_cast<int>(std::lower_bound(nudged.begin(), nudged.end(), t) - nudged.begin());
+  }
+  // The first bin with tan(beta) > t (the strict test of Eq. 1).
+  int FirstAbove(double t) const {
+    int i = FirstFrom(t);
+    if (i < static_cast<int>(plain.size()) && plain[static_cast<std::size_t>(i)] <= t) ++i;
+    return i;
+  }
+};
 
 Status ValidateOptions(const CatchModelOptions& o) {
   if (!(std::isfinite(o.hook_tip_radius_m) && o.hook_tip_radius_m > 0)) {
@@ -101,6 +110,7 @@ Status ValidateOptions(const CatchModelOptions& o) {
 // One patch prepared for every direction.
 struct PatchTargets {
   const FinePatchSample* patch = nullptr;
+  BandCoverage band;  // the lanes' band over the patch's occupancy
   std::vector<Target> targets;
   Eigen::Vector2d lo = Eigen::Vector2d::Zero(), hi = Eigen::Vector2d::Zero();  // x-y box
 };
@@ -109,9 +119,8 @@ struct PatchTargets {
 // starting at l_min.
 std::vector<Run> ObserveLanes(const PatchTargets& patch, const Eigen::Vector2d& d,
                               const Eigen::Vector2d& p, double w, double l_min, std::size_t lanes,
-                              double s_min, double s_max, double margin) {
-  const OccupancyGrid& occ = *patch.patch->occupancy;
-  const double h = 0.5 * occ.cell_m();
+                              double s_min, double s_max) {
+  const double h = 0.5 * patch.patch->occupancy->cell_m();
   const std::size_t samples = static_cast<std::size_t>(std::ceil((s_max - s_min) / h)) + 1;
   std::vector<Run> runs;
   for (std::size_t lane = 0; lane < lanes; ++lane) {
@@ -124,7 +133,7 @@ std::vector<Run> ObserveLanes(const PatchTargets& patch, const Eigen::Vector2d& 
       if (k < samples) {
         s = std::min(s_max, s_min + static_cast<double>(k) * h);
         const Eigen::Vector2d q = s * d + l * p;
-        covered = !occ.NearEmptyCell(q.x(), q.y(), margin);
+        covered = patch.band.Covered(q.x(), q.y());
       }
       if (covered) {
         if (!open) first = s;
@@ -138,6 +147,114 @@ std::vector<Run> ObserveLanes(const PatchTargets& patch, const Eigen::Vector2d& 
     }
   }
   return runs;
+}
+
+// Scratch space of AccumulateRun, reused across runs.
+struct RunScratch {
+  std::vector<int> prev, next;
+  std::vector<double> gap;
+  std::vector<char> locked;
+  std::vector<std::size_t> by_grasp, by_lock, grasp_start, lock_start;
+};
+
+// Adds one observed run's survival statistics to every slope bin (step 4).
+// A target graspable at bin b stays graspable at every steeper bin (the
+// shear of step 2 only lifts a facet's slope), so walking the bins from the
+// steepest down, the graspable set only loses targets: each removal merges
+// two gaps, and the sums (of squared gaps, of long gaps, of locking gaps)
+// are updated in O(1). O(targets + bins) per run instead of O(targets x
+// bins); the result is the direct per-bin sum up to rounding.
+template <typename Bins>
+void AccumulateRun(const Run& run, std::span<const LaneTarget> t, double r, Bins& bins,
+                   RunScratch& w) {
+  const int nb = static_cast<int>(bins.size());
+  const int m = static_cast<int>(t.size());
+  w.prev.resize(static_cast<std::size_t>(m));
+  w.next.resize(static_cast<std::size_t>(m));
+  w.gap.resize(static_cast<std::size_t>(m));
+  w.locked.assign(static_cast<std::size_t>(m), 0);
+  // Counting sorts of the targets by the bin below which they stop being
+  // graspable (grasp_lo) and stop locking (lock_lo).
+  w.grasp_start.assign(static_cast<std::size_t>(nb) + 2, 0);
+  w.lock_start.assign(static_cast<std::size_t>(nb) + 2, 0);
+  auto lock_from = [&](const LaneTarget& x) {
+    return x.lock_lo <= x.lock_hi ? std::max(x.lock_lo, x.grasp_lo) : nb;  // nb: never
+  };
+  for (const LaneTarget& x : t) {
+    ++w.grasp_start[static_cast<std::size_t>(x.grasp_lo) + 1];
+    ++w.lock_start[static_cast<std::size_t>(lock_from(x)) + 1];
+  }
+  for (int b = 0; b <= nb; ++b) {
+    w.grasp_start[static_cast<std::size_t>(b) + 1] += w.grasp_start[static_cast<std::size_t>(b)];
+    w.lock_start[static_cast<std::size_t>(b) + 1] += w.lock_start[static_cast<std::size_t>(b)];
+  }
+  w.by_grasp.resize(static_cast<std::size_t>(m));
+  w.by_lock.resize(static_cast<std::size_t>(m));
+  {
+    std::vector<std::size_t> g(w.grasp_start.begin(), w.grasp_start.end() - 1);
+    std::vector<std::size_t> l(w.lock_start.begin(), w.lock_start.end() - 1);
+    for (int i = 0; i < m; ++i) {
+      w.by_grasp[g[static_cast<std::size_t>(t[i].grasp_lo)]++] = static_cast<std::size_t>(i);
+      w.by_lock[l[static_cast<std::size_t>(lock_from(t[i]))]++] = static_cast<std::size_t>(i);
+    }
+  }
+  // Every target present (graspable at the steepest bin).
+  double sumsq = 0, lockm = 0;
+  std::size_t big = 0;
+  for (int i = 0; i < m; ++i) {
+    w.prev[static_cast<std::size_t>(i)] = i - 1;
+    w.next[static_cast<std::size_t>(i)] = i + 1 < m ? i + 1 : -1;
+    const double g = t[i].s - (i > 0 ? t[i - 1].s : run.a);
+    w.gap[static_cast<std::size_t>(i)] = g;
+    sumsq += g * g;
+    if (g > r) ++big;
+    if (lock_from(t[i]) <= nb - 1) {
+      w.locked[static_cast<std::size_t>(i)] = 1;
+      lockm += g;
+    }
+  }
+  int tail = m - 1;
+  auto s_of = [&](int i) { return i < 0 ? run.a : t[i].s; };
+  for (int b = nb - 1; b >= 0; --b) {
+    // Targets graspable only from bin b + 1 up leave; so do locks.
+    for (std::size_t k = w.lock_start[static_cast<std::size_t>(b) + 1];
+         k < w.lock_start[static_cast<std::size_t>(b) + 2]; ++k) {
+      const std::size_t i = w.by_lock[k];
+      if (w.locked[i]) {
+        w.locked[i] = 0;
+        lockm -= w.gap[i];
+      }
+    }
+    for (std::size_t k = w.grasp_start[static_cast<std::size_t>(b) + 1];
+         k < w.grasp_start[static_cast<std::size_t>(b) + 2]; ++k) {
+      const int i = static_cast<int>(w.by_grasp[k]);
+      const std::size_t iu = static_cast<std::size_t>(i);
+      const int p = w.prev[iu], n = w.next[iu];
+      const double g = w.gap[iu];
+      sumsq -= g * g;
+      if (g > r) --big;
+      if (w.locked[iu]) lockm -= g;
+      if (n >= 0) {
+        const std::size_t nu = static_cast<std::size_t>(n);
+        const double old_gap = w.gap[nu], new_gap = t[n].s - s_of(p);
+        sumsq += new_gap * new_gap - old_gap * old_gap;
+        big += (new_gap > r ? 1 : 0);
+        big -= (old_gap > r ? 1 : 0);
+        if (w.locked[nu]) lockm += new_gap - old_gap;
+        w.gap[nu] = new_gap;
+        w.prev[nu] = p;
+      } else {
+        tail = p;
+      }
+      if (p >= 0) w.next[static_cast<std::size_t>(p)] = n;
+    }
+    auto& bin = bins[static_cast<std::size_t>(b)];
+    const double last = s_of(tail);
+    bin.exposure += 0.5 * std::max(0.0, sumsq) + 0.5 * (run.b - last) * (run.b - last);
+    bin.start_measure += last - run.a;
+    bin.catches += big;
+    bin.locking_measure += std::max(0.0, lockm);
+  }
 }
 
 }  // namespace
@@ -170,6 +287,8 @@ Result<CatchModel> CatchModel::Build(std::span<const FinePatchSample> patches,
     }
     PatchTargets& pt = prepared[i];
     pt.patch = &fp;
+    pt.band = BandCoverage(*fp.occupancy,
+                           options.lateral_tolerance_m + 2 * options.hook_tip_radius_m);
     pt.lo = pt.hi = Eigen::Vector2d(fp.points.x(0), fp.points.y(0));
     for (std::size_t k = 0; k < fp.points.size(); ++k) {
       const Eigen::Vector2d q(fp.points.x(k), fp.points.y(k));
@@ -195,8 +314,8 @@ Result<CatchModel> CatchModel::Build(std::span<const FinePatchSample> patches,
   const double theta_lock =
       kPi / 2 + std::atan(options.friction_coefficient) - options.grasp_force_angle_rad;
   const double w = model.lane_width_;
-  const double margin = options.lateral_tolerance_m + 2 * options.hook_tip_radius_m;
 
+  const BinTangents tangents(max_slope, step, bins);
   model.dirs_.resize(drags.size());
   std::vector<std::string> errors(drags.size());
   const int threads = EffectiveThreads(options.num_threads, drags.size());
@@ -228,7 +347,7 @@ Result<CatchModel> CatchModel::Build(std::span<const FinePatchSample> patches,
       }
       const std::size_t lanes = static_cast<std::size_t>(std::ceil((l_max - l_min) / w));
       PatchLanes& pl = lanes_of[pi];
-      pl.runs = ObserveLanes(pt, d, p, w, l_min, lanes, s_min, s_max, margin);
+      pl.runs = ObserveLanes(pt, d, p, w, l_min, lanes, s_min, s_max);
       if (pl.runs.empty()) {
         errors[k] = pt.patch->name + ": no lane along drag direction (" +
                     NumberTextDigits(d.x(), 6) + ", " + NumberTextDigits(d.y(), 6) +
@@ -250,7 +369,7 @@ Result<CatchModel> CatchModel::Build(std::span<const FinePatchSample> patches,
           const double gd = a / nz, gp = -t.n.head<2>().dot(p) / nz;
           const double tan_local = t.slope.dot(d);
           const double lift = std::sqrt(1 + gp * gp);
-          lt.grasp_lo = FirstBinFrom(tan_local + sin_min * lift / cos_min - gd, max_slope, step, bins);
+          lt.grasp_lo = tangents.FirstFrom(tan_local + sin_min * lift / cos_min - gd);
           lt.grasp_hi = bins - 1;
           if (lt.grasp_lo > lt.grasp_hi) continue;
           if (theta_lock >= kPi) {
@@ -258,9 +377,8 @@ Result<CatchModel> CatchModel::Build(std::span<const FinePatchSample> patches,
             lt.lock_hi = lt.grasp_hi;
           } else if (theta_lock > 0) {
             const double c = std::cos(theta_lock);
-            lt.lock_lo = std::max(lt.grasp_lo, FirstBinAbove(tan_local + c * lift /
-                                                                 std::sqrt(1 - c * c) - gd,
-                                                             max_slope, step, bins));
+            lt.lock_lo = std::max(lt.grasp_lo,
+                                  tangents.FirstAbove(tan_local + c * lift / std::sqrt(1 - c * c) - gd));
             lt.lock_hi = bins - 1;
           }
         } else {
@@ -275,41 +393,38 @@ Result<CatchModel> CatchModel::Build(std::span<const FinePatchSample> patches,
         }
         pl.targets.push_back(lt);
       }
-      std::sort(pl.targets.begin(), pl.targets.end(), [](const LaneTarget& x, const LaneTarget& y) {
-        return x.lane != y.lane ? x.lane < y.lane : x.s < y.s;
-      });
+      // By lane (counting sort), then by s within each lane: many small
+      // sorts instead of one large one.
+      std::vector<std::size_t> start(lanes + 1, 0);
+      for (const LaneTarget& t : pl.targets) ++start[t.lane + 1];
+      for (std::size_t k = 0; k < lanes; ++k) start[k + 1] += start[k];
+      std::vector<LaneTarget> sorted(pl.targets.size());
+      {
+        std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+        for (const LaneTarget& t : pl.targets) sorted[fill[t.lane]++] = t;
+      }
+      for (std::size_t k = 0; k < lanes; ++k) {
+        std::sort(sorted.begin() + static_cast<std::ptrdiff_t>(start[k]),
+                  sorted.begin() + static_cast<std::ptrdiff_t>(start[k + 1]),
+                  [](const LaneTarget& x, const LaneTarget& y) { return x.s < y.s; });
+      }
+      pl.targets = std::move(sorted);
     }
 
     // Survival statistics per bin, run by run (step 4).
-    std::vector<double> prev(static_cast<std::size_t>(bins));
+    RunScratch scratch;
     for (const PatchLanes& pl : lanes_of) {
       auto first = pl.targets.begin();
       for (const Run& run : pl.runs) {
         ++dir.summary.lanes;
         dir.summary.observed_length_m += run.b - run.a;
-        std::fill(prev.begin(), prev.end(), run.a);
         first = std::lower_bound(first, pl.targets.end(), run, [](const LaneTarget& t, const Run& r) {
           return t.lane != r.lane ? t.lane < r.lane : t.s < r.a;
         });
-        for (auto it = first; it != pl.targets.end() && it->lane == run.lane && it->s <= run.b;
-             ++it) {
-          for (int bi = it->grasp_lo; bi <= it->grasp_hi; ++bi) {
-            Bin& bin = dir.bins[static_cast<std::size_t>(bi)];
-            const double g = it->s - prev[static_cast<std::size_t>(bi)];
-            bin.exposure += 0.5 * g * g;
-            // Graspable triangles of one asperity lie within a tip radius of
-            // each other: they count as one catch for the sample size.
-            if (g > options.hook_tip_radius_m) ++bin.catches;
-            if (bi >= it->lock_lo && bi <= it->lock_hi) bin.locking_measure += g;
-            prev[static_cast<std::size_t>(bi)] = it->s;
-          }
-        }
-        for (int bi = 0; bi < bins; ++bi) {
-          Bin& bin = dir.bins[static_cast<std::size_t>(bi)];
-          const double last = prev[static_cast<std::size_t>(bi)];
-          bin.start_measure += last - run.a;
-          bin.exposure += 0.5 * (run.b - last) * (run.b - last);
-        }
+        auto end = first;
+        while (end != pl.targets.end() && end->lane == run.lane && end->s <= run.b) ++end;
+        AccumulateRun(run, std::span<const LaneTarget>(&*first, static_cast<std::size_t>(end - first)),
+                      options.hook_tip_radius_m, dir.bins, scratch);
       }
     }
 
@@ -335,21 +450,27 @@ Result<CatchModel> CatchModel::Build(std::span<const FinePatchSample> patches,
         for (const Run& r : pl.runs) max_run = std::max(max_run, r.b - r.a);
       }
       const double l0 = std::min(1 / sum.reference_rate_per_m, 0.5 * max_run);
+      // Graspable positions at the reference bin, per patch and lane.
+      std::vector<std::vector<std::vector<double>>> at_ref(lanes_of.size());
+      for (std::size_t pi = 0; pi < lanes_of.size(); ++pi) {
+        std::size_t lanes = 0;
+        for (const LaneTarget& t : lanes_of[pi].targets) lanes = std::max(lanes, t.lane + 1);
+        for (const Run& r : lanes_of[pi].runs) lanes = std::max(lanes, r.lane + 1);
+        at_ref[pi].resize(lanes);
+        for (const LaneTarget& t : lanes_of[pi].targets) {
+          if (ref >= t.grasp_lo && ref <= t.grasp_hi) at_ref[pi][t.lane].push_back(t.s);
+        }
+      }
       for (int lag = 1; lag <= kCorrelationLags; ++lag) {
         double n11 = 0, n10 = 0, n01 = 0, n00 = 0;
-        for (const PatchLanes& pl : lanes_of) {
-          // Graspable positions at the reference bin, per lane.
+        for (std::size_t pi = 0; pi < lanes_of.size(); ++pi) {
+          const PatchLanes& pl = lanes_of[pi];
           auto catches_in = [&](std::size_t lane, double from, double to) {
-            auto it = std::lower_bound(
-                pl.targets.begin(), pl.targets.end(), std::make_pair(lane, from),
-                [](const LaneTarget& t, const std::pair<std::size_t, double>& k) {
-                  return t.lane != k.first ? t.lane < k.first : t.s < k.second;
-                });
-            for (; it != pl.targets.end() && it->lane == lane && it->s <= to; ++it) {
-              if (ref >= it->grasp_lo && ref <= it->grasp_hi) return true;
-            }
-            return false;
+            const std::vector<double>& s_at = at_ref[pi][lane];
+            auto it = std::lower_bound(s_at.begin(), s_at.end(), from);
+            return it != s_at.end() && *it <= to;
           };
+          // Runs are in lane order: pair each with the runs `lag` lanes on.
           for (const Run& r1 : pl.runs) {
             for (const Run& r2 : pl.runs) {
               if (r2.lane != r1.lane + static_cast<std::size_t>(lag)) continue;
@@ -370,6 +491,7 @@ Result<CatchModel> CatchModel::Build(std::span<const FinePatchSample> patches,
     sum.tau = 1;
     for (double phi : sum.lane_correlation) sum.tau += 2 * std::max(0.0, phi);
     sum.effective_sample_size = static_cast<double>(sum.reference_catches) / sum.tau;
+    for (std::size_t bi = 0; bi < dir.bins.size(); ++bi) dir.rates.push_back(RateOf(dir, bi));
   });
   if (!finished) return Cancelled("catch model cancelled");
   for (const std::string& e : errors) {
@@ -384,28 +506,29 @@ Result<CatchModel> CatchModel::Build(std::span<const FinePatchSample> patches,
   return model;
 }
 
-double CatchModel::RateOf(const Direction& d, std::size_t bin, double* low, double* high) const {
+CatchModel::Rate CatchModel::RateOf(const Direction& d, std::size_t bin) {
   const Bin& b = d.bins[bin];
   const double tau = d.summary.tau;
-  const double rate = b.exposure > 0 ? b.start_measure / b.exposure : 0;
+  Rate r;
+  r.rate = b.exposure > 0 ? b.start_measure / b.exposure : 0;
+  r.locking_share = b.start_measure > 0 ? b.locking_measure / b.start_measure : 1;
   const double n_eff = static_cast<double>(b.catches) / tau;
   if (b.catches == 0) {
-    *low = 0;
     // Rule of three over the effectively independent observed length.
     const double length = d.summary.observed_length_m / tau;
-    *high = length > 0 ? 3 / length : INFINITY;
+    r.high = length > 0 ? 3 / length : INFINITY;
   } else {
     const double f = std::exp(1.96 / std::sqrt(std::max(1.0, n_eff)));
-    *low = rate / f;
-    *high = rate * f;
+    r.low = r.rate / f;
+    r.high = r.rate * f;
   }
-  return rate;
+  return r;
 }
 
 HazardEstimate CatchModel::Hazard(std::size_t direction, double slope_rad) const {
   const Direction& d = dirs_[direction];
   const double step = options_.slope_step_rad, max_slope = options_.max_slope_rad;
-  const std::size_t bins = d.bins.size();
+  const std::size_t bins = d.rates.size();
   HazardEstimate h;
   double u = (slope_rad + max_slope) / step;
   if (!(u >= 0)) {
@@ -418,16 +541,12 @@ HazardEstimate CatchModel::Hazard(std::size_t direction, double slope_rad) const
   const std::size_t i0 = std::min(bins - 1, static_cast<std::size_t>(u));
   const std::size_t i1 = std::min(bins - 1, i0 + 1);
   const double t = u - static_cast<double>(i0);
-  double lo0, hi0, lo1, hi1;
-  const double r0 = RateOf(d, i0, &lo0, &hi0), r1 = RateOf(d, i1, &lo1, &hi1);
-  h.rate_per_m = (1 - t) * r0 + t * r1;
-  h.low_per_m = (1 - t) * lo0 + t * lo1;
-  h.high_per_m = (1 - t) * hi0 + t * hi1;
-  const Bin& b0 = d.bins[i0];
-  const Bin& b1 = d.bins[i1];
-  const double s0 = b0.start_measure > 0 ? b0.locking_measure / b0.start_measure : 1;
-  const double s1 = b1.start_measure > 0 ? b1.locking_measure / b1.start_measure : 1;
-  h.locking_share = (1 - t) * s0 + t * s1;
+  const Rate& a = d.rates[i0];
+  const Rate& b = d.rates[i1];
+  h.rate_per_m = (1 - t) * a.rate + t * b.rate;
+  h.low_per_m = (1 - t) * a.low + t * b.low;
+  h.high_per_m = (1 - t) * a.high + t * b.high;
+  h.locking_share = (1 - t) * a.locking_share + t * b.locking_share;
   return h;
 }
 

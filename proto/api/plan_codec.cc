@@ -379,6 +379,8 @@ void EncodePosePlan(const PosePlan& plan, const Eigen::Vector3d& origin, bool co
           wh->set_angle_margin_deg(RadToDeg(h.angle_margin_rad));
           wh->set_stroke_reserve_m(h.stroke_reserve_m);
           wh->set_self_locking(h.self_locking);
+          SetVec3(h.contact.contact_normal, wh->mutable_catch_normal());
+          for (std::uint32_t v : h.contact.triangle) wh->add_triangle(v);
         }
       }
       w->set_infeasible_reason(p.infeasible_reason);
@@ -406,6 +408,7 @@ void EncodePosePlan(const PosePlan& plan, const Eigen::Vector3d& origin, bool co
     summary->set_grasp_s(s.grasp_s);
     summary->set_sweep_s(s.sweep_s);
     summary->set_total_s(s.total_s);
+    SetVec3(origin, summary->mutable_origin_m());
     summary->set_fine_patches(static_cast<std::uint32_t>(s.fine_patches));
     summary->set_fine_patch_points(s.fine_patch_points);
     summary->set_fine_patch_contacts(s.fine_patch_contacts);
@@ -421,6 +424,138 @@ void EncodePosePlan(const PosePlan& plan, const Eigen::Vector3d& origin, bool co
       m->set_build_s(s.catch_model.build_s);
     }
   }
+}
+
+}  // namespace clawplan::api
+
+namespace clawplan::api {
+namespace {
+
+CatchSource DecodeCatchSource(grasp::v1::CatchSource s) {
+  switch (s) {
+    case grasp::v1::CATCH_SOURCE_FINE_PATCH:
+      return CatchSource::kFinePatch;
+    case grasp::v1::CATCH_SOURCE_MODEL:
+      return CatchSource::kModel;
+    default:
+      return CatchSource::kScan;
+  }
+}
+
+Eigen::Vector3d FromVec3(const grasp::v1::Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+SecondaryClawId ClawIdOf(const std::string& name) {
+  for (int k = 0; k < kSecondaryClawCount; ++k) {
+    if (name == SecondaryClawName(k)) return static_cast<SecondaryClawId>(k);
+  }
+  return SecondaryClawId::kUpper;
+}
+
+}  // namespace
+
+Result<PosePlan> DecodePosePlan(const google::protobuf::RepeatedPtrField<grasp::v1::ClawPose>& poses,
+                                const std::string& reason, const grasp::v1::PlanSummary& summary) {
+  const Eigen::Vector3d origin = FromVec3(summary.origin_m());
+  if (!origin.allFinite()) return DataLoss("plan summary: origin_m is not finite");
+  PosePlan plan;
+  for (int i = 0; i < poses.size(); ++i) {
+    const grasp::v1::ClawPose& w = poses[i];
+    if (w.claws_size() != kSecondaryClawCount) {
+      return DataLoss("poses[" + std::to_string(i) + "]: " + std::to_string(w.claws_size()) +
+                      " secondary claws, expected 4");
+    }
+    ClawPose p;
+    p.x_m = w.x_m() - origin.x();
+    p.y_m = w.y_m() - origin.y();
+    p.yaw_rad = DegToRad(w.yaw_deg());
+    p.column = static_cast<int>(w.column());
+    p.row = static_cast<int>(w.row());
+    p.yaw_index = static_cast<int>(w.yaw_index());
+    p.feasible = w.feasible();
+    p.partial_coverage = w.partial_coverage();
+    p.claws_catching = static_cast<int>(w.claws_catching());
+    p.caught_hooks = static_cast<int>(w.caught_hooks());
+    p.min_stroke_reserve_m = w.min_stroke_reserve_m();
+    p.min_angle_margin_rad = DegToRad(w.min_angle_margin_deg());
+    p.holding.holding_force_n = p.holding.up_n = w.holding_force_n();
+    p.holding.down_n = w.holding_force_down_n();
+    p.holding.weight_n = w.weight_n();
+    p.holding.max_wall_acceleration_mps2 = w.max_acceleration_mps2();
+    p.infeasible_reason = w.infeasible_reason();
+    p.feasible_probability = w.feasible_probability();
+    p.estimated_hooks = static_cast<int>(w.estimated_hooks());
+    for (int k = 0; k < kSecondaryClawCount; ++k) {
+      const grasp::v1::SecondaryClawPose& wc = w.claws(k);
+      SecondaryClawResult& c = p.claws[static_cast<std::size_t>(k)];
+      c.id = ClawIdOf(wc.claw());
+      c.drag_wall = {wc.drag_x(), wc.drag_y()};
+      c.caught_hooks = static_cast<int>(wc.caught_hooks());
+      c.locking_hooks = static_cast<int>(wc.locking_hooks());
+      c.holding_force_n = wc.holding_force_n();
+      p.holding.claw_force_n[static_cast<std::size_t>(k)] = wc.holding_force_n();
+      c.expected_caught_hooks = wc.expected_caught_hooks();
+      c.enough_hooks_probability = wc.enough_hooks_probability();
+      c.any_hook_probability = wc.any_hook_probability();
+      for (const grasp::v1::HookCatch& wh : wc.hooks()) {
+        HookResult h;
+        h.hook = static_cast<int>(wh.hook());
+        h.rest_xy = {wh.rest_x_m() - origin.x(), wh.rest_y_m() - origin.y()};
+        h.path_covered = wh.path_covered();
+        h.contact.caught = wh.caught();
+        h.source = DecodeCatchSource(wh.source());
+        h.fine_patch = wh.fine_patch();
+        h.catch_probability = wh.catch_probability();
+        h.catch_probability_low = wh.catch_probability_low();
+        h.catch_probability_high = wh.catch_probability_high();
+        h.locking_share = wh.locking_share();
+        h.model_travel_m = wh.model_travel_m();
+        h.extrapolated = wh.extrapolated();
+        if (wh.caught()) {
+          h.contact.travel_m = wh.travel_m();
+          h.contact.lateral_offset_m = wh.lateral_offset_m();
+          h.contact.theta_rad = DegToRad(wh.theta_deg());
+          h.contact.contact_centre = FromVec3(wh.catch_point_m()) - origin;
+          h.contact.contact_normal = FromVec3(wh.catch_normal());
+          for (int t = 0; t < 3 && t < wh.triangle_size(); ++t) {
+            h.contact.triangle[static_cast<std::size_t>(t)] = wh.triangle(t);
+          }
+          h.angle_margin_rad = DegToRad(wh.angle_margin_deg());
+          h.stroke_reserve_m = wh.stroke_reserve_m();
+          h.self_locking = wh.self_locking();
+        }
+        c.hooks.push_back(h);
+      }
+    }
+    plan.poses.push_back(std::move(p));
+  }
+  PosePlannerSummary& s = plan.summary;
+  s.contacts = summary.contacts();
+  s.poses_searched = summary.poses_searched();
+  s.poses_covered = summary.poses_covered();
+  s.poses_evaluated = summary.poses_evaluated();
+  s.feasible_poses = summary.feasible_poses();
+  s.yaws = static_cast<int>(summary.yaws());
+  s.position_step_m = summary.position_step_m();
+  s.lateral_tolerance_m = summary.lateral_tolerance_m();
+  s.nms_min_distance_m = summary.min_separation_m();
+  s.contacts_s = summary.contacts_s();
+  s.grasp_s = summary.grasp_s();
+  s.sweep_s = summary.sweep_s();
+  s.total_s = summary.total_s();
+  s.fine_patches = summary.fine_patches();
+  s.fine_patch_points = summary.fine_patch_points();
+  s.fine_patch_contacts = summary.fine_patch_contacts();
+  s.fine_patch_cell_m = summary.fine_patch_cell_m();
+  s.fine_patches_s = summary.fine_patches_s();
+  s.catch_model_s = summary.catch_model_s();
+  s.catch_model.patches = summary.fine_patches();
+  s.catch_model.targets = summary.catch_model().targets();
+  s.catch_model.targets_without_slope = summary.catch_model().targets_without_slope();
+  s.catch_model.lane_width_m = summary.catch_model().lane_width_m();
+  s.catch_model.min_effective_sample_size = summary.catch_model().min_effective_sample_size();
+  s.catch_model.build_s = summary.catch_model().build_s();
+  s.reason = reason;
+  return plan;
 }
 
 }  // namespace clawplan::api

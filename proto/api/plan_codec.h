@@ -69,4 +69,12 @@ void EncodePosePlan(const PosePlan& plan, const Eigen::Vector3d& origin, bool co
                     google::protobuf::RepeatedPtrField<grasp::v1::ClawPose>* poses,
                     std::string* reason, grasp::v1::PlanSummary* summary);
 
+// The inverse of EncodePosePlan, for clients: the plan relative to
+// summary.origin_m (the analysed cloud's origin), as the planner returned
+// it in-process, up to rounding of the absolute coordinates and of
+// degrees. DATA_LOSS for a pose without four secondary claws or a
+// non-finite origin.
+Result<PosePlan> DecodePosePlan(const google::protobuf::RepeatedPtrField<grasp::v1::ClawPose>& poses,
+                                const std::string& reason, const grasp::v1::PlanSummary& summary);
+
 }  // namespace clawplan::api

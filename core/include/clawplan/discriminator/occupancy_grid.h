@@ -42,6 +42,15 @@ class OccupancyGrid {
   // (metres, > 0) from (x, y).
   bool NearEmptyCell(double x, double y, double radius) const;
 
+  // The lattice: cell (i, j) spans [x_min + i c, x_min + (i + 1) c) x
+  // [y_min + j c, ...); CellOccupied is false outside [0, cells_x) x [0,
+  // cells_y).
+  double x_min() const { return x_min_; }
+  double y_min() const { return y_min_; }
+  bool CellOccupied(std::size_t i, std::size_t j) const {
+    return i < nx_ && j < ny_ && occupied_[j * nx_ + i];
+  }
+
  private:
   bool Occupied(double i, double j) const;  // false outside the grid
 

@@ -169,11 +169,15 @@ class CatchModel {
     double locking_measure = 0;  // the part of sum E that catches on a self-locking contact
     double exposure = 0;       // sum T, square metres
   };
+  struct Rate {
+    double rate = 0, low = 0, high = 0, locking_share = 1;
+  };
   struct Direction {
     std::vector<Bin> bins;
+    std::vector<Rate> rates;  // per bin, from bins and summary.tau
     CatchDirectionSummary summary;
   };
-  double RateOf(const Direction& d, std::size_t bin, double* low, double* high) const;
+  static Rate RateOf(const Direction& d, std::size_t bin);
 
   CatchModelOptions options_;
   double lane_width_ = 0;
