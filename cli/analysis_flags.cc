@@ -23,6 +23,9 @@ void AddAnalysisFlags(flags::FlagParser& f) {
               "the four secondary claws' drag directions: upper 0,-1,0, lower 0,1,0, "
               "left 1,0,0, right -1,0,0");
   f.AddSwitch("include-boundary", "count contacts whose ball is not inside the footprint");
+  f.AddValue("occupancy-cell", "LEN",
+             "occupancy footprint: contacts near an empty cell of this size count as boundary "
+             "(holes, ragged edges; default: the bounding box only)");
   f.AddValue("resample", "SPACING", "resample onto a regular grid of this spacing (paper: 4um)");
   f.AddValue("resample-method", "auto|bicubic|scattered", "resampling method (default auto)");
   f.AddValue("crop", "X0,X1,Y0,Y1", "crop to this rectangle (lengths, after the wall frame)");
@@ -68,6 +71,12 @@ Result<AnalysisConfig> ParseAnalysisFlags(const flags::FlagParser& f) {
   }
   if (!directions.empty()) d.drag_directions = directions;
   d.include_boundary = f.Has("include-boundary");
+  if (auto v = f.Get("occupancy-cell")) {
+    Result<double> c = flags::ParseLengthFlag("occupancy-cell", *v);
+    if (!c.ok()) return c.status();
+    if (!(*c > 0)) return InvalidArgument("--occupancy-cell must be > 0 (got '" + *v + "')");
+    d.occupancy_cell_m = *c;
+  }
   if (auto v = f.Get("threads")) {
     Result<std::size_t> t = flags::ParseCountFlag("threads", *v, 0, 1024);
     if (!t.ok()) return t.status();

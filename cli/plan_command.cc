@@ -57,6 +57,11 @@ void DeclareFlags(flags::FlagParser& f) {
   f.AddSwitch("return-infeasible",
               "also report the best infeasible poses, after the feasible ones");
   f.AddValue("safety-factor", "S", "holding force must exceed weight x S (default 2)");
+  f.AddValue("footprint", "occupancy|bbox",
+             "contacts near an empty cell of the coverage grid are dropped (occupancy, the "
+             "default: no catch over a hole) or only the bounding-box rule applies (bbox)");
+  f.AddValue("coverage-cell", "LEN",
+             "cell of the coverage grid and of the occupancy footprint (default 2 x spacing)");
   f.AddValue("json", "OUT", "write poses, per-claw details and summary as JSON ('-' = stdout)");
   f.AddValue("svg", "OUT.svg", "graspability map with the best poses drawn");
   f.AddSwitch("print-claw", "print the claw model as JSON and exit");
@@ -183,6 +188,9 @@ Json PlanJson(const std::string& file, const PlanInputs& in, const ClawModel& cl
             {"position_step_m", s.position_step_m},
             {"lateral_tolerance_m", s.lateral_tolerance_m},
             {"nms_min_distance_m", s.nms_min_distance_m},
+            {"footprint", PlannerFootprintName(s.footprint)},
+            {"occupancy_cell_m", s.occupancy_cell_m},
+            {"footprint_dropped_contacts", s.footprint_dropped_contacts},
             {"fine_patch_points", s.fine_patch_points},
             {"fine_patch_contacts", s.fine_patch_contacts},
             {"fine_patch_cell_m", s.fine_patch_cell_m},
@@ -262,6 +270,11 @@ Result<ClawModel> ReadClawFlag(const flags::FlagParser& flags) {
 // OK when the arguments ask for a plan: no flag that plan refuses, one
 // input FILE, --local.
 Status CheckPlanArguments(const flags::FlagParser& flags) {
+  if (flags.Has("occupancy-cell")) {
+    return InvalidArgument(
+        "--occupancy-cell is not a plan flag: plan's footprint is --footprint with the coverage "
+        "grid's cell (--coverage-cell)");
+  }
   for (const char* refused : {"direction", "claw-directions", "include-boundary"}) {
     if (flags.Has(refused)) {
       return InvalidArgument(std::string("--") + refused +
@@ -321,6 +334,21 @@ Result<PosePlannerOptions> ParsePlannerFlags(const flags::FlagParser& flags,
     if (!(*s >= 1)) return InvalidArgument("--safety-factor must be >= 1 (got '" + *v + "')");
     options.safety_factor = *s;
   }
+  if (auto v = flags.Get("footprint")) {
+    if (*v == "occupancy") {
+      options.footprint = PlannerFootprint::kOccupancy;
+    } else if (*v == "bbox") {
+      options.footprint = PlannerFootprint::kBoundingBox;
+    } else {
+      return InvalidArgument("--footprint: expected occupancy or bbox (got '" + *v + "')");
+    }
+  }
+  if (auto v = flags.Get("coverage-cell")) {
+    Result<double> c = flags::ParseLengthFlag("coverage-cell", *v);
+    if (!c.ok()) return c.status();
+    if (!(*c > 0)) return InvalidArgument("--coverage-cell must be > 0 (got '" + *v + "')");
+    options.coverage_cell_m = *c;
+  }
   options.return_infeasible = flags.Has("return-infeasible");
   options.num_threads = analysis.discriminator.num_threads;
   options.discriminator_tolerance = analysis.discriminator.tolerance;
@@ -337,6 +365,7 @@ void UseClawForAnalysis(const ClawModel& claw, bool quiet, AnalysisOptions& anal
   d.theta_min_rad = claw.theta_min_rad;
   d.include_boundary = false;
   d.footprint.reset();
+  d.occupancy_cell_m = 0;  // the planner applies its own footprint (--footprint)
   d.drag_directions.clear();
   for (const SecondaryClawModel& c : claw.claws) {
     const Eigen::Vector2d u = UnitDragDirection(c);

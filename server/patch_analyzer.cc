@@ -107,7 +107,8 @@ Status PatchAnalyzer::Run(const grasp::v1::AnalyzeRequest& request,
   options.discriminator.num_threads = settings_.threads_per_request;
   options.discriminator.should_stop = [&cancel] { return cancel.ShouldStop(); };
   TiledStats tiled;
-  if (!job->tile && settings_.tile_points > 0) {
+  // The occupancy footprint needs the whole cloud's grid: not tiled.
+  if (!job->tile && settings_.tile_points > 0 && options.discriminator.occupancy_cell_m == 0) {
     TilingOptions tiling;
     tiling.target_tile_points = settings_.tile_points;
     tiling.concurrent_tiles =
@@ -140,8 +141,10 @@ Status PatchAnalyzer::Run(const grasp::v1::AnalyzeRequest& request,
     po.discriminator_tolerance = options.discriminator.tolerance;
     po.should_stop = [&cancel] { return cancel.ShouldStop(); };
     const DiscriminatorOptions& d = options.discriminator;
-    contacts_reused =
-        d.hook_radius_m == plan_job->claw.hook_tip_radius_m && !d.include_boundary && !d.footprint;
+    // The planner takes the bounding-box rule's contacts (it applies its
+    // own footprint): reusable when the analysis found exactly those.
+    contacts_reused = d.hook_radius_m == plan_job->claw.hook_tip_radius_m && !d.include_boundary &&
+                      !d.footprint && d.occupancy_cell_m == 0;
     if (Status s = PlaceFinePatches(*report, job->fine_patches); !s.ok()) {
       return Prefixed(s, analysis_prefix);
     }

@@ -63,6 +63,10 @@ class PoseCoverage {
            0;
   }
 
+  // The occupancy cell used (metres; after any coarsening), 1 when invalid.
+  double cell() const { return cell_; }
+  bool valid() const { return valid_; }
+
   // The points' x-y bounding box (not shrunk); all 0 without points.
   double x0() const { return x0_; }
   double x1() const { return x1_; }

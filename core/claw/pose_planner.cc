@@ -440,15 +440,37 @@ Result<PosePlan> Plan(PointsView points, const ContactSet& contacts,
   const auto start = Clock::now();
   PosePlan result;
   PosePlannerSummary& sum = result.summary;
-  sum.contacts = contacts.contacts.size();
 
   PoseSearch search(claw);
   ResolveSearchDefaults(claw, options, search, sum);
   const PoseCoverage coverage(points, options.coverage_cell_m, claw.hook_tip_radius_m);
+  sum.footprint = options.footprint;
+  sum.occupancy_cell_m = coverage.valid() ? coverage.cell() : 0;
+  // The occupancy footprint on the coverage grid: the contacts of the
+  // bounding-box rule minus those near an empty cell (what FindContacts
+  // with occupancy_cell_m = that cell keeps, contact for contact).
+  ContactSet kept_contacts;
+  const ContactSet* used = &contacts;
+  if (options.footprint == PlannerFootprint::kOccupancy && coverage.valid() &&
+      !contacts.contacts.empty()) {
+    Result<OccupancyGrid> grid = OccupancyGrid::Build(points, coverage.cell());
+    if (!grid.ok()) return grid.status();
+    const double margin = claw.hook_tip_radius_m * (1 - options.discriminator_tolerance);
+    kept_contacts.stats = contacts.stats;
+    for (const Contact& c : contacts.contacts) {
+      if (grid->NearEmptyCell(c.centre.x(), c.centre.y(), margin)) {
+        ++sum.footprint_dropped_contacts;
+      } else {
+        kept_contacts.contacts.push_back(c);
+      }
+    }
+    if (sum.footprint_dropped_contacts > 0) used = &kept_contacts;
+  }
+  sum.contacts = used->contacts.size();
   CLAWPLAN_RETURN_IF_ERROR(LayOutSearchGrid(options, coverage, search, sum));
   SetHookGeometry(claw, search);
   GraspableByClaw graspable;
-  CLAWPLAN_RETURN_IF_ERROR(IndexGrasps(points, contacts, options, search, sum, graspable));
+  CLAWPLAN_RETURN_IF_ERROR(IndexGrasps(points, *used, options, search, sum, graspable));
   MultiScaleSearch multi;
   if (!patches.empty()) {
     CLAWPLAN_RETURN_IF_ERROR(
@@ -559,6 +581,10 @@ Result<PosePlan> PlanClawPosesWithContacts(PointsView points, const ContactSet& 
   CLAWPLAN_RETURN_IF_ERROR(ValidateClawModel(claw));
   CLAWPLAN_RETURN_IF_ERROR(ValidatePosePlannerOptions(options));
   return Plan(points, contacts, {}, claw, options);
+}
+
+const char* PlannerFootprintName(PlannerFootprint footprint) {
+  return footprint == PlannerFootprint::kBoundingBox ? "bounding_box" : "occupancy";
 }
 
 const char* CatchSourceName(CatchSource source) {

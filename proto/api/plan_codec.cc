@@ -221,6 +221,17 @@ Result<PlanJob> DecodePlanJob(const grasp::v1::ClawModel& claw, const grasp::v1:
     }
     o.coverage_cell_m = s.coverage_cell_m();
   }
+  switch (s.footprint()) {
+    case grasp::v1::PLAN_FOOTPRINT_UNSPECIFIED:
+    case grasp::v1::PLAN_FOOTPRINT_OCCUPANCY:
+      o.footprint = PlannerFootprint::kOccupancy;
+      break;
+    case grasp::v1::PLAN_FOOTPRINT_BOUNDING_BOX:
+      o.footprint = PlannerFootprint::kBoundingBox;
+      break;
+    default:
+      return InvalidArgument(p + "footprint: unknown value " + std::to_string(s.footprint()));
+  }
   if (s.has_min_feasible_probability()) {
     const double v = s.min_feasible_probability();
     if (!(v > 0 && v <= 1)) return FieldOutOfRange(p + "min_feasible_probability", "in (0, 1]", v);
@@ -306,6 +317,9 @@ grasp::v1::PoseSearch EncodePoseSearch(const PosePlannerOptions& o) {
   s.set_return_infeasible(o.return_infeasible);
   if (o.lateral_tolerance_m > 0) s.set_lateral_tolerance_m(o.lateral_tolerance_m);
   if (o.coverage_cell_m > 0) s.set_coverage_cell_m(o.coverage_cell_m);
+  s.set_footprint(o.footprint == PlannerFootprint::kBoundingBox
+                      ? grasp::v1::PLAN_FOOTPRINT_BOUNDING_BOX
+                      : grasp::v1::PLAN_FOOTPRINT_OCCUPANCY);
   s.set_min_feasible_probability(o.min_feasible_probability);
   if (o.fine_patch_cell_m > 0) s.set_fine_patch_cell_m(o.fine_patch_cell_m);
   s.set_catch_model_slope_step_deg(RadToDegRoundTrip(o.catch_model_slope_step_rad));
@@ -409,6 +423,11 @@ void EncodePosePlan(const PosePlan& plan, const Eigen::Vector3d& origin, bool co
     summary->set_sweep_s(s.sweep_s);
     summary->set_total_s(s.total_s);
     SetVec3(origin, summary->mutable_origin_m());
+    summary->set_footprint(s.footprint == PlannerFootprint::kBoundingBox
+                               ? grasp::v1::PLAN_FOOTPRINT_BOUNDING_BOX
+                               : grasp::v1::PLAN_FOOTPRINT_OCCUPANCY);
+    summary->set_occupancy_cell_m(s.occupancy_cell_m);
+    summary->set_footprint_dropped_contacts(s.footprint_dropped_contacts);
     summary->set_fine_patches(static_cast<std::uint32_t>(s.fine_patches));
     summary->set_fine_patch_points(s.fine_patch_points);
     summary->set_fine_patch_contacts(s.fine_patch_contacts);
@@ -530,6 +549,11 @@ Result<PosePlan> DecodePosePlan(const google::protobuf::RepeatedPtrField<grasp::
   }
   PosePlannerSummary& s = plan.summary;
   s.contacts = summary.contacts();
+  s.footprint = summary.footprint() == grasp::v1::PLAN_FOOTPRINT_BOUNDING_BOX
+                    ? PlannerFootprint::kBoundingBox
+                    : PlannerFootprint::kOccupancy;
+  s.occupancy_cell_m = summary.occupancy_cell_m();
+  s.footprint_dropped_contacts = summary.footprint_dropped_contacts();
   s.poses_searched = summary.poses_searched();
   s.poses_covered = summary.poses_covered();
   s.poses_evaluated = summary.poses_evaluated();

@@ -184,6 +184,13 @@ Status DecodeDiscriminator(const grasp::v1::DiscriminatorParams& p, Discriminato
     }
   }
   if (p.has_include_boundary()) o.include_boundary = p.include_boundary();
+  if (p.has_occupancy_cell_m()) {
+    if (!(std::isfinite(p.occupancy_cell_m()) && p.occupancy_cell_m() > 0)) {
+      return InvalidArgument("discriminator.occupancy_cell_m must be finite and > 0 (got " +
+                             NumberText(p.occupancy_cell_m()) + ")");
+    }
+    o.occupancy_cell_m = p.occupancy_cell_m();
+  }
   if (p.has_footprint()) {
     CLAWPLAN_RETURN_IF_ERROR(CheckRect(p.footprint(), "discriminator.footprint"));
     o.footprint = FootprintRect{p.footprint().x_min_m(), p.footprint().x_max_m(),
@@ -330,6 +337,7 @@ grasp::v1::AnalyzeRequest EncodeAnalyzeRequest(const PointPatch& patch, const An
   for (const Eigen::Vector3d& v : d.drag_directions) ToProto(v, p->add_drag_directions());
   p->set_include_boundary(d.include_boundary);
   p->set_tolerance(d.tolerance);
+  if (d.occupancy_cell_m > 0) p->set_occupancy_cell_m(d.occupancy_cell_m);
   if (d.footprint) {
     grasp::v1::Rect* f = p->mutable_footprint();
     f->set_x_min_m(d.footprint->x_min);

@@ -141,6 +141,7 @@ void EncodeAnalyzeResponse(const AnalysisReport& report, const AnalysisOptions& 
   e->set_theta_min_deg(RadToDegRoundTrip(d.theta_min_rad));
   for (const Eigen::Vector3d& v : d.drag_directions) ToProto(v, e->add_drag_directions());
   e->set_include_boundary(d.include_boundary);
+  if (d.occupancy_cell_m > 0) e->set_occupancy_cell_m(d.occupancy_cell_m);
   e->set_tolerance(d.tolerance);
   if (d.footprint) {
     e->mutable_footprint()->set_x_min_m(d.footprint->x_min);

@@ -13,7 +13,11 @@
 //
 // Method.
 //  1. FindContacts once, with ball radius = claw.hook_tip_radius_m
-//     (boundary contacts excluded, as in the discriminator's default).
+//     (boundary contacts excluded, as in the discriminator's default), then
+//     the footprint (options.footprint): with kOccupancy, the default, the
+//     contacts within r (1 - tau) of an empty cell of the coverage grid of
+//     step 3 are dropped too (spec step 5's occupancy footprint with c =
+//     that grid's cell), so no hook catches over a hole.
 //  2. For every searched yaw psi and secondary claw c, the wall-frame drag
 //     direction R(psi) d_c; EvaluateGrasp(contacts, d, theta_min) gives its
 //     graspable triangles (only this angle test repeats per direction and
@@ -77,6 +81,9 @@ struct PositionRange {
 // positive (0 means the default, stroke_m) and below any real distance.
 inline constexpr double kNoMinimumSeparation = 1e-300;
 
+enum class PlannerFootprint { kOccupancy = 0, kBoundingBox = 1 };
+const char* PlannerFootprintName(PlannerFootprint footprint);  // "occupancy", "bounding_box"
+
 struct PosePlannerOptions {
   // Claw centres searched; default: the x-y bounding box of the points.
   std::optional<PositionRange> position_range;
@@ -98,9 +105,18 @@ struct PosePlannerOptions {
   double safety_factor = 2.0;
   // Keep poses whose hook paths leave the scanned area, flagged.
   bool allow_partial_coverage = false;
-  // Occupancy cell of the coverage test (metres, >= 0); 0 (default) = twice
-  // the mean point spacing sqrt(bounding-box area / points).
+  // Occupancy cell of the coverage test and of the occupancy footprint
+  // (metres, >= 0); 0 (default) = twice the mean point spacing
+  // sqrt(bounding-box area / points), coarsened when the grid would exceed
+  // ~2^24 cells. The cell used is reported in the summary.
   double coverage_cell_m = 0;
+  // Footprint of the claw-scale scan's contacts (spec step 5): kOccupancy
+  // (default) also drops contacts within r (1 - tau) of an empty cell of the
+  // same occupancy grid as the coverage test (holes, ragged edges: no hook
+  // catches over missing data); kBoundingBox is the bounding-box rule alone
+  // (the answers of the planner before the occupancy footprint, bit for
+  // bit). Fine patches always use the occupancy footprint.
+  PlannerFootprint footprint = PlannerFootprint::kOccupancy;
   // Poses returned (>= 1) and their minimum centre distance (metres, >= 0);
   // nms_min_distance_m 0 (default) = stroke_m; a negative value is invalid.
   // kNoMinimumSeparation keeps poses at any distance (what the API's and
@@ -195,7 +211,10 @@ struct ClawPose {
 };
 
 struct PosePlannerSummary {
-  std::size_t contacts = 0;
+  std::size_t contacts = 0;          // of the claw-scale scan, after the footprint
+  PlannerFootprint footprint = PlannerFootprint::kOccupancy;
+  double occupancy_cell_m = 0;       // the coverage and footprint cell used
+  std::size_t footprint_dropped_contacts = 0;  // by the occupancy footprint
   std::size_t poses_searched = 0;   // grid centres x yaws
   std::size_t poses_covered = 0;    // full coverage
   std::size_t poses_evaluated = 0;  // swept (covered, or partial when allowed)
