@@ -2,6 +2,8 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 
 #include "clawplan/claw/claw_model.h"
 #include "clawplan/point_patch.h"
@@ -86,6 +88,28 @@ inline PointPatch FrameWall(std::size_t n, double f, double width = 24e-6, doubl
     }
   }
   return p;
+}
+
+// A multi-scale scene for SmallClaw (as tests/core/claw/multiscale_planner_test.cc
+// builds it): a flat claw-scale n x n grid at `spacing`, centred on 0 (at
+// 24 µm no pair lies within 2 r = 20 µm, so it resolves no contact) ...
+inline PointPatch FlatClawScale(std::size_t n = 17, double spacing = 24e-6) {
+  PlaneWallOptions o;
+  o.nx = o.ny = n;
+  o.spacing_m = spacing;
+  return MakePlaneWall(o);
+}
+
+// ... and a fine patch on it: an n x n Gaussian texture at 4 µm, centred on
+// 0 (97: 0.384 mm square), RMS 7 µm, correlation 30 µm. Organized.
+inline PointPatch FineTexture(std::uint64_t seed, std::size_t n = 97) {
+  RoughWallOptions o;
+  o.nx = o.ny = n;
+  o.spacing_m = 4e-6;
+  o.rms_height_m = 7e-6;
+  o.correlation_length_m = 30e-6;
+  o.seed = seed;
+  return MakeGaussianRoughWall(o);
 }
 
 // Rotates x, y of every point by `yaw` about the origin (counter-clockwise).
