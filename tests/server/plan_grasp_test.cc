@@ -1,9 +1,11 @@
 // PlanGrasp and the plan option of Analyze / StreamAnalyze, end to end: the
 // real grasp_server on a loopback port, called through the generated stub,
 // compared with PlanClawPoses in-process on the same constructed walls
-// (tests/core/claw/claw_test_walls.h).
+// (tests/core/claw/claw_test_walls.h), single-cloud and multi-scale (fine
+// patches).
 #include <chrono>
 #include <cmath>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -12,6 +14,8 @@
 #include "api/plan_codec.h"
 #include "api/request_codec.h"
 #include "clawplan/claw/pose_planner.h"
+#include "clawplan/pipeline/analysis.h"
+#include "clawplan/pipeline/fine_patches.h"
 #include "clawplan/synth/synthetic_wall.h"
 #include "clawplan/units.h"
 #include "core/claw/claw_test_walls.h"
@@ -342,6 +346,227 @@ TEST(PlanGraspTest, AnalyzeAndStreamAnalyzeWithThePlanOptionReturnPosesPerPatch)
   EXPECT_EQ(results[2].status_code(), static_cast<int>(grpc::StatusCode::INVALID_ARGUMENT));
   EXPECT_EQ(results[2].status_message().rfind("claw.stroke_m", 0), 0u)
       << results[2].status_message();
+}
+
+// --- Multi-scale plans: AnalyzeRequest.fine_patches ---
+
+// The scene of tests/core/claw/multiscale_planner_test.cc away from the
+// origin: a flat 1 mm claw-scale grid at 24 µm and a 0.384 mm texture patch
+// at 4 µm in its middle, each with its own origin.
+struct MultiScaleWall {
+  PointPatch coarse;
+  std::vector<NamedFinePatch> patches;
+};
+
+MultiScaleWall TexturedWall() {
+  MultiScaleWall w;
+  w.coarse = claw_test_walls::FlatClawScale(43, 24e-6);
+  w.coarse.origin = {0.25, 0.5, 0.0625};
+  PointPatch fine = claw_test_walls::FineTexture(22);
+  const Eigen::Vector3d shift(1.0 / 1024, -1.0 / 1024, 0);
+  fine.origin = w.coarse.origin + shift;
+  for (Eigen::Vector3d& p : fine.points) p -= shift;
+  w.patches.push_back({"texture", std::move(fine)});
+  return w;
+}
+
+ClawModel MultiScaleClaw() {
+  ClawModel claw = SmallClaw();
+  claw.stroke_m = 60e-6;
+  return claw;
+}
+
+PosePlannerOptions MultiScaleSearch() {
+  PosePlannerOptions o;
+  o.num_threads = 2;
+  o.top_k = 12;
+  o.return_infeasible = true;
+  o.nms_min_distance_m = kNoMinimumSeparation;
+  return o;
+}
+
+AnalysisOptions MultiScaleAnalysis() {
+  AnalysisOptions o;
+  o.compute_roughness = false;
+  return o;
+}
+
+PlanGraspRequest MultiScaleRequest(const MultiScaleWall& w) {
+  PlanGraspRequest r;
+  *r.mutable_analysis() =
+      api::EncodeAnalyzeRequest(w.coarse, MultiScaleAnalysis(), grasp::v1::ResultDetail());
+  api::AddFinePatches(w.patches, /*use_float=*/false, r.mutable_analysis());
+  *r.mutable_claw() = api::EncodeClawModel(MultiScaleClaw());
+  *r.mutable_search() = api::EncodePoseSearch(MultiScaleSearch());
+  return r;
+}
+
+// The plan in this process: the analysis, the fine patches placed on its
+// cloud, PlanClawPoses on the scene (the analysis's contacts reused, as the
+// server does when the tip radius is the analysis's). `origin` is the
+// analysed cloud's.
+Result<PosePlan> LocalMultiScalePlan(const MultiScaleWall& w, Eigen::Vector3d* origin) {
+  Result<AnalysisReport> report = RunAnalysis(w.coarse, MultiScaleAnalysis());
+  if (!report.ok()) return report.status();
+  std::vector<NamedFinePatch> patches = w.patches;
+  CLAWPLAN_RETURN_IF_ERROR(PlaceFinePatches(*report, patches));
+  *origin = report->analysed.origin;
+  return PlanClawPoses(MakePlanningScene(*report, patches, /*reuse_contacts=*/true),
+                       MultiScaleClaw(), MultiScaleSearch());
+}
+
+// The remote poses are the in-process multi-scale ones: centres, yaw,
+// P(feasible), and every hook's source, catch, travel and P(catch).
+void ExpectSameMultiScalePoses(
+    const google::protobuf::RepeatedPtrField<grasp::v1::ClawPose>& remote, const PosePlan& local,
+    const Eigen::Vector3d& origin) {
+  ASSERT_EQ(static_cast<std::size_t>(remote.size()), local.poses.size());
+  for (std::size_t i = 0; i < local.poses.size(); ++i) {
+    SCOPED_TRACE("pose " + std::to_string(i));
+    const ClawPose& l = local.poses[i];
+    const grasp::v1::ClawPose& r = remote[static_cast<int>(i)];
+    EXPECT_EQ(r.x_m(), origin.x() + l.x_m);
+    EXPECT_EQ(r.y_m(), origin.y() + l.y_m);
+    EXPECT_EQ(DegToRad(r.yaw_deg()), l.yaw_rad);
+    EXPECT_EQ(r.feasible(), l.feasible);
+    EXPECT_EQ(r.feasible_probability(), l.feasible_probability);
+    EXPECT_EQ(r.estimated_hooks(), static_cast<std::uint32_t>(l.estimated_hooks));
+    EXPECT_EQ(r.holding_force_n(), l.holding.holding_force_n);
+    ASSERT_EQ(r.claws_size(), kSecondaryClawCount);
+    for (int c = 0; c < kSecondaryClawCount; ++c) {
+      const SecondaryClawResult& lc = l.claws[static_cast<std::size_t>(c)];
+      const grasp::v1::SecondaryClawPose& rc = r.claws(c);
+      EXPECT_EQ(rc.enough_hooks_probability(), lc.enough_hooks_probability);
+      ASSERT_EQ(static_cast<std::size_t>(rc.hooks_size()), lc.hooks.size());
+      for (std::size_t h = 0; h < lc.hooks.size(); ++h) {
+        SCOPED_TRACE(std::string(SecondaryClawName(c)) + " hook " + std::to_string(h));
+        const HookResult& lh = lc.hooks[h];
+        const grasp::v1::HookCatch& rh = rc.hooks(static_cast<int>(h));
+        EXPECT_EQ(rh.source(), api::EncodeCatchSource(lh.source));
+        EXPECT_EQ(rh.fine_patch(), lh.fine_patch);
+        EXPECT_EQ(rh.caught(), lh.contact.caught);
+        EXPECT_EQ(rh.travel_m(), lh.contact.caught ? lh.contact.travel_m : 0.0);
+        EXPECT_EQ(rh.catch_probability(), lh.catch_probability);
+        EXPECT_EQ(rh.model_travel_m(), lh.model_travel_m);
+      }
+    }
+  }
+}
+
+// The sources of every hook of `poses`.
+std::set<grasp::v1::CatchSource> SourcesOf(
+    const google::protobuf::RepeatedPtrField<grasp::v1::ClawPose>& poses) {
+  std::set<grasp::v1::CatchSource> sources;
+  for (const grasp::v1::ClawPose& p : poses) {
+    for (const grasp::v1::SecondaryClawPose& c : p.claws()) {
+      for (const grasp::v1::HookCatch& h : c.hooks()) sources.insert(h.source());
+    }
+  }
+  return sources;
+}
+
+TEST(PlanGraspTest, MultiScalePlanEqualsInProcessPlanner) {
+  START_SERVER(server);
+  auto stub = Stub(PlainChannel(server.address()));
+  const MultiScaleWall wall = TexturedWall();
+  Eigen::Vector3d origin;
+  Result<PosePlan> local = LocalMultiScalePlan(wall, &origin);
+  ASSERT_TRUE(local.ok()) << local.status().ToString();
+  ASSERT_FALSE(local->poses.empty());
+
+  PlanGraspResponse response;
+  const grpc::Status status = CallPlan(*stub, MultiScaleRequest(wall), &response);
+  ASSERT_TRUE(status.ok()) << status.error_message();
+  ExpectSameMultiScalePoses(response.poses(), *local, origin);
+  EXPECT_EQ(response.no_pose_reason(), local->summary.reason);
+  // The plan used the patch: exact answers inside it, estimated ones outside.
+  const std::set<grasp::v1::CatchSource> sources = SourcesOf(response.poses());
+  EXPECT_TRUE(sources.count(grasp::v1::CATCH_SOURCE_FINE_PATCH));
+  EXPECT_TRUE(sources.count(grasp::v1::CATCH_SOURCE_MODEL));
+  const grasp::v1::PlanSummary& s = response.summary();
+  EXPECT_EQ(s.fine_patches(), 1u);
+  EXPECT_EQ(s.fine_patch_points(), wall.patches[0].patch.size());
+  EXPECT_EQ(s.fine_patch_contacts(), local->summary.fine_patch_contacts);
+  EXPECT_GT(s.fine_patch_contacts(), 0u);
+  EXPECT_EQ(s.catch_model().min_effective_sample_size(),
+            local->summary.catch_model.min_effective_sample_size);
+  EXPECT_EQ(s.origin_m().x(), origin.x());
+  EXPECT_NE(server.Logs().find("fine_patches=1"), std::string::npos) << server.Logs();
+
+  // The plan option of Analyze: the same poses.
+  AnalyzeRequest analyze = MultiScaleRequest(wall).analysis();
+  *analyze.mutable_plan() = api::EncodePoseSearch(MultiScaleSearch());
+  *analyze.mutable_claw() = api::EncodeClawModel(MultiScaleClaw());
+  AnalyzeResponse answer;
+  grpc::ClientContext context;
+  SetTimeout(context, seconds(120));
+  const grpc::Status analyzed = stub->Analyze(&context, analyze, &answer);
+  ASSERT_TRUE(analyzed.ok()) << analyzed.error_message();
+  ExpectSameMultiScalePoses(answer.poses(), *local, origin);
+  EXPECT_EQ(answer.plan_summary().fine_patches(), 1u);
+}
+
+TEST(PlanGraspTest, BadFinePatchesAreInvalidArgumentNamingThePatchAndField) {
+  START_SERVER(server);
+  auto stub = Stub(PlainChannel(server.address()));
+  // A 0.384 mm claw-scale square at 24 µm and 40 x 40 texture patches (0.156 mm).
+  const PointPatch coarse = claw_test_walls::FlatClawScale();
+  auto request_with = [&](std::vector<NamedFinePatch> patches) {
+    PlanGraspRequest r = PlanRequestFor(coarse);
+    api::AddFinePatches(patches, false, r.mutable_analysis());
+    return r;
+  };
+  auto expect_error = [&](const PlanGraspRequest& request, const std::string& start,
+                          const std::string& also = "") {
+    SCOPED_TRACE(start);
+    PlanGraspResponse response;
+    const grpc::Status status = CallPlan(*stub, request, &response);
+    EXPECT_EQ(status.error_code(), grpc::StatusCode::INVALID_ARGUMENT) << status.error_message();
+    EXPECT_EQ(status.error_message().rfind(start, 0), 0u) << status.error_message();
+    EXPECT_NE(status.error_message().find(also), std::string::npos) << status.error_message();
+  };
+  PointPatch far = claw_test_walls::FineTexture(23, 40);
+  for (Eigen::Vector3d& p : far.points) p.x() += 0.3e-3;
+  expect_error(request_with({{"far", far}}), "analysis.fine_patches[0] ('far'): points: x-y box",
+               "not inside the claw-scale scan");
+  expect_error(request_with({{"a", claw_test_walls::FineTexture(24, 40)},
+                             {"b", claw_test_walls::FineTexture(25, 40)}}),
+               "analysis.fine_patches[1] ('b'): points overlap fine_patches[0] ('a')");
+  // 24 µm spacing with 10 µm tips: no two points within 2 r.
+  expect_error(request_with({{"coarse", claw_test_walls::FlatClawScale(9, 24e-6)}}),
+               "analysis.fine_patches[0] ('coarse'): points: no two points lie within 2 r");
+  PlanGraspRequest sensor = request_with({{"sensor", claw_test_walls::FineTexture(26, 40)}});
+  sensor.mutable_analysis()->mutable_fine_patches(0)->mutable_cloud()->mutable_frame()->set_kind(
+      grasp::v1::FRAME_KIND_SENSOR);
+  expect_error(sensor,
+               "analysis.fine_patches[0] ('sensor').cloud.frame.kind: FRAME_KIND_SENSOR does not "
+               "match cloud.frame.kind FRAME_KIND_WALL");
+  PlanGraspRequest nan = request_with({{"nan", claw_test_walls::FineTexture(26, 40)}});
+  nan.mutable_analysis()->mutable_fine_patches(0)->mutable_cloud()->set_xyz_f64(3 * 17 + 2,
+                                                                                std::nan(""));
+  expect_error(nan,
+               "analysis.fine_patches[0] ('nan').cloud.xyz_f64: point 17 has a non-finite "
+               "coordinate");
+
+  // Analyze: the plan option names the patch without the prefix; fine
+  // patches without a plan are refused.
+  AnalyzeRequest a = request_with({{"far", far}}).analysis();
+  *a.mutable_plan() = api::EncodePoseSearch(SmallSearch());
+  *a.mutable_claw() = api::EncodeClawModel(SmallClaw());
+  auto analyze_error = [&](const AnalyzeRequest& request) {
+    AnalyzeResponse response;
+    grpc::ClientContext context;
+    SetTimeout(context, seconds(60));
+    const grpc::Status status = stub->Analyze(&context, request, &response);
+    EXPECT_EQ(status.error_code(), grpc::StatusCode::INVALID_ARGUMENT) << status.error_message();
+    return status.error_message();
+  };
+  EXPECT_EQ(analyze_error(a).rfind("fine_patches[0] ('far'): points: x-y box", 0), 0u)
+      << analyze_error(a);
+  a.clear_plan();
+  a.clear_claw();
+  EXPECT_EQ(analyze_error(a),
+            "fine_patches: only the planner uses fine patches (set plan, or call PlanGrasp)");
 }
 
 }  // namespace
