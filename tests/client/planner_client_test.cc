@@ -1,6 +1,7 @@
 // PlannerClient and AnalyzeStream against a real grasp_server on loopback:
 // retries (unreachable server, a full queue), no retry where it is pointless,
-// the total deadline, bearer tokens, and chunked streaming equal to Analyze.
+// the total deadline, bearer tokens, and chunked streaming equal to Analyze
+// (single patches and multi-scale planning units).
 #include "clawplan/client/planner_client.h"
 
 #include <signal.h>
@@ -15,9 +16,12 @@
 #include <google/protobuf/util/message_differencer.h>
 #include <gtest/gtest.h>
 
+#include "api/plan_codec.h"
 #include "api/request_codec.h"
+#include "clawplan/claw/pose_planner.h"
 #include "clawplan/client/analyze_stream.h"
 #include "clawplan/pipeline/analysis.h"
+#include "core/claw/claw_test_walls.h"
 #include "support/server_process.h"
 #include "support/temp_dir.h"
 #include "support/test_certificates.h"
@@ -414,6 +418,94 @@ TEST(AnalyzeStreamTest, MillionPointPatchPassesTheDefaultMessageLimits) {
   ASSERT_TRUE(PatchStatus(*s).ok()) << PatchStatus(*s).ToString();
   EXPECT_EQ(s->response().points_received(), 1'000'000u);
   EXPECT_EQ(s->response().points_analysed(), r->points_analysed());
+  EXPECT_TRUE((*stream)->Finish().ok());
+}
+
+// A multi-scale planning unit (tests/core/claw/multiscale_planner_test.cc's
+// scene): a flat 1 mm claw-scale grid at 24 µm (1849 points) with the plan
+// option for SmallClaw (60 µm stroke), and a 97 x 97 texture patch at 4 µm
+// (9409 points) in its middle; the cloud in floats or doubles, the patch in
+// doubles.
+grasp::v1::AnalyzeRequest PlanningUnit(bool cloud_float = false) {
+  AnalysisOptions analysis;
+  analysis.compute_roughness = false;
+  PointPatch coarse = claw_test_walls::FlatClawScale(43, 24e-6);
+  coarse.origin = {0.25, 0.5, 0.0625};
+  PointPatch fine = claw_test_walls::FineTexture(22);
+  fine.origin = coarse.origin;
+  grasp::v1::AnalyzeRequest r = api::EncodeAnalyzeRequest(coarse, analysis, {}, cloud_float);
+  api::AddFinePatches({{"texture", std::move(fine)}}, /*use_float=*/false, &r);
+  ClawModel claw = claw_test_walls::SmallClaw();
+  claw.stroke_m = 60e-6;
+  PosePlannerOptions search;
+  search.top_k = 12;
+  search.return_infeasible = true;
+  search.nms_min_distance_m = kNoMinimumSeparation;
+  *r.mutable_claw() = api::EncodeClawModel(claw);
+  *r.mutable_plan() = api::EncodePoseSearch(search);
+  return r;
+}
+
+TEST(AnalyzeStreamTest, ChunkedPlanningUnitGivesTheSamePosesAsAnalyze) {
+  ServerProcess server(GRASP_SERVER, {"--workers", "1", "--threads-per-request", "2"});
+  ASSERT_SERVER(server);
+  auto client = MustConnect(OptionsFor(server.address()));
+  ASSERT_NE(client, nullptr);
+  const grasp::v1::AnalyzeRequest request = PlanningUnit();
+  auto direct = client->Analyze(request);
+  ASSERT_TRUE(direct.ok()) << direct.status().ToString();
+  ASSERT_GT(direct->poses_size(), 0);
+  ASSERT_EQ(direct->plan_summary().fine_patches(), 1u);
+
+  StreamOptions so;
+  so.chunk_points = 1000;
+  auto stream = client->OpenStream(so);
+  ASSERT_TRUE(stream.ok()) << stream.status().ToString();
+  ASSERT_TRUE((*stream)->Send(5, request).ok());
+  EXPECT_EQ((*stream)->chunks_sent(), 2u + 10u);  // 1849 cloud points, 9409 patch points
+  auto result = (*stream)->Receive();
+  ASSERT_TRUE(result.ok()) << result.status().ToString();
+  EXPECT_EQ(result->sequence_id(), 5u);
+  ASSERT_TRUE(PatchStatus(*result).ok()) << PatchStatus(*result).ToString();
+  const grasp::v1::AnalyzeResponse& streamed = result->response();
+  EXPECT_EQ(streamed.points_received(), 1849u);
+  ASSERT_EQ(streamed.poses_size(), direct->poses_size());
+  for (int i = 0; i < direct->poses_size(); ++i) {
+    std::string diff;
+    MessageDifferencer differencer;
+    differencer.ReportDifferencesToString(&diff);
+    EXPECT_TRUE(differencer.Compare(direct->poses(i), streamed.poses(i))) << "pose " << i << diff;
+  }
+  EXPECT_EQ(streamed.no_pose_reason(), direct->no_pose_reason());
+  const grasp::v1::PlanSummary& s = streamed.plan_summary();
+  EXPECT_EQ(s.fine_patches(), 1u);
+  EXPECT_EQ(s.fine_patch_points(), 9409u);
+  EXPECT_EQ(s.fine_patch_contacts(), direct->plan_summary().fine_patch_contacts());
+  EXPECT_EQ(s.feasible_poses(), direct->plan_summary().feasible_poses());
+  EXPECT_TRUE((*stream)->Finish().ok());
+}
+
+TEST(AnalyzeStreamTest, MixedPrecisionPlanningUnitIsRefusedBySend) {
+  ServerProcess server(GRASP_SERVER, {"--workers", "1"});
+  ASSERT_SERVER(server);
+  auto client = MustConnect(OptionsFor(server.address()));
+  ASSERT_NE(client, nullptr);
+  auto stream = client->OpenStream(StreamOptions());
+  ASSERT_TRUE(stream.ok()) << stream.status().ToString();
+  const Status refused = (*stream)->Send(1, PlanningUnit(/*cloud_float=*/true));
+  EXPECT_EQ(refused.code(), StatusCode::kInvalidArgument) << refused.ToString();
+  EXPECT_EQ(refused.message().rfind("fine_patches[0].cloud: points in double but the planning "
+                                    "unit started in float",
+                                    0),
+            0u)
+      << refused.message();
+  EXPECT_EQ((*stream)->chunks_sent(), 0u);
+  // The stream goes on.
+  ASSERT_TRUE((*stream)->Send(2, AnalyzeRequestFor(RoughWall(10, 10, 3))).ok());
+  auto result = (*stream)->Receive();
+  ASSERT_TRUE(result.ok()) << result.status().ToString();
+  EXPECT_EQ(result->sequence_id(), 2u);
+  EXPECT_TRUE(PatchStatus(*result).ok()) << PatchStatus(*result).ToString();
   EXPECT_TRUE((*stream)->Finish().ok());
 }
 
