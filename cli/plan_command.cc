@@ -436,10 +436,22 @@ Result<PosePlan> PlanHere(const flags::FlagParser& flags, PointPatch patch, cons
                   report.status().message().find("points") != std::string::npos;
     return report.status();
   }
-  CLAWPLAN_RETURN_IF_ERROR(PlaceFinePatches(*report, in.fine_patches));
+  // A fine patch that does not fit the scan (outside it, overlapping
+  // another, too coarse) is bad input, as the server's INVALID_ARGUMENT is
+  // for --server.
+  auto bad_patch = [](const Status& s) {
+    return s.code() == StatusCode::kInvalidArgument && s.message().rfind("fine_patches[", 0) == 0;
+  };
+  if (Status s = PlaceFinePatches(*report, in.fine_patches); !s.ok()) {
+    input_error = bad_patch(s);
+    return s;
+  }
   Result<PosePlan> plan =
       PlanClawPoses(MakePlanningScene(*report, in.fine_patches, true), claw, options);
-  if (!plan.ok()) return plan.status();
+  if (!plan.ok()) {
+    input_error = bad_patch(plan.status());
+    return plan.status();
+  }
   in.input_points = report->input_points;
   in.analysed_points = report->analysed.size();
   in.origin = report->analysed.origin;

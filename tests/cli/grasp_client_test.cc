@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -15,6 +16,7 @@
 #include "clawplan/io/scan_reader.h"
 #include "clawplan/pipeline/analysis.h"
 #include "clawplan/synth/synthetic_wall.h"
+#include "core/claw/claw_test_walls.h"
 #include "support/command_run.h"
 #include "support/temp_dir.h"
 
@@ -458,6 +460,102 @@ TEST_F(GraspClientTest, PlanPrintClawParsesBack) {
       Exec("plan --claw " + dir_.Write("small.json", kSmallClawJson) + " --print-claw");
   ASSERT_EQ(small.exit_code, 0) << small.err;
   EXPECT_EQ(nlohmann::json::parse(small.out)["arms"]["left"]["hook_count"], 3);
+}
+
+// --- plan --fine-patch: multi-scale plans ---
+
+// `patch` as XYZ text in micrometres (17 digits).
+std::string XyzMicrometres(const PointPatch& patch) {
+  std::ostringstream s;
+  s.precision(17);
+  for (const auto& p : patch.points) {
+    const Eigen::Vector3d a = patch.origin + p;
+    s << a.x() * 1e6 << " " << a.y() * 1e6 << " " << a.z() * 1e6 << "\n";
+  }
+  return s.str();
+}
+
+// SmallClaw with a 60 µm stroke, the claw of the multi-scale planner tests.
+std::string SmallClaw60Json() {
+  std::string json = kSmallClawJson;
+  const std::string stroke = "\"stroke_m\": 4e-5";
+  json.replace(json.find(stroke), stroke.size(), "\"stroke_m\": 6e-5");
+  return json;
+}
+
+constexpr char kMultiScaleFlags[] =
+    " --local --units um --threads 2 --top 12 --min-separation 0 --return-infeasible";
+
+// tests/core/claw/multiscale_planner_test.cc's scene: a flat 1 mm claw-scale
+// grid at 24 µm and a 97 x 97 texture patch at 4 µm in its middle.
+TEST_F(GraspClientTest, PlanWithAFinePatchReportsItAndTheHooksSources) {
+  const std::string wall =
+      dir_.Write("coarse.xyz", XyzMicrometres(claw_test_walls::FlatClawScale(43, 24e-6)));
+  const std::string fine =
+      dir_.Write("texture.xyz", XyzMicrometres(claw_test_walls::FineTexture(22)));
+  const std::string claw = dir_.Write("claw.json", SmallClaw60Json());
+  const std::string json = dir_.File("plan.json");
+  const CommandRun r = Exec("plan " + wall + kMultiScaleFlags + " --claw " + claw +
+                            " --fine-patch " + fine + " --json " + json);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("\n1 fine patch (9409 points, "));
+  EXPECT_THAT(r.out, HasSubstr("hooks inside them are exact, the others estimated by the catch "
+                               "model (smallest effective sample size "));
+  EXPECT_THAT(r.out, HasSubstr("#1 centre ("));
+
+  const nlohmann::json doc = nlohmann::json::parse(ReadFile(json));
+  EXPECT_EQ(doc["fine_patches"], (nlohmann::json::array({{{"name", fine}, {"points", 9409}}})))
+      << doc["fine_patches"];
+  EXPECT_EQ(doc["summary"]["fine_patch_points"], 9409);
+  EXPECT_GT(doc["summary"]["fine_patch_contacts"].get<int>(), 0);
+  EXPECT_GT(doc["summary"]["catch_model_min_effective_sample_size"].get<double>(), 0);
+  ASSERT_FALSE(doc["poses"].empty());
+  std::map<std::string, int> sources;
+  for (const auto& pose : doc["poses"]) {
+    EXPECT_GE(pose["feasible_probability"].get<double>(), 0);
+    EXPECT_LE(pose["feasible_probability"].get<double>(), 1);
+    for (const auto& c : pose["claws"]) {
+      for (const auto& hook : c["hooks"]) {
+        ASSERT_TRUE(hook.contains("source")) << hook;
+        const std::string source = hook["source"];
+        ++sources[source];
+        if (source == "fine_patch") {
+          EXPECT_EQ(hook["fine_patch"], 0) << hook;
+        }
+        if (source == "model") {
+          EXPECT_LE(hook["catch_probability_low"].get<double>(),
+                    hook["catch_probability"].get<double>());
+          EXPECT_GE(hook["catch_probability_high"].get<double>(),
+                    hook["catch_probability"].get<double>());
+        }
+      }
+    }
+  }
+  EXPECT_GT(sources["fine_patch"], 0);
+  EXPECT_GT(sources["model"], 0);
+  EXPECT_EQ(sources.size(), 2u) << "a flat claw-scale scan at 24 µm resolves no catch of its own";
+}
+
+TEST_F(GraspClientTest, PlanNamesAMissingOrBadFinePatchFile) {
+  const std::string wall = dir_.Write("bands.xyz", TwoBandWallXyz(20, 14e-6, -14e-6));
+  const std::string missing = dir_.File("no-such-patch.xyz");
+  CommandRun r = Exec("plan " + wall + kPlanFlags + " --fine-patch " + missing);
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("no-such-patch.xyz"));
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  const std::string nan = dir_.Write("nan-patch.xyz", "0 0 0\n1 0 0\nnan 1 0\n0 1 0\n");
+  r = Exec("plan " + wall + kPlanFlags + " --fine-patch " + nan);
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("nan-patch.xyz"));
+  // A readable patch that does not lie on the scan is bad input too, named
+  // by its place and file.
+  PointPatch far = claw_test_walls::FineTexture(23, 10);
+  for (Eigen::Vector3d& p : far.points) p.x() += 1e-3;
+  const std::string far_file = dir_.Write("far.xyz", XyzMicrometres(far));
+  r = Exec("plan " + wall + kPlanFlags + " --fine-patch " + far_file);
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("fine_patches[0] ('" + far_file + "'): points: x-y box"));
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 
 TEST_F(GraspClientTest, PlanUsage) {

@@ -19,6 +19,7 @@
 #include "clawplan/units.h"
 #include "cli/remote_analyze.h"
 #include "client/unused_loopback_address.h"
+#include "core/claw/claw_test_walls.h"
 #include "support/command_run.h"
 #include "support/server_process.h"
 #include "support/temp_dir.h"
@@ -220,6 +221,93 @@ TEST_F(RemoteCliTest, AnalyzeServerErrorsAreOneLineWithExitCodes) {
     EXPECT_THAT(r.err, HasSubstr("server " + address() + ": "));
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
   }
+}
+
+// `patch` as XYZ text in micrometres (17 digits).
+std::string XyzMicrometres(const PointPatch& patch) {
+  std::ostringstream s;
+  s.precision(17);
+  for (const auto& p : patch.points) {
+    const Eigen::Vector3d a = patch.origin + p;
+    s << a.x() * 1e6 << " " << a.y() * 1e6 << " " << a.z() * 1e6 << "\n";
+  }
+  return s.str();
+}
+
+// tests/core/claw/claw_test_walls.h's SmallClaw with a 60 µm stroke.
+constexpr char kSmallClaw60Json[] = R"({
+  "hook_tip_radius_m": 1e-5,
+  "stroke_m": 6e-5,
+  "arms": {
+    "upper": {"offset_m": [0, 8e-5], "hook_count": 3, "hook_spacing_m": 2.4e-5},
+    "lower": {"offset_m": [0, -8e-5], "hook_count": 3, "hook_spacing_m": 2.4e-5},
+    "left": {"offset_m": [-8e-5, 0], "hook_count": 3, "hook_spacing_m": 2.4e-5},
+    "right": {"offset_m": [8e-5, 0], "hook_count": 3, "hook_spacing_m": 2.4e-5}
+  }
+})";
+
+// plan --fine-patch --server (PlanGrasp, decoded back with DecodePosePlan)
+// prints what --local prints: the multi-scale scene of
+// tests/core/claw/multiscale_planner_test.cc (a flat 1 mm claw-scale grid at
+// 24 µm, a 97 x 97 texture patch at 4 µm in its middle).
+TEST_F(RemoteCliTest, PlanWithAFinePatchOverServerPrintsWhatLocalPrints) {
+  const fs::path wall = dir_.File("coarse.xyz");
+  std::ofstream(wall) << XyzMicrometres(claw_test_walls::FlatClawScale(43, 24e-6));
+  const fs::path fine = dir_.File("texture.xyz");
+  std::ofstream(fine) << XyzMicrometres(claw_test_walls::FineTexture(22));
+  const fs::path claw = dir_.File("claw.json");
+  std::ofstream(claw) << kSmallClaw60Json;
+  const std::string flags =
+      " --units um --threads 2 --top 12 --min-separation 0 "
+      "--return-infeasible --claw " +
+      claw.string() + " --fine-patch " + fine.string();
+  const CommandRun local =
+      Exec("plan " + wall.string() + " --local" + flags + " --json " + dir_.File("local.json"));
+  ASSERT_EQ(local.exit_code, 0) << local.err;
+  const CommandRun remote = Exec("plan " + wall.string() + " --server " + address() + flags +
+                                 " --json " + dir_.File("remote.json"));
+  ASSERT_EQ(remote.exit_code, 0) << remote.err;
+  EXPECT_THAT(local.out, HasSubstr("1 fine patch (9409 points, "));
+  EXPECT_EQ(remote.out, local.out);
+  const json l = json::parse(ReadFile(dir_.File("local.json")));
+  const json r = json::parse(ReadFile(dir_.File("remote.json")));
+  EXPECT_EQ(r["fine_patches"], l["fine_patches"]);
+  ASSERT_EQ(r["poses"].size(), l["poses"].size());
+  for (std::size_t i = 0; i < l["poses"].size(); ++i) {
+    const json& lp = l["poses"][i];
+    const json& rp = r["poses"][i];
+    EXPECT_EQ(rp["feasible_probability"], lp["feasible_probability"]) << i;
+    for (std::size_t c = 0; c < 4; ++c) {
+      for (std::size_t h = 0; h < lp["claws"][c]["hooks"].size(); ++h) {
+        EXPECT_EQ(rp["claws"][c]["hooks"][h]["source"], lp["claws"][c]["hooks"][h]["source"]);
+        EXPECT_EQ(rp["claws"][c]["hooks"][h]["catch_probability"],
+                  lp["claws"][c]["hooks"][h]["catch_probability"]);
+      }
+    }
+  }
+
+  // A missing fine patch file is refused before any call, as with --local.
+  const CommandRun missing = Exec("plan " + wall.string() + " --server " + address() +
+                                  " --units um --fine-patch " + dir_.File("gone.xyz"));
+  EXPECT_EQ(missing.exit_code, 3) << missing.err;
+  EXPECT_THAT(missing.err, HasSubstr("gone.xyz"));
+  // A patch the server refuses: its message, the exit code of --local.
+  const fs::path far = dir_.File("far.xyz");
+  PointPatch shifted = claw_test_walls::FineTexture(23, 40);
+  for (Eigen::Vector3d& p : shifted.points) p.x() += 2e-3;
+  std::ofstream(far) << XyzMicrometres(shifted);
+  const std::string far_flags =
+      " --units um --claw " + claw.string() + " --fine-patch " + far.string();
+  const CommandRun far_local = Exec("plan " + wall.string() + " --local" + far_flags);
+  const CommandRun far_remote =
+      Exec("plan " + wall.string() + " --server " + address() + far_flags);
+  EXPECT_EQ(far_local.exit_code, 3) << far_local.err;  // bad input, not usage
+  EXPECT_EQ(far_remote.exit_code, far_local.exit_code) << far_remote.err << far_local.err;
+  EXPECT_THAT(far_local.err,
+              HasSubstr("fine_patches[0] ('" + far.string() + "'): points: x-y box"));
+  EXPECT_THAT(far_remote.err, HasSubstr("server " + address() + ": "));
+  EXPECT_THAT(far_remote.err,
+              HasSubstr("analysis.fine_patches[0] ('" + far.string() + "'): points: x-y box"));
 }
 
 TEST_F(RemoteCliTest, InfoAndHealthExitCodes) {
