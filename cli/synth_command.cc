@@ -70,6 +70,13 @@ int WriteFinePatch(const flags::FlagParser& f, const std::string& out) {
                    length("correlation", o.texture.correlation_length_m)}) {
     if (!s.ok()) return Fail(s);
   }
+  // The flags' own names (MakeFinePatch would name FinePatchOptions fields).
+  if (!(size > 0)) {
+    return Fail(InvalidArgument("--size must be > 0 (got '" + *f.Get("size") + "')"));
+  }
+  if (!(o.spacing_m > 0)) {
+    return Fail(InvalidArgument("--spacing must be > 0 (got '" + *f.Get("spacing") + "')"));
+  }
   if (auto v = f.Get("seed")) {
     Result<std::size_t> n = flags::ParseCountFlag("seed", *v, 1, 100'000);
     if (!n.ok()) return Fail(n.status());
@@ -84,7 +91,20 @@ int WriteFinePatch(const flags::FlagParser& f, const std::string& out) {
   o.y_min_m = c.y() - size / 2;
   o.y_max_m = c.y() + size / 2;
   Result<PointPatch> patch = MakeFinePatch(*macro, o);
-  if (!patch.ok()) return Fail(patch.status());
+  if (!patch.ok()) {
+    // A corner off the macro grid: the --centre / --size square does not fit.
+    if (patch.status().message().find("lies outside the macro grid") != std::string::npos) {
+      return Fail(InvalidArgument("--centre " + *f.Get("centre") + " with --size " +
+                                  f.Get("size").value_or("2mm") + ": the square is not inside " +
+                                  macro_file + " (" + patch.status().message() + ")"));
+    }
+    if (patch.status().message().find("(at least 2 nodes along") != std::string::npos) {
+      return Fail(InvalidArgument("--size " + f.Get("size").value_or("2mm") +
+                                  ": the square needs at least 2 x 2 nodes at --spacing " +
+                                  f.Get("spacing").value_or("4um")));
+    }
+    return Fail(patch.status());
+  }
   if (Status s = WriteXyz(out, *patch); !s.ok()) return Fail(s);
   std::printf("wrote %s: fine patch of %s, %zu x %zu points at %.4g um around (%.6g, %.6g) m, "
               "texture RMS %.4g um, correlation %.4g um, seed %zu\n",

@@ -558,6 +558,56 @@ TEST_F(GraspClientTest, PlanNamesAMissingOrBadFinePatchFile) {
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 
+// synth --fine-patch-of MACRO: a fine patch of a claw-scale synth grid, an
+// organized grid around --centre (absolute) of side --size.
+TEST_F(GraspClientTest, SynthWritesAFinePatchOfAMacroGrid) {
+  const std::string macro = dir_.File("macro.xyz");
+  CommandRun r =
+      Exec("synth " + macro + " --nx 20 --ny 20 --spacing 50um --rms 10um --correlation 200um");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string fine = dir_.File("fine.xyz");
+  r = Exec("synth " + fine + " --fine-patch-of " + macro + " --centre 0.1mm,-0.2mm --size 0.2mm");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("wrote " + fine + ": fine patch of " + macro + ", 51 x 51 points"));
+  r = Exec("analyze " + fine + " --local --no-roughness --json -");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json doc = nlohmann::json::parse(r.out);
+  EXPECT_EQ(doc["organized"], (nlohmann::json{{"width", 51}, {"height", 51}})) << doc["organized"];
+  Result<PointPatch> patch = ReadScan(fine);
+  ASSERT_TRUE(patch.ok()) << patch.status().ToString();
+  const BoundingBox box = ComputeBoundingBox(patch->points);
+  EXPECT_NEAR(patch->origin.x() + box.min.x(), 0.0, 1e-9);
+  EXPECT_NEAR(patch->origin.x() + box.max.x(), 0.2e-3, 1e-9);
+  EXPECT_NEAR(patch->origin.y() + box.min.y(), -0.3e-3, 1e-9);
+  EXPECT_NEAR(patch->origin.y() + box.max.y(), -0.1e-3, 1e-9);
+
+  struct Refused {
+    std::string flags;
+    int exit_code;
+    std::string message;
+  };
+  const std::string of = " --fine-patch-of " + macro;
+  const std::vector<Refused> cases = {
+      {of + " --centre 0,0 --nx 10", 2, "--nx does not go with --fine-patch-of"},
+      {of + " --centre 0,0 --jitter 1um", 2, "--jitter does not go with --fine-patch-of"},
+      {of + " --size 0.2mm", 2, "--fine-patch-of needs --centre X,Y"},
+      {of + " --centre 0.1mm", 2, "--centre: expected X,Y (got '0.1mm')"},
+      {of + " --centre 5mm,0 --size 0.2mm", 2, "--centre 5mm,0 with --size 0.2mm: the square"},
+      {of + " --centre 0,0 --size 2mm", 2, "--centre 0,0 with --size 2mm: the square"},
+      {of + " --centre 0,0 --size 0", 2, "--size must be > 0 (got '0')"},
+      {of + " --centre 0,0 --size 2um", 2, "--size 2um: the square needs at least 2 x 2 nodes"},
+      {" --centre 0,0", 2, "--centre and --size go with --fine-patch-of"},
+      {" --fine-patch-of " + dir_.File("no-macro.xyz") + " --centre 0,0", 3, "no-macro.xyz"},
+  };
+  for (const Refused& c : cases) {
+    const CommandRun bad = Exec("synth " + dir_.File("bad.xyz") + c.flags);
+    EXPECT_EQ(bad.exit_code, c.exit_code) << c.flags << ": " << bad.err;
+    EXPECT_THAT(bad.err, HasSubstr(c.message)) << c.flags;
+    EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1) << c.flags << ": " << bad.err;
+  }
+  EXPECT_FALSE(fs::exists(dir_.File("bad.xyz")));
+}
+
 TEST_F(GraspClientTest, PlanUsage) {
   const CommandRun help = Exec("plan --help");
   EXPECT_EQ(help.exit_code, 0);
