@@ -52,7 +52,11 @@ case "$mode" in
     # on a sanitizer report. (python_client stays in: Debian's python3 imports
     # the uninstrumented grpcio and only spawns our instrumented
     # grasp_server, so it needs no LD_PRELOAD of the ASan runtime.)
-    exclude="^ServiceAnalyze\.DeadlineStopsTheWorkPromptly$"
+    # catch_calibration: 15 walls of 1e6 points discriminated for the
+    # ground truth, about 4 min optimized and half an hour under ASan; the
+    # code it runs is what multiscale_test and multiscale_planner_test
+    # cover under ASan.
+    exclude="^ServiceAnalyze\.DeadlineStopsTheWorkPromptly$|^catch_calibration$"
     ;;
   tsan)
     build="${CLAWPLAN_TSAN_BUILD_DIR:-$root/build-tsan}"

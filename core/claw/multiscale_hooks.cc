@@ -40,7 +40,8 @@ void BandRuns(const MultiScaleSearch::Patch& patch, int index, const Eigen::Vect
               const Eigen::Vector2d& d, double t0, double t1, std::vector<Segment>& out) {
   const double h = 0.5 * patch.occupancy->cell_m();
   const double len = t1 - t0;
-  const std::size_t n = static_cast<std::size_t>(std::ceil(len / h));
+  // len is within the patch's box, whose cells the occupancy grid bounds.
+  const std::size_t n = static_cast<std::size_t>(std::clamp(std::ceil(len / h), 0.0, 1e8));
   bool open = false;
   double first = 0, last = 0;
   for (std::size_t k = 0; k <= n + 1; ++k) {
@@ -98,7 +99,9 @@ void AnswerHookMultiScale(const MultiScaleSearch& multi, const ClawModel& claw, 
     if (!(len > 0)) return;
     model_len += len;
     const double step = 0.5 * multi.slopes.cell_m();
-    const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
+    // At most 1e6 samples (a partial-coverage pose's stroke may exceed the
+    // scan by far): the count stays in int's range.
+    const int n = static_cast<int>(std::clamp(std::ceil(len / step), 1.0, 1e6));
     const double ds = len / n;
     for (int i = 0; i < n; ++i) {
       const Eigen::Vector2d q = rest + (a + (i + 0.5) * ds) * drag;

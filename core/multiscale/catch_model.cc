@@ -17,6 +17,9 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr double kPi = std::numbers::pi;
 constexpr double kMaxSlopeLimitRad = 80.0 * kPi / 180.0;
+// Most lane samples (lanes x samples along each) a patch may need per
+// direction: a 10 x 10 mm patch at 4 µm with a 10 µm tolerance needs 2.5e6.
+constexpr double kMaxLaneSamples = 5e7;
 // A bin needs this many catches to serve as the reference of the lane
 // correlation.
 constexpr std::size_t kMinReferenceCatches = 20;
@@ -104,6 +107,9 @@ Status ValidateOptions(const CatchModelOptions& o) {
   if (o.num_threads < 0) {
     return FieldOutOfRange("CatchModelOptions.num_threads", ">= 0", o.num_threads);
   }
+  if (o.max_targets < 1) {
+    return FieldOutOfRange("CatchModelOptions.max_targets", ">= 1", 0.0);
+  }
   return Status::Ok();
 }
 
@@ -119,11 +125,11 @@ struct PatchTargets {
 // starting at l_min.
 std::vector<Run> ObserveLanes(const PatchTargets& patch, const Eigen::Vector2d& d,
                               const Eigen::Vector2d& p, double w, double l_min, std::size_t lanes,
-                              double s_min, double s_max) {
+                              std::size_t stride, double s_min, double s_max) {
   const double h = 0.5 * patch.patch->occupancy->cell_m();
   const std::size_t samples = static_cast<std::size_t>(std::ceil((s_max - s_min) / h)) + 1;
   std::vector<Run> runs;
-  for (std::size_t lane = 0; lane < lanes; ++lane) {
+  for (std::size_t lane = 0; lane < lanes; lane += stride) {
     const double l = l_min + (static_cast<double>(lane) + 0.5) * w;
     bool open = false;
     double first = 0, last = 0;
@@ -304,8 +310,25 @@ Result<CatchModel> CatchModel::Build(std::span<const FinePatchSample> patches,
       pt.targets.push_back({c.centre.head<2>(), c.normal, *g});
     }
     model.summary_.targets += pt.targets.size();
+    // Lanes x samples per lane, on the patch's diagonal: bounds the work (and
+    // keeps every count below converted from a double in range).
+    const double diagonal = (pt.hi - pt.lo).norm();
+    const double lane_samples = (diagonal / (2 * options.lateral_tolerance_m) + 1) *
+                                (diagonal / (0.5 * fp.occupancy->cell_m()) + 2);
+    if (!(lane_samples <= kMaxLaneSamples)) {
+      return InvalidArgument(fp.name + ": points: a patch " + NumberTextDigits(diagonal, 6) +
+                             " m across holds " + NumberTextDigits(lane_samples, 3) +
+                             " lane samples of the catch model (lateral tolerance " +
+                             NumberTextDigits(options.lateral_tolerance_m, 6) + " m, cell " +
+                             NumberTextDigits(fp.occupancy->cell_m(), 6) + " m), more than " +
+                             NumberTextDigits(kMaxLaneSamples, 3) + ": split it");
+    }
   }
 
+  model.lane_stride_ = std::max<std::size_t>(
+      1, (model.summary_.targets + options.max_targets - 1) / options.max_targets);
+  model.summary_.lane_stride = model.lane_stride_;
+  const std::size_t stride = model.lane_stride_;
   const double step = options.slope_step_rad, max_slope = options.max_slope_rad;
   const int bins = static_cast<int>(std::floor(2 * max_slope / step + 1e-9)) + 1;
   const double sin_min = std::sin(options.theta_min_rad);
@@ -319,20 +342,34 @@ Result<CatchModel> CatchModel::Build(std::span<const FinePatchSample> patches,
   model.dirs_.resize(drags.size());
   std::vector<std::string> errors(drags.size());
   const int threads = EffectiveThreads(options.num_threads, drags.size());
+  // Per worker: per patch, the lane targets sorted by (lane, s) and the
+  // observed runs, and the buffers reused from one direction to the next
+  // (allocating and zeroing them per direction was a third of the time).
+  struct PatchLanes {
+    std::vector<LaneTarget> targets;
+    std::vector<Run> runs;
+  };
+  struct Worker {
+    std::vector<PatchLanes> lanes_of;
+    std::vector<LaneTarget> sorted;
+    RunScratch run;
+  };
+  std::vector<Worker> workers(static_cast<std::size_t>(threads));
   const bool finished = ParallelChunks(drags.size(), threads, options.should_stop, [&](
                                                                                      std::size_t k,
-                                                                                     int) {
+                                                                                     int slot) {
     const Eigen::Vector2d d = drags[k].normalized();
     const Eigen::Vector2d p(-d.y(), d.x());
     Direction& dir = model.dirs_[k];
     dir.bins.assign(static_cast<std::size_t>(bins), Bin{});
     dir.summary.drag = d;
-    // Per patch: lane targets sorted by (lane, s) and the observed runs.
-    struct PatchLanes {
-      std::vector<LaneTarget> targets;
-      std::vector<Run> runs;
-    };
-    std::vector<PatchLanes> lanes_of(prepared.size());
+    Worker& worker = workers[static_cast<std::size_t>(slot)];
+    std::vector<PatchLanes>& lanes_of = worker.lanes_of;
+    lanes_of.resize(prepared.size());
+    for (PatchLanes& pl : lanes_of) {
+      pl.targets.clear();
+      pl.runs.clear();
+    }
     for (std::size_t pi = 0; pi < prepared.size(); ++pi) {
       const PatchTargets& pt = prepared[pi];
       double l_min = INFINITY, l_max = -INFINITY, s_min = INFINITY, s_max = -INFINITY;
@@ -345,9 +382,10 @@ Result<CatchModel> CatchModel::Build(std::span<const FinePatchSample> patches,
           s_max = std::max(s_max, q.dot(d));
         }
       }
+      // Bounded in Build's checks (kMaxLaneSamples): safe to convert.
       const std::size_t lanes = static_cast<std::size_t>(std::ceil((l_max - l_min) / w));
       PatchLanes& pl = lanes_of[pi];
-      pl.runs = ObserveLanes(pt, d, p, w, l_min, lanes, s_min, s_max);
+      pl.runs = ObserveLanes(pt, d, p, w, l_min, lanes, stride, s_min, s_max);
       if (pl.runs.empty()) {
         errors[k] = pt.patch->name + ": no lane along drag direction (" +
                     NumberTextDigits(d.x(), 6) + ", " + NumberTextDigits(d.y(), 6) +
@@ -360,7 +398,7 @@ Result<CatchModel> CatchModel::Build(std::span<const FinePatchSample> patches,
         const double l = t.o.dot(p) - l_min;
         if (l < 0) continue;
         lt.lane = static_cast<std::size_t>(l / w);
-        if (lt.lane >= lanes) continue;
+        if (lt.lane >= lanes || lt.lane % stride != 0) continue;
         lt.s = t.o.dot(d);
         // Step 2 (the sheared normal): graspable iff the texture's slope
         // along d plus the macro's change of slope reaches a threshold.
@@ -398,7 +436,8 @@ Result<CatchModel> CatchModel::Build(std::span<const FinePatchSample> patches,
       std::vector<std::size_t> start(lanes + 1, 0);
       for (const LaneTarget& t : pl.targets) ++start[t.lane + 1];
       for (std::size_t k = 0; k < lanes; ++k) start[k + 1] += start[k];
-      std::vector<LaneTarget> sorted(pl.targets.size());
+      std::vector<LaneTarget>& sorted = worker.sorted;
+      if (sorted.size() < pl.targets.size()) sorted.resize(pl.targets.size());
       {
         std::vector<std::size_t> fill(start.begin(), start.end() - 1);
         for (const LaneTarget& t : pl.targets) sorted[fill[t.lane]++] = t;
@@ -408,11 +447,12 @@ Result<CatchModel> CatchModel::Build(std::span<const FinePatchSample> patches,
                   sorted.begin() + static_cast<std::ptrdiff_t>(start[k + 1]),
                   [](const LaneTarget& x, const LaneTarget& y) { return x.s < y.s; });
       }
-      pl.targets = std::move(sorted);
+      std::copy(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(pl.targets.size()),
+                pl.targets.begin());
     }
 
     // Survival statistics per bin, run by run (step 4).
-    RunScratch scratch;
+    RunScratch& scratch = worker.run;
     for (const PatchLanes& pl : lanes_of) {
       auto first = pl.targets.begin();
       for (const Run& run : pl.runs) {
@@ -473,7 +513,7 @@ Result<CatchModel> CatchModel::Build(std::span<const FinePatchSample> patches,
           // Runs are in lane order: pair each with the runs `lag` lanes on.
           for (const Run& r1 : pl.runs) {
             for (const Run& r2 : pl.runs) {
-              if (r2.lane != r1.lane + static_cast<std::size_t>(lag)) continue;
+              if (r2.lane != r1.lane + static_cast<std::size_t>(lag) * stride) continue;
               const double lo = std::max(r1.a, r2.a), hi = std::min(r1.b, r2.b);
               for (double s0 = lo; s0 + l0 <= hi; s0 += 0.5 * l0) {
                 const bool c1 = catches_in(r1.lane, s0, s0 + l0);
@@ -552,7 +592,7 @@ HazardEstimate CatchModel::Hazard(std::size_t direction, double slope_rad) const
 
 double CatchModel::LateralCorrelation(std::size_t direction, double offset_m) const {
   const CatchDirectionSummary& s = dirs_[direction].summary;
-  const double k = std::fabs(offset_m) / lane_width_;
+  const double k = std::fabs(offset_m) / (lane_width_ * static_cast<double>(lane_stride_));
   if (!(k <= kCorrelationLags)) return 0;
   if (k <= 1) {
     // phi(0) = 1 (the same path), phi(1) measured.

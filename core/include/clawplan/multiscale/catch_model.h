@@ -100,6 +100,13 @@ struct CatchModelOptions {
   // Slope bins: step (> 0) and range [-max, max] (in (0, 80°]).
   double slope_step_rad = 0.04363323129985824;  // 2.5 degrees
   double max_slope_rad = 1.0471975511965976;    // 60 degrees
+  // Work bound: when the patches hold more contacts than this, only every
+  // k-th lane is measured (k = ceil(contacts / this); the lane correlation
+  // is then measured between the lanes kept, k lanes apart), so the cost
+  // stays that of about this many contacts per direction. Neighbouring
+  // lanes (2 x the lateral tolerance apart) see mostly the same asperities,
+  // so little information is lost. >= 1.
+  std::size_t max_targets = 600'000;
   int num_threads = 0;                          // 0 = hardware concurrency
   std::function<bool()> should_stop;            // polled per direction
 };
@@ -130,6 +137,7 @@ struct CatchModelSummary {
   std::size_t targets = 0;            // contacts of all patches with a macro slope
   std::size_t targets_without_slope = 0;
   double lane_width_m = 0;
+  std::size_t lane_stride = 1;           // every lane_stride-th lane measured (max_targets)
   double min_effective_sample_size = 0;  // over directions
   double build_s = 0;
 };
@@ -154,7 +162,8 @@ class CatchModel {
   HazardEstimate Hazard(std::size_t direction, double slope_rad) const;
 
   // phi of the catches of two paths `offset_m` apart across the drag,
-  // linear between the measured lags, 0 beyond the last.
+  // linear between the measured lags (lane_stride x lane width apart), 0
+  // beyond the last.
   double LateralCorrelation(std::size_t direction, double offset_m) const;
 
   const CatchDirectionSummary& direction_summary(std::size_t direction) const {
@@ -181,6 +190,7 @@ class CatchModel {
 
   CatchModelOptions options_;
   double lane_width_ = 0;
+  std::size_t lane_stride_ = 1;
   std::vector<Direction> dirs_;
   CatchModelSummary summary_;
 };
