@@ -110,7 +110,12 @@ std::string Ranking(const PosePlan& plan, const ClawModel& claw) {
     out += "#" + std::to_string(k + 1) + " centre (" + Format("%.4f", p.x_m * 1e3) + ", " +
            Format("%.4f", p.y_m * 1e3) + ") mm, yaw " + Format("%.1f", RadToDeg(p.yaw_rad)) +
            " deg" + (p.feasible ? "" : " [infeasible: " + p.infeasible_reason + "]") +
-           (p.partial_coverage ? " [partial coverage]" : "") + "\n";
+           (p.partial_coverage ? " [partial coverage]" : "") +
+           (p.estimated_hooks > 0
+                ? ", P(feasible) " + Format("%.3f", p.feasible_probability) + " (" +
+                      std::to_string(p.estimated_hooks) + " hooks estimated)"
+                : "") +
+           "\n";
     out += "   holding " + Format("%.2f", p.holding.holding_force_n) + " N (weight " +
            Format("%.2f", p.holding.weight_n) + " N), tolerated wall acceleration " +
            Format("%.1f", p.holding.max_wall_acceleration_mps2) +
@@ -122,6 +127,11 @@ std::string Ranking(const PosePlan& plan, const ClawModel& claw) {
       std::snprintf(line, sizeof(line), "   %-6s %d/%zu hooks caught (%d locking)",
                     SecondaryClawName(c.id), c.caught_hooks, c.hooks.size(), c.locking_hooks);
       out += line;
+      if (p.estimated_hooks > 0) {
+        std::snprintf(line, sizeof(line), ", expected %.2f with the model, P(enough) %.3f",
+                      c.expected_caught_hooks, c.enough_hooks_probability);
+        out += line;
+      }
       if (c.caught_hooks > 0) {
         out += ", travel used " + Length(f.max_travel_m) + " of " + Length(claw.stroke_m) +
                ", angle margin " + Format("%.1f", RadToDeg(f.min_margin_rad)) + " deg, " +

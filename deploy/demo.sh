@@ -64,6 +64,18 @@ echo "   generated wall at the paper's hook scale, yaw -30..30 deg (deploy/sampl
 "$client" plan "$out/paper_wall.xyz" --local --claw "$root/deploy/sample/paper_scale_claw.json" \
   --yaw-range 30 --yaw-step 5 --top 3 --json "$out/paper_wall_plan.json" --svg "$out/paper_wall_plan.svg"
 
+echo "   the paper's claw, unscaled (arms 40 mm, 8 hooks 2 mm apart, 17.5 mm stroke, 10 um"
+echo "   tips), on a claw-size scan (150 x 150 mm at 0.5 mm) with a 2 x 2 mm fine patch at"
+echo "   4 um under the upper arm: hooks in the patch are exact, the others estimated"
+echo "   (docs/multiscale.md):"
+"$client" synth "$out/claw_wall.xyz" --nx 300 --ny 300 --spacing 0.5mm --rms 1mm \
+  --correlation 5mm --seed 7
+"$client" synth "$out/claw_wall_fine.xyz" --fine-patch-of "$out/claw_wall.xyz" \
+  --centre 0,40mm --size 2mm --seed 7
+"$client" plan "$out/claw_wall.xyz" --local --fine-patch "$out/claw_wall_fine.xyz" \
+  --yaw-range 30 --yaw-step 5 --top 3 --json "$out/claw_wall_plan.json" \
+  --svg "$out/claw_wall_plan.svg"
+
 echo
 echo "== 4. The robot side without hardware"
 echo "   sim_claw (a simulated claw: four pneumatic cylinders behind a Modbus TCP valve"
@@ -133,6 +145,7 @@ echo
 echo "Results in $out/: rock.svg (open it in a browser: top view coloured by height, graspable"
 echo "  points marked per drag direction), rock.ply (CloudCompare/MeshLab), rock.json,"
 echo "  paper_wall_r10um.{json,svg}, paper_wall_r20um.{json,svg}, rock_plan.{json,svg},"
-echo "  paper_wall_plan.{json,svg} (best claw poses drawn); rock_analysed.xyz is the cloud"
+echo "  paper_wall_plan.{json,svg} (best claw poses drawn), claw_wall_plan.{json,svg} (the"
+echo "  paper's claw on a claw-size scan with a fine patch); rock_analysed.xyz is the cloud"
 echo "  the indices in rock.json refer to; claw_adapter_events.jsonl (the robot side's events,"
 echo "  section 4) with claw_adapter.log, sim_claw.log and robot_server.log"
