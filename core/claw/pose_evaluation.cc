@@ -64,6 +64,22 @@ void PlaceHooks(const PoseSearch& search, const PoseCoverage& coverage, int yaw,
   }
 }
 
+// Counts the exact catch `hr` into its claw's caught and locking hooks and
+// the pose's minimum reserve and margin (`first` until the first catch).
+void CountExactCatch(const HookResult& hr, bool& first, SecondaryClawResult& out,
+                     ClawPose& pose) {
+  ++out.caught_hooks;
+  if (hr.self_locking) ++out.locking_hooks;
+  if (first) {
+    pose.min_stroke_reserve_m = hr.stroke_reserve_m;
+    pose.min_angle_margin_rad = hr.angle_margin_rad;
+    first = false;
+  } else {
+    pose.min_stroke_reserve_m = std::min(pose.min_stroke_reserve_m, hr.stroke_reserve_m);
+    pose.min_angle_margin_rad = std::min(pose.min_angle_margin_rad, hr.angle_margin_rad);
+  }
+}
+
 // Sweeps every hook of the placed pose: catches, reserves, margins,
 // self-locking, the per-claw and pose counts and the minimum reserve and
 // margin over all caught hooks. Returns the catch counts per claw.
@@ -82,16 +98,7 @@ std::array<ClawCatchCount, kSecondaryClawCount> SweepHooks(const PoseSearch& sea
       hr.angle_margin_rad = AngleMargin(hr.contact.theta_rad, claw.theta_min_rad);
       hr.self_locking = IsSelfLocking(hr.contact.theta_rad, claw.friction_coefficient,
                                       claw.grasp_force_angle_rad);
-      ++out.caught_hooks;
-      if (hr.self_locking) ++out.locking_hooks;
-      if (first_reserve) {
-        pose.min_stroke_reserve_m = hr.stroke_reserve_m;
-        pose.min_angle_margin_rad = hr.angle_margin_rad;
-        first_reserve = false;
-      } else {
-        pose.min_stroke_reserve_m = std::min(pose.min_stroke_reserve_m, hr.stroke_reserve_m);
-        pose.min_angle_margin_rad = std::min(pose.min_angle_margin_rad, hr.angle_margin_rad);
-      }
+      CountExactCatch(hr, first_reserve, out, pose);
     }
     counts[k] = {out.caught_hooks, out.locking_hooks, out.drag_wall};
     for (HookResult& hr : out.hooks) {
@@ -159,16 +166,7 @@ void SweepHooksMultiScale(const PoseSearch& search, const PosePlannerOptions& op
       sum_lock += hr.catch_probability * hr.locking_share;
       if (hr.source == CatchSource::kModel) ++pose.estimated_hooks;
       if (!hr.contact.caught || hr.source == CatchSource::kModel) continue;
-      ++out.caught_hooks;
-      if (hr.self_locking) ++out.locking_hooks;
-      if (first_reserve) {
-        pose.min_stroke_reserve_m = hr.stroke_reserve_m;
-        pose.min_angle_margin_rad = hr.angle_margin_rad;
-        first_reserve = false;
-      } else {
-        pose.min_stroke_reserve_m = std::min(pose.min_stroke_reserve_m, hr.stroke_reserve_m);
-        pose.min_angle_margin_rad = std::min(pose.min_angle_margin_rad, hr.angle_margin_rad);
-      }
+      CountExactCatch(hr, first_reserve, out, pose);
     }
     const double rho = multi.row_correlation[static_cast<std::size_t>(yaw)][k];
     out.expected_caught_hooks = sum_p;

@@ -463,11 +463,11 @@ CatchSource DecodeCatchSource(grasp::v1::CatchSource s) {
 
 Eigen::Vector3d FromVec3(const grasp::v1::Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
-SecondaryClawId ClawIdOf(const std::string& name) {
+std::optional<SecondaryClawId> ClawIdOf(const std::string& name) {
   for (int k = 0; k < kSecondaryClawCount; ++k) {
     if (name == SecondaryClawName(k)) return static_cast<SecondaryClawId>(k);
   }
-  return SecondaryClawId::kUpper;
+  return std::nullopt;
 }
 
 }  // namespace
@@ -506,7 +506,12 @@ Result<PosePlan> DecodePosePlan(const google::protobuf::RepeatedPtrField<grasp::
     for (int k = 0; k < kSecondaryClawCount; ++k) {
       const grasp::v1::SecondaryClawPose& wc = w.claws(k);
       SecondaryClawResult& c = p.claws[static_cast<std::size_t>(k)];
-      c.id = ClawIdOf(wc.claw());
+      const std::optional<SecondaryClawId> id = ClawIdOf(wc.claw());
+      if (!id) {
+        return DataLoss("poses[" + std::to_string(i) + "].claws[" + std::to_string(k) +
+                        "]: unknown secondary claw '" + wc.claw() + "'");
+      }
+      c.id = *id;
       c.drag_wall = {wc.drag_x(), wc.drag_y()};
       c.caught_hooks = static_cast<int>(wc.caught_hooks());
       c.locking_hooks = static_cast<int>(wc.locking_hooks());
