@@ -1,6 +1,7 @@
 #include "robot/adapter/claw_adapter.h"
 
 #include <cmath>
+#include <filesystem>
 #include <istream>
 #include <thread>
 #include <utility>
@@ -12,10 +13,13 @@
 #include "clawplan/client/planner_client.h"
 #include "clawplan/discriminator/discriminator_3d.h"
 #include "clawplan/io/scan_reader.h"
+#include "clawplan/pipeline/fine_patches.h"
 #include "robot/adapter/motion_protocol.h"
 #include "robot/controller/claw_state.h"
 
 namespace clawplan::adapter {
+
+namespace fs = std::filesystem;
 namespace {
 
 using nlohmann::json;
@@ -213,8 +217,24 @@ void ClawAdapter::ScanLoop() {
                 {"t_ms", NowUnixMs()}});
       continue;
     }
+    std::vector<NamedFinePatch> fine;
+    bool fine_failed = false;
+    for (const std::string& f : FinePatchFilesOf(*path)) {
+      Result<PointPatch> fp = ReadScan(f, read);
+      if (!fp.ok()) {
+        Emit(json{{"event", "scan_error"},
+                  {"file", f},
+                  {"error", fp.status().ToString()},
+                  {"t_ms", NowUnixMs()}});
+        fine_failed = true;
+        break;
+      }
+      fine.push_back({fs::path(f).filename().string(), std::move(fp).value()});
+    }
+    if (fine_failed) continue;  // the planning unit is incomplete: not sent
     grasp::v1::AnalyzeRequest request =
         api::EncodeAnalyzeRequest(*patch, analysis, grasp::v1::ResultDetail{});
+    api::AddFinePatches(fine, false, &request);
     request.mutable_plan()->set_top_k(options_.top);
     if (options_.position_step_m > 0) {
       request.mutable_plan()->set_position_step_m(options_.position_step_m);
@@ -228,6 +248,7 @@ void ClawAdapter::ScanLoop() {
               {"sequence_id", sequence},
               {"file", *path},
               {"points", patch->size()},
+              {"fine_patches", fine.size()},
               {"t_ms", NowUnixMs()}});
     streamer_->Enqueue(sequence, std::move(request), *path);
   }

@@ -8,18 +8,44 @@
 namespace clawplan::adapter {
 namespace fs = std::filesystem;
 
+namespace {
+
+bool IsScanFile(const fs::path& p) {
+  std::string ext = p.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext == ".pcd" || ext == ".ply" || ext == ".xyz" || ext == ".txt" || ext == ".csv" ||
+         ext == ".asc";
+}
+
+// NAME.fine*.EXT: the stem holds ".fine".
+bool IsFinePatchFile(const fs::path& p) {
+  return p.stem().string().find(".fine") != std::string::npos;
+}
+
+}  // namespace
+
 std::vector<std::string> ListScanFiles(const std::string& dir) {
   std::vector<std::string> files;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(dir, ec)) {
     if (!e.is_regular_file()) continue;
-    std::string ext = e.path().extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (ext == ".pcd" || ext == ".ply" || ext == ".xyz" || ext == ".txt" || ext == ".csv" ||
-        ext == ".asc") {
-      files.push_back(e.path().string());
-    }
+    if (IsScanFile(e.path()) && !IsFinePatchFile(e.path())) files.push_back(e.path().string());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+std::vector<std::string> FinePatchFilesOf(const std::string& path) {
+  const fs::path scan(path);
+  const std::string prefix = scan.stem().string() + ".fine";
+  fs::path dir = scan.parent_path();
+  if (dir.empty()) dir = ".";
+  std::vector<std::string> files;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    if (!e.is_regular_file() || !IsScanFile(e.path())) continue;
+    if (e.path().filename().string().rfind(prefix, 0) == 0) files.push_back(e.path().string());
   }
   std::sort(files.begin(), files.end());
   return files;

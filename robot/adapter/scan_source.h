@@ -7,6 +7,11 @@
 //          also paced at --rate.
 // Next() blocks until the next path is due; nullopt when the source is
 // exhausted (FILE / DIR done, stdin closed) or Close() was called.
+//
+// Fine patches (multi-scale planning, docs/multiscale.md): a scan
+// DIR/NAME.EXT is paired with every scan file DIR/NAME.fine*.* beside it
+// (e.g. wall042.xyz with wall042.fine-upper.xyz), sent with it as one
+// planning unit; such files are never scans of their own in a directory.
 #pragma once
 
 #include <chrono>
@@ -49,7 +54,11 @@ class ScanSource {
   bool closed_ = false;
 };
 
-// Scan files of `dir` in name order.
+// Scan files of `dir` in name order, fine patches (NAME.fine*.*) left out.
 std::vector<std::string> ListScanFiles(const std::string& dir);
+
+// The fine patches paired with the scan at `path` (see above), in name
+// order; none when there are none.
+std::vector<std::string> FinePatchFilesOf(const std::string& path);
 
 }  // namespace clawplan::adapter

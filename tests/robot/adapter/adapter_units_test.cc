@@ -186,6 +186,21 @@ TEST(ScanSourceTest, DirectoryInNameOrderPacedAtTheRate) {
   EXPECT_EQ(source->Next(), std::nullopt);
 }
 
+TEST(ScanSourceTest, FinePatchesPairWithTheirScanAndAreNoScansOfTheirOwn) {
+  test_support::TempDir dir;
+  dir.Write("wall1.xyz", "0 0 0\n");
+  dir.Write("wall1.fine-upper.xyz", "0 0 0\n");
+  dir.Write("wall1.fine-lower.ply", "0 0 0\n");
+  dir.Write("wall1.fine-notes.md", "x\n");
+  dir.Write("wall10.xyz", "0 0 0\n");  // another scan, not a fine patch of wall1
+  EXPECT_EQ(ListScanFiles(dir.path()),
+            (std::vector<std::string>{dir.File("wall1.xyz"), dir.File("wall10.xyz")}));
+  EXPECT_EQ(FinePatchFilesOf(dir.File("wall1.xyz")),
+            (std::vector<std::string>{dir.File("wall1.fine-lower.ply"),
+                                      dir.File("wall1.fine-upper.xyz")}));
+  EXPECT_TRUE(FinePatchFilesOf(dir.File("wall10.xyz")).empty());
+}
+
 TEST(ScanSourceTest, StdinPathsAndErrors) {
   auto s = ScanSource::Create("-", 1000.0);
   ASSERT_TRUE(s.ok());
