@@ -23,6 +23,7 @@
 #include "clawplan/io/scan_reader.h"
 #include "clawplan/synth/synthetic_wall.h"
 #include "robot/adapter/claw_adapter.h"
+#include "robot/driver/register_map.h"
 #include "robot/sim/simulated_claw_driver.h"
 #include "robot/sim/simulated_plant.h"
 #include "support/server_process.h"
@@ -218,7 +219,10 @@ TEST(ClawAdapterRunTest, ScanPlanGraspHoldReleaseThenEndOfInput) {
   feed.Push(R"({"command":"release","other_claws_holding":true})");
   ASSERT_TRUE(events.WaitState("releasing", 5s)) << events.Dump();
   ASSERT_TRUE(events.WaitState("idle", 10s)) << events.Dump();
-  EXPECT_LE(MinPressure(plant), 20.0);
+  // Idle once every reading is <= 20 kPa; a reading is the pressure rounded
+  // to the register's 0.1 kPa (register_map.h), so the plant may sit up to
+  // half a count above it (20.0117 kPa was seen).
+  EXPECT_LE(MinPressure(plant), 20.0 + 0.5 * claw::registers::kPressureKpaPerCount);
 
   feed.Close();
   run.join();  // Run returned: its threads are joined
