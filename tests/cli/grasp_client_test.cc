@@ -423,6 +423,36 @@ TEST_F(GraspClientTest, PlanReturnsInfeasiblePosesAndTakesMinSeparationZero) {
   EXPECT_EQ(Exec("plan " + wall + flags + " --min-separation -1").exit_code, 2);
 }
 
+// The footprint flags: plan's --footprint / --coverage-cell, analyze's
+// --occupancy-cell; bad values are usage errors naming the flag.
+TEST_F(GraspClientTest, FootprintFlagsAreCheckedAndReported) {
+  const std::string wall = dir_.Write("flat.xyz", FlatWallXyz());
+  const std::string claw = dir_.Write("claw.json", kSmallClawJson);
+  const std::string json = dir_.File("footprint.json");
+  const std::string flags = " --local --units um --threads 2 --step 4um --claw " + claw;
+  CommandRun r = Exec("plan " + wall + flags + " --footprint bbox --json " + json);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(ReadFile(json))["summary"]["footprint"], "bounding_box");
+  r = Exec("plan " + wall + flags + " --coverage-cell 8um --json " + json);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json doc = nlohmann::json::parse(ReadFile(json));
+  EXPECT_EQ(doc["summary"]["footprint"], "occupancy");
+  EXPECT_NEAR(doc["summary"]["occupancy_cell_m"].get<double>(), 8e-6, 1e-12);
+  r = Exec("plan " + wall + flags + " --footprint holes");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--footprint: expected occupancy or bbox"), std::string::npos) << r.err;
+  r = Exec("plan " + wall + flags + " --coverage-cell 0");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--coverage-cell must be > 0"), std::string::npos) << r.err;
+  r = Exec("plan " + wall + flags + " --occupancy-cell 8um");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--occupancy-cell is not a plan flag"), std::string::npos) << r.err;
+  r = Exec("analyze " + wall + " --local --units um --occupancy-cell 0");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--occupancy-cell must be > 0"), std::string::npos) << r.err;
+  EXPECT_EQ(Exec("analyze " + wall + " --local --units um --occupancy-cell 8um").exit_code, 0);
+}
+
 TEST_F(GraspClientTest, PlanRejectsABadClawFileNamingFileAndKey) {
   const std::string wall = dir_.Write("bands.xyz", TwoBandWallXyz(20, 14e-6, -14e-6));
   const std::string typo = dir_.Write("typo.json", R"({"strok_m": 4e-5})");
