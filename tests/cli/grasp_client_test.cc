@@ -16,6 +16,7 @@
 #include "clawplan/io/scan_reader.h"
 #include "clawplan/pipeline/analysis.h"
 #include "clawplan/synth/synthetic_wall.h"
+#include "cli/multiscale_plan_inputs.h"
 #include "core/claw/claw_test_walls.h"
 #include "support/command_run.h"
 #include "support/temp_dir.h"
@@ -494,24 +495,9 @@ TEST_F(GraspClientTest, PlanPrintClawParsesBack) {
 
 // --- plan --fine-patch: multi-scale plans ---
 
-// `patch` as XYZ text in micrometres (17 digits).
-std::string XyzMicrometres(const PointPatch& patch) {
-  std::ostringstream s;
-  s.precision(17);
-  for (const auto& p : patch.points) {
-    const Eigen::Vector3d a = patch.origin + p;
-    s << a.x() * 1e6 << " " << a.y() * 1e6 << " " << a.z() * 1e6 << "\n";
-  }
-  return s.str();
-}
+using test_support::XyzMicrometres;
 
-// SmallClaw with a 60 µm stroke, the claw of the multi-scale planner tests.
-std::string SmallClaw60Json() {
-  std::string json = kSmallClawJson;
-  const std::string stroke = "\"stroke_m\": 4e-5";
-  json.replace(json.find(stroke), stroke.size(), "\"stroke_m\": 6e-5");
-  return json;
-}
+using test_support::kSmallClaw60Json;
 
 constexpr char kMultiScaleFlags[] =
     " --local --units um --threads 2 --top 12 --min-separation 0 --return-infeasible";
@@ -523,7 +509,7 @@ TEST_F(GraspClientTest, PlanWithAFinePatchReportsItAndTheHooksSources) {
       dir_.Write("coarse.xyz", XyzMicrometres(claw_test_walls::FlatClawScale(43, 24e-6)));
   const std::string fine =
       dir_.Write("texture.xyz", XyzMicrometres(claw_test_walls::FineTexture(22)));
-  const std::string claw = dir_.Write("claw.json", SmallClaw60Json());
+  const std::string claw = dir_.Write("claw.json", kSmallClaw60Json);
   const std::string json = dir_.File("plan.json");
   const CommandRun r = Exec("plan " + wall + kMultiScaleFlags + " --claw " + claw +
                             " --fine-patch " + fine + " --json " + json);

@@ -19,6 +19,7 @@
 #include "clawplan/units.h"
 #include "cli/remote_analyze.h"
 #include "client/unused_loopback_address.h"
+#include "cli/multiscale_plan_inputs.h"
 #include "core/claw/claw_test_walls.h"
 #include "support/command_run.h"
 #include "support/server_process.h"
@@ -223,28 +224,9 @@ TEST_F(RemoteCliTest, AnalyzeServerErrorsAreOneLineWithExitCodes) {
   }
 }
 
-// `patch` as XYZ text in micrometres (17 digits).
-std::string XyzMicrometres(const PointPatch& patch) {
-  std::ostringstream s;
-  s.precision(17);
-  for (const auto& p : patch.points) {
-    const Eigen::Vector3d a = patch.origin + p;
-    s << a.x() * 1e6 << " " << a.y() * 1e6 << " " << a.z() * 1e6 << "\n";
-  }
-  return s.str();
-}
+using test_support::XyzMicrometres;
 
-// tests/core/claw/claw_test_walls.h's SmallClaw with a 60 µm stroke.
-constexpr char kSmallClaw60Json[] = R"({
-  "hook_tip_radius_m": 1e-5,
-  "stroke_m": 6e-5,
-  "arms": {
-    "upper": {"offset_m": [0, 8e-5], "hook_count": 3, "hook_spacing_m": 2.4e-5},
-    "lower": {"offset_m": [0, -8e-5], "hook_count": 3, "hook_spacing_m": 2.4e-5},
-    "left": {"offset_m": [-8e-5, 0], "hook_count": 3, "hook_spacing_m": 2.4e-5},
-    "right": {"offset_m": [8e-5, 0], "hook_count": 3, "hook_spacing_m": 2.4e-5}
-  }
-})";
+using test_support::kSmallClaw60Json;
 
 // plan --fine-patch --server (PlanGrasp, decoded back with DecodePosePlan)
 // prints what --local prints: the multi-scale scene of
