@@ -7,6 +7,7 @@
 
 #include "claw_test_walls.h"
 #include "clawplan/claw/pose_planner.h"
+#include "clawplan/discriminator/discriminator_3d.h"
 #include "clawplan/discriminator/occupancy_grid.h"
 #include "clawplan/synth/synthetic_wall.h"
 
@@ -69,6 +70,16 @@ TEST(PlannerFootprint, NoHookCatchesOverAHoleWithTheOccupancyFootprint) {
   EXPECT_GT(occ->summary.occupancy_cell_m, 0);
   EXPECT_GT(occ->summary.footprint_dropped_contacts, 0u);
   EXPECT_EQ(bbox->summary.footprint_dropped_contacts, 0u);
+  // The planner filters the bounding-box contacts; what it keeps is what
+  // FindContacts with the occupancy footprint of the same cell finds.
+  DiscriminatorOptions d;
+  d.hook_radius_m = claw.hook_tip_radius_m;
+  d.theta_min_rad = claw.theta_min_rad;
+  d.occupancy_cell_m = occ->summary.occupancy_cell_m;
+  Result<ContactSet> direct = FindContacts(holed, d);
+  ASSERT_TRUE(direct.ok());
+  EXPECT_EQ(occ->summary.contacts, direct->contacts.size());
+  EXPECT_EQ(bbox->summary.contacts, occ->summary.contacts + occ->summary.footprint_dropped_contacts);
   Result<OccupancyGrid> grid = OccupancyGrid::Build(holed, occ->summary.occupancy_cell_m);
   ASSERT_TRUE(grid.ok());
   const double r = claw.hook_tip_radius_m * (1 - 1e-9);
