@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <functional>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -335,12 +336,23 @@ TEST(ServiceAnalyze, DeadlineStopsTheWorkPromptly) {
     ASSERT_GE(cpu0, 0);
     EXPECT_LE(cpu1 - cpu0, 0.3) << "the server kept working after the deadline";
   }
-  // The analysis that had started noticed the deadline itself.
+  // The analysis that had started stopped part-way and logged it. Which of
+  // the two the server saw first is a race it cannot control: its own
+  // deadline (DEADLINE_EXCEEDED) or the client's cancellation when the
+  // client's deadline fired (CANCELLED). The header carries the remaining
+  // time rounded up and the server counts from when the headers arrived, so
+  // on a loaded machine the client's clock can run out first.
   EXPECT_TRUE(WaitForLogs(
       server,
       [](const std::string& logs) {
-        return logs.find("rpc=Analyze") != std::string::npos &&
-               logs.find("status=DEADLINE_EXCEEDED") != std::string::npos;
+        std::istringstream lines(logs);
+        for (std::string line; std::getline(lines, line);) {
+          if (line.find("rpc=Analyze") == std::string::npos) continue;
+          const bool stopped = line.find("status=DEADLINE_EXCEEDED") != std::string::npos ||
+                               line.find("status=CANCELLED") != std::string::npos;
+          if (stopped && line.find("cancelled during") != std::string::npos) return true;
+        }
+        return false;
       },
       seconds(3)))
       << server.Logs();
