@@ -59,6 +59,7 @@ clawplan_core_library(multiscale
 clawplan_core_library(claw
   SOURCES claw/claw_model.cc claw/holding_force.cc claw/hook_sweep.cc claw/multiscale_hooks.cc
           claw/pose_coverage.cc claw/pose_evaluation.cc claw/pose_planner.cc claw/pose_ranking.cc
+          claw/steep_contacts.cc
   DEPENDS multiscale discriminator patch base EXTERNAL Threads::Threads)
 # Claw model files (JSON): its own library so that the rest of the core does
 # not depend on a JSON library.

@@ -12,6 +12,7 @@
 #include "claw/pose_coverage.h"
 #include "claw/pose_evaluation.h"
 #include "claw/pose_ranking.h"
+#include "claw/steep_contacts.h"
 #include "clawplan/discriminator/discriminator_3d.h"
 #include "clawplan/discriminator/discriminator_options.h"
 #include "clawplan/discriminator/occupancy_grid.h"
@@ -114,6 +115,9 @@ Status IndexGrasps(PointsView points, const ContactSet& contacts, const PosePlan
                    PoseSearch& search, PosePlannerSummary& sum, GraspableByClaw& graspable) {
   graspable = {false, false};
   search.index.resize(search.yaws.size());
+  const auto filter_start = Clock::now();
+  const ContactSet steep = SteepContacts(contacts, search.claw.theta_min_rad);
+  sum.grasp_s += Since(filter_start);
   for (std::size_t y = 0; y < search.yaws.size(); ++y) {
     if (options.should_stop && options.should_stop()) return Cancelled("pose planning cancelled");
     const double c = std::cos(search.yaws[y]), s = std::sin(search.yaws[y]);
@@ -122,7 +126,7 @@ Status IndexGrasps(PointsView points, const ContactSet& contacts, const PosePlan
                                s * search.drag[k].x() + c * search.drag[k].y());
       const auto t = Clock::now();
       const DirectionResult g =
-          EvaluateGrasp(contacts, points.size(), Eigen::Vector3d(dw.x(), dw.y(), 0),
+          EvaluateGrasp(steep, points.size(), Eigen::Vector3d(dw.x(), dw.y(), 0),
                         search.claw.theta_min_rad, options.num_threads);
       sum.grasp_s += Since(t);
       if (k < 2 && !g.graspable_triangles.empty()) graspable[k] = true;
@@ -387,12 +391,13 @@ Status BuildMultiScale(PointsView claw_scale, const std::vector<FinePatch>& patc
   for (std::size_t i = 0; i < patches.size(); ++i) {
     MultiScaleSearch::Patch& patch = multi.patches[i];
     patch.index.resize(search.yaws.size());
+    const ContactSet steep = SteepContacts(contacts[i], claw.theta_min_rad);
     for (std::size_t y = 0; y < search.yaws.size(); ++y) {
       if (options.should_stop && options.should_stop()) return Cancelled("pose planning cancelled");
       for (int k = 0; k < kSecondaryClawCount; ++k) {
         const Eigen::Vector2d& dw = search.index[y][k].drag();
         const DirectionResult g =
-            EvaluateGrasp(contacts[i], patches[i].points.size(), Eigen::Vector3d(dw.x(), dw.y(), 0),
+            EvaluateGrasp(steep, patches[i].points.size(), Eigen::Vector3d(dw.x(), dw.y(), 0),
                           claw.theta_min_rad, options.num_threads);
         patch.index[y][k] = HookSweepIndex(g, dw, search.tol);
       }

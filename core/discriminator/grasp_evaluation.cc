@@ -29,11 +29,24 @@ DirectionResult EvaluateGrasp(const ContactSet& set, std::size_t point_count,
   bounds.push_back(contacts.size());
   const std::size_t ranges = bounds.size() - 1;
   std::vector<std::vector<GraspableTriangle>> partial(ranges);
+  // The spec's test is pi/2 - acos(n.(-d)) >= theta_min. acos is the
+  // costly part and most contacts fail by a wide margin, so a contact whose
+  // cosine lies clearly below cos(pi/2 - theta_min) is rejected without it.
+  // The margin (1e-9 in the cosine, ~1e-9 rad or more in the angle) is far
+  // beyond the rounding of either side, so every contact still gets the
+  // literal test's answer.
+  // (Only for theta_min in [0, pi/2), where the cosine is monotonic in the
+  // angle; any other value takes the literal test alone.)
+  const bool prefilter = theta_min_rad >= 0 && theta_min_rad < std::numbers::pi / 2;
+  const double reject_below =
+      prefilter ? std::cos(std::numbers::pi / 2 - theta_min_rad) - 1e-9 : -INFINITY;
   ParallelChunks(ranges, EffectiveThreads(num_threads, ranges), nullptr, [&](std::size_t k, int) {
     std::vector<GraspableTriangle>& out = partial[k];
     for (std::size_t i = bounds[k]; i < bounds[k + 1]; ++i) {
       const Contact& c = contacts[i];
-      const double theta = std::acos(std::clamp(c.normal.dot(minus_d), -1.0, 1.0));
+      const double cosine = c.normal.dot(minus_d);
+      if (cosine < reject_below) continue;
+      const double theta = std::acos(std::clamp(cosine, -1.0, 1.0));
       if (!(std::numbers::pi / 2 - theta >= theta_min_rad)) continue;
       if (!out.empty() && out.back().triangle == c.triangle) {
         if (theta < out.back().theta_rad) {

@@ -336,6 +336,9 @@ Result<CatchModel> CatchModel::Build(std::span<const FinePatchSample> patches,
   // Eq. 1: self-locking iff theta < pi/2 + atan(mu) - alpha.
   const double theta_lock =
       kPi / 2 + std::atan(options.friction_coefficient) - options.grasp_force_angle_rad;
+  // cos and sin of theta_lock, hoisted out of the per-target loop.
+  const double cos_lock = std::cos(theta_lock);
+  const double sin_lock = std::sqrt(1 - cos_lock * cos_lock);
   const double w = model.lane_width_;
 
   const BinTangents tangents(max_slope, step, bins);
@@ -414,9 +417,8 @@ Result<CatchModel> CatchModel::Build(std::span<const FinePatchSample> patches,
             lt.lock_lo = lt.grasp_lo;
             lt.lock_hi = lt.grasp_hi;
           } else if (theta_lock > 0) {
-            const double c = std::cos(theta_lock);
-            lt.lock_lo = std::max(lt.grasp_lo,
-                                  tangents.FirstAbove(tan_local + c * lift / std::sqrt(1 - c * c) - gd));
+            lt.lock_lo = std::max(
+                lt.grasp_lo, tangents.FirstAbove(tan_local + cos_lock * lift / sin_lock - gd));
             lt.lock_hi = bins - 1;
           }
         } else {
