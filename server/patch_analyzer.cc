@@ -27,6 +27,26 @@ Status Prefixed(const Status& status, const std::string& prefix) {
   return Status(status.code(), prefix + status.message());
 }
 
+// A planner error that names fine patches by their field ("fine_patches[i]
+// ('name')", possibly two of them: overlapping patches) with every such
+// field under `prefix`, so that both read as paths in the request.
+Status PrefixFinePatchFields(const Status& status, const std::string& prefix) {
+  if (status.ok() || prefix.empty() || status.message().rfind("fine_patches[", 0) != 0) {
+    return status;
+  }
+  const std::string field = "fine_patches[";
+  std::string message;
+  const std::string& in = status.message();
+  for (std::size_t at = 0;;) {
+    const std::size_t next = in.find(field, at);
+    message.append(in, at, next == std::string::npos ? std::string::npos : next - at);
+    if (next == std::string::npos) break;
+    message += prefix + field;
+    at = next + field.size();
+  }
+  return Status(status.code(), message);
+}
+
 }  // namespace
 
 Status PatchAnalyzer::Analyze(const grasp::v1::AnalyzeRequest& request, CallCancellation& cancel,
@@ -154,9 +174,7 @@ Status PatchAnalyzer::Run(const grasp::v1::AnalyzeRequest& request,
     if (!planned.ok()) {
       r.analysis_s = SecondsSince(start);
       // The planner names a bad fine patch by its field in the request.
-      Status st = planned.status();
-      if (st.message().rfind("fine_patches[", 0) == 0) st = Prefixed(st, analysis_prefix);
-      return cancel.Explain(st);
+      return cancel.Explain(PrefixFinePatchFields(planned.status(), analysis_prefix));
     }
     plan = std::move(planned).value();
   }

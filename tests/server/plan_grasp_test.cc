@@ -531,7 +531,7 @@ TEST(PlanGraspTest, BadFinePatchesAreInvalidArgumentNamingThePatchAndField) {
                "not inside the claw-scale scan");
   expect_error(request_with({{"a", claw_test_walls::FineTexture(24, 40)},
                              {"b", claw_test_walls::FineTexture(25, 40)}}),
-               "analysis.fine_patches[1] ('b'): points overlap fine_patches[0] ('a')");
+               "analysis.fine_patches[1] ('b'): points overlap analysis.fine_patches[0] ('a')");
   // 24 µm spacing with 10 µm tips: no two points within 2 r.
   expect_error(request_with({{"coarse", claw_test_walls::FlatClawScale(9, 24e-6)}}),
                "analysis.fine_patches[0] ('coarse'): points: no two points lie within 2 r");
