@@ -153,7 +153,7 @@ struct PlanInputs {
   PointPatch analysed;                     // --svg only (remote: asked for)
   std::vector<DirectionPoints> graspable;  // --svg only, per drag direction
   std::vector<NamedFinePatch> fine_patches;          // placed in the analysed frame
-  std::vector<std::vector<DirectionPoints>> fine_graspable;  // --svg, local only
+  std::vector<std::vector<DirectionPoints>> fine_graspable;  // --svg
 };
 
 Json FinePatchesJson(const PlanInputs& in) {
@@ -546,15 +546,29 @@ Result<PosePlan> PlanOnServer(const flags::FlagParser& flags, const PointPatch& 
       in.graspable.push_back({{d.direction().x(), d.direction().y(), d.direction().z()},
                               {d.graspable_point_indices().begin(), d.graspable_point_indices().end()}});
     }
-    // The fine patches in the analysed frame, for the drawing (the server
-    // placed its own copies the same way).
+    // The fine patches in the analysed frame, for the drawing: placed as
+    // the server placed its own copies, with the wall frame it reports
+    // (exact doubles on the wire, so the same points).
     AnalysisReport placed;
     placed.analysed.origin = in.analysed.origin;
     if (a.has_wall_frame()) {
-      return Status(StatusCode::kUnimplemented,
-                    "--svg with --fine-patch and --wall-frame over --server: use --local");
+      const grasp::v1::WallFrame& f = a.wall_frame();
+      WallFrame frame;
+      frame.rotation.row(0) << f.x_axis().x(), f.x_axis().y(), f.x_axis().z();
+      frame.rotation.row(1) << f.y_axis().x(), f.y_axis().y(), f.y_axis().z();
+      frame.rotation.row(2) << f.z_axis().x(), f.z_axis().y(), f.z_axis().z();
+      frame.origin = {f.origin_m().x(), f.origin_m().y(), f.origin_m().z()};
+      placed.wall_frame = frame;
     }
     CLAWPLAN_RETURN_IF_ERROR(PlaceFinePatches(placed, in.fine_patches));
+    // The server does not send the patches' graspable points (the plan's
+    // catches are in the answer): the insets' graspable ground is found
+    // here, with the same discriminator and options.
+    for (const NamedFinePatch& fp : in.fine_patches) {
+      Result<std::vector<DirectionPoints>> g = FineGraspable(fp.patch, claw, analysis);
+      if (!g.ok()) return g.status();
+      in.fine_graspable.push_back(std::move(*g));
+    }
   }
   return plan;
 }

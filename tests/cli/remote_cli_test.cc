@@ -292,6 +292,35 @@ TEST_F(RemoteCliTest, PlanWithAFinePatchOverServerPrintsWhatLocalPrints) {
               HasSubstr("analysis.fine_patches[0] ('" + far.string() + "'): points: x-y box"));
 }
 
+// The plan picture over --server is --local's, fine-patch insets with
+// their graspable ground included, with and without the wall frame.
+class RemotePlanSvgTest : public RemoteCliTest, public ::testing::WithParamInterface<const char*> {};
+
+TEST_P(RemotePlanSvgTest, PlanSvgWithAFinePatchEqualsLocal) {
+  const fs::path wall = dir_.File("coarse.xyz");
+  std::ofstream(wall) << XyzMicrometres(claw_test_walls::FlatClawScale(43, 24e-6));
+  const fs::path fine = dir_.File("texture.xyz");
+  std::ofstream(fine) << XyzMicrometres(claw_test_walls::FineTexture(22));
+  const fs::path claw = dir_.File("claw.json");
+  std::ofstream(claw) << kSmallClaw60Json;
+  const std::string flags = std::string(" --units um --threads 2 --top 3 --claw ") +
+                            claw.string() + " --fine-patch " + fine.string() + " " + GetParam();
+  const CommandRun local =
+      Exec("plan " + wall.string() + " --local" + flags + " --svg " + dir_.File("local.svg"));
+  ASSERT_EQ(local.exit_code, 0) << local.err;
+  const CommandRun remote = Exec("plan " + wall.string() + " --server " + address() + flags +
+                                 " --svg " + dir_.File("remote.svg"));
+  ASSERT_EQ(remote.exit_code, 0) << remote.err;
+  const std::string l = ReadFile(dir_.File("local.svg"));
+  // The inset shows the patch's graspable ground (not only its heights).
+  EXPECT_THAT(l, HasSubstr("class=\"fine-patch-inset\""));
+  EXPECT_THAT(l, HasSubstr("class=\"inset-markers-0\""));
+  EXPECT_EQ(ReadFile(dir_.File("remote.svg")), l);
+}
+
+INSTANTIATE_TEST_SUITE_P(Frames, RemotePlanSvgTest,
+                         ::testing::Values("", "--wall-frame --up 0,1,0"));
+
 TEST_F(RemoteCliTest, InfoAndHealthExitCodes) {
   CommandRun r = Exec("info --server " + address());
   ASSERT_EQ(r.exit_code, 0) << r.err;
