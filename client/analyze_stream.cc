@@ -23,6 +23,10 @@ Status StreamClosed() {
 
 Status PatchStatus(const grasp::v1::PatchResult& result) {
   if (result.status_code() == 0) return Status::Ok();
+  // A server that sends the details: their RetryInfo too.
+  if (result.has_status() && result.status().code() == result.status_code()) {
+    return api::FromRpcStatus(result.status());
+  }
   return api::FromGrpcStatus(
       grpc::Status(static_cast<grpc::StatusCode>(result.status_code()), result.status_message()));
 }

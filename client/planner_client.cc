@@ -158,9 +158,12 @@ Status PlannerClient::CallWithRetries(
     const grpc::Status grpc_status = attempt_rpc(context);
     if (grpc_status.ok()) return Status::Ok();
     Status status = api::FromGrpcStatus(grpc_status);
-    if (!IsRetryable(status.code()) || attempt >= options_.max_attempts) return status;
+    if (!IsRetryable(status) || attempt >= options_.max_attempts) return status;
 
-    std::chrono::milliseconds delay = BackoffDelay(attempt, options_, UnitRandom());
+    // The server's advice (RetryInfo; the pushback trailer below wins) when
+    // it gave one, else our own backoff.
+    std::chrono::milliseconds delay = status.retry_after().value_or(
+        BackoffDelay(attempt, options_, UnitRandom()));
     const auto& trailers = context.GetServerTrailingMetadata();
     if (auto it = trailers.find(kPushbackKey); it != trailers.end()) {
       const std::string text(it->second.data(), it->second.size());

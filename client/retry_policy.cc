@@ -6,8 +6,9 @@
 
 namespace clawplan::client {
 
-bool IsRetryable(StatusCode code) {
-  return code == StatusCode::kUnavailable || code == StatusCode::kResourceExhausted;
+bool IsRetryable(const Status& status) {
+  return status.code() == StatusCode::kUnavailable ||
+         (status.code() == StatusCode::kResourceExhausted && status.retry_after().has_value());
 }
 
 std::chrono::milliseconds BackoffDelay(int retry, const ClientOptions& options,

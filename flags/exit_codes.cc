@@ -14,7 +14,8 @@ int ExitCodeFor(const Status& status, bool input_error) {
     case StatusCode::kOutOfRange:
       return kExitUsage;
     case StatusCode::kResourceExhausted:
-      return kExitLimit;
+      // With retry advice it is a server that stayed busy, not a limit.
+      return status.retry_after() ? kExitUnavailable : kExitLimit;
     case StatusCode::kCancelled:
     case StatusCode::kDeadlineExceeded:
       return kExitInterrupted;

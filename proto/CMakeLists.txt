@@ -7,7 +7,8 @@
 find_package(Protobuf REQUIRED)
 find_package(gRPC CONFIG REQUIRED)
 
-add_library(clawplan_proto STATIC grasp/v1/grasp.proto)
+add_library(clawplan_proto STATIC grasp/v1/grasp.proto google/rpc/status.proto
+                                  google/rpc/error_details.proto)
 target_link_libraries(clawplan_proto PUBLIC protobuf::libprotobuf gRPC::grpc++)
 target_include_directories(clawplan_proto PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}>

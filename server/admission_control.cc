@@ -64,7 +64,8 @@ Result<AdmissionControl::Slot> AdmissionControl::Acquire(
     return ResourceExhausted("server busy: " + std::to_string(running_) + " analyses running and " +
                              std::to_string(waiters_.size()) + " waiting (--workers " +
                              std::to_string(workers_) + ", --queue " + std::to_string(queue_) +
-                             "); retry later");
+                             "); retry later")
+        .WithRetryAfter(kBusyRetryAfter);
   }
   Waiter self;
   const auto me = waiters_.insert(waiters_.end(), &self);

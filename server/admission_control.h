@@ -2,11 +2,13 @@
 //
 // At most `workers` analyses hold a slot at once and at most `queue`
 // requests wait for one, first come first served. A request arriving when
-// both are full is refused at once (RESOURCE_EXHAUSTED), so a flood costs
-// the server no more than workers + queue requests' memory and never delays
-// the answers to the others. Thread-safe.
+// both are full is refused at once (RESOURCE_EXHAUSTED with retry_after
+// kBusyRetryAfter: RetryInfo on the wire), so a flood costs the server no
+// more than workers + queue requests' memory and never delays the answers
+// to the others. Thread-safe.
 #pragma once
 
+#include <chrono>
 #include <condition_variable>
 #include <cstddef>
 #include <functional>
@@ -16,6 +18,12 @@
 #include "clawplan/status.h"
 
 namespace clawplan::service {
+
+// The wait a refused request is advised (RetryInfo, grpc-retry-pushback-ms)
+// before it tries again: the client library's first backoff, long enough
+// for a loaded server's queue to move on small patches, short against a
+// large analysis's seconds (the client's own backoff grows from there).
+inline constexpr std::chrono::milliseconds kBusyRetryAfter{100};
 
 class AdmissionControl {
  public:

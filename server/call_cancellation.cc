@@ -42,7 +42,8 @@ Status CallCancellation::Explain(const Status& status) const {
     return Status(StatusCode::kDeadlineExceeded, "deadline exceeded: " + status.message());
   }
   if (server_stopping_ != nullptr && server_stopping_->load(std::memory_order_relaxed)) {
-    return Status(StatusCode::kUnavailable, "server shutting down: " + status.message());
+    return Status(StatusCode::kUnavailable, "server shutting down: " + status.message())
+        .WithRetryAfter(kShutdownRetryAfter);
   }
   return status;
 }

@@ -19,6 +19,11 @@
 
 namespace clawplan::service {
 
+// The wait advised to a call cut short by the server's shutdown before it
+// tries again (another replica behind the same address, or this one
+// restarted).
+inline constexpr std::chrono::milliseconds kShutdownRetryAfter{200};
+
 class CallCancellation {
  public:
   // `context` must outlive this object. `server_stopping` (optional) is a
@@ -33,8 +38,8 @@ class CallCancellation {
 
   // `status` with a core CANCELLED turned into what the client should see:
   // DEADLINE_EXCEEDED ("deadline exceeded ...") when the deadline passed,
-  // UNAVAILABLE when the server is stopping, else CANCELLED. Other
-  // statuses are returned unchanged.
+  // UNAVAILABLE with retry_after kShutdownRetryAfter when the server is
+  // stopping, else CANCELLED. Other statuses are returned unchanged.
   Status Explain(const Status& status) const;
 
  private:

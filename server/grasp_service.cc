@@ -27,6 +27,24 @@ double SecondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+// The wire status of a call's outcome (api::ToGrpcStatus, its field named
+// in `request`), with the grpc-retry-pushback-ms trailer when the server
+// advises a retry (busy, shutting down).
+grpc::Status Answer(grpc::ServerContext* context, const Status& status,
+                    const api::RequestTypes& request) {
+  if (status.retry_after()) {
+    context->AddTrailingMetadata("grpc-retry-pushback-ms",
+                                 std::to_string(status.retry_after()->count()));
+  }
+  return api::ToGrpcStatus(status, request);
+}
+
+const api::RequestTypes& StreamRequestTypes() {
+  static const api::RequestTypes types = {grasp::v1::PatchChunk::descriptor(),
+                                          grasp::v1::AnalyzeRequest::descriptor()};
+  return types;
+}
+
 }  // namespace
 
 const char* ServerVersion() { return CLAWPLAN_VERSION; }
@@ -50,7 +68,8 @@ grpc::Status GraspService::Analyze(grpc::ServerContext* context,
   grpc::Status status = auth_->Check(*context);
   if (status.ok()) {
     CallCancellation cancel(context, stopping_);
-    status = api::ToGrpcStatus(analyzer_.Analyze(*request, cancel, response, &record));
+    status = Answer(context, analyzer_.Analyze(*request, cancel, response, &record),
+                    {grasp::v1::AnalyzeRequest::descriptor()});
   }
   if (!status.ok()) response->Clear();
   record.status = status;
@@ -69,7 +88,8 @@ grpc::Status GraspService::PlanGrasp(grpc::ServerContext* context,
   grpc::Status status = auth_->Check(*context);
   if (status.ok()) {
     CallCancellation cancel(context, stopping_);
-    status = api::ToGrpcStatus(analyzer_.PlanGrasp(*request, cancel, response, &record));
+    status = Answer(context, analyzer_.PlanGrasp(*request, cancel, response, &record),
+                    {grasp::v1::PlanGraspRequest::descriptor()});
   }
   if (!status.ok()) response->Clear();
   record.status = status;
@@ -144,7 +164,7 @@ grpc::Status GraspService::StreamAnalyze(
       status = analyzer_.Analyze(patch->request, cancel, result.mutable_response(), &record);
     }
     patch.reset();  // free the points before writing the answer
-    const grpc::Status wire = api::ToGrpcStatus(status);
+    const grpc::Status wire = api::ToGrpcStatus(status, StreamRequestTypes());
     record.status = wire;
     record.total_s = SecondsSince(patch_start);
     LogCallRecord(record);
@@ -154,6 +174,7 @@ grpc::Status GraspService::StreamAnalyze(
       result.clear_response();
       result.set_status_code(static_cast<int>(wire.error_code()));
       result.set_status_message(wire.error_message());
+      *result.mutable_status() = api::ToRpcStatus(status, StreamRequestTypes());
     }
     if (cancel.ShouldStop()) {  // the client is gone or out of time
       end = cancel.Explain(Cancelled("the stream was stopped"));
@@ -173,7 +194,7 @@ grpc::Status GraspService::StreamAnalyze(
   pending.Close();
   reader.join();
 
-  summary.status = api::ToGrpcStatus(end);
+  summary.status = Answer(context, end, {});
   summary.total_s = SecondsSince(start);
   summary.extra = "patches=" + std::to_string(patches) + " failed=" + std::to_string(failed);
   LogCallRecord(summary);

@@ -132,6 +132,88 @@ TEST(PlannerClientRetryTest, InvalidArgumentIsNotRetried) {
   EXPECT_EQ(client->stats().attempts, 1u);
 }
 
+// A cloud beyond the server's max_points is a limit (FAILED_PRECONDITION),
+// not a busy server: sent once, however many attempts are allowed.
+TEST(PlannerClientRetryTest, OversizedCloudIsSentOnce) {
+  ServerProcess server(GRASP_SERVER, {"--workers", "1", "--max-points", "100"});
+  ASSERT_SERVER(server);
+  ClientOptions o = OptionsFor(server.address());
+  o.max_attempts = 4;
+  o.initial_backoff = milliseconds(1);
+  auto client = MustConnect(o);
+  ASSERT_NE(client, nullptr);
+  auto r = client->Analyze(AnalyzeRequestFor(RoughWall(20, 20, 3)));
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.status().code(), StatusCode::kResourceExhausted);  // as --local says
+  EXPECT_FALSE(r.status().retry_after());
+  EXPECT_EQ(r.status().message().rfind("cloud: 400 points", 0), 0u) << r.status().message();
+  EXPECT_EQ(client->stats().attempts, 1u);
+  // The server saw one request, and said why it refused it.
+  const auto until = Clock::now() + std::chrono::seconds(10);
+  while (server.Logs().find("rpc=Analyze") == std::string::npos && Clock::now() < until) {
+    std::this_thread::sleep_for(milliseconds(20));
+  }
+  const std::string logs = server.Logs();
+  std::size_t calls = 0;
+  for (std::size_t at = logs.find("rpc=Analyze"); at != std::string::npos;
+       at = logs.find("rpc=Analyze", at + 1)) {
+    ++calls;
+  }
+  EXPECT_EQ(calls, 1u) << logs;
+  EXPECT_NE(logs.find("status=FAILED_PRECONDITION"), std::string::npos) << logs;
+}
+
+// A busy server's refusal says when to come back (100 ms pushback) and the
+// client waits that long before each retry, even with no backoff of its own.
+TEST(PlannerClientRetryTest, BusyRefusalsArePushedBackAndTheClientWaits) {
+  ServerProcess server(GRASP_SERVER,
+                       {"--workers", "1", "--queue", "0", "--threads-per-request", "1"});
+  ASSERT_SERVER(server);
+  // Occupies the only worker for seconds.
+  std::thread occupant([&] {
+    ClientOptions o = OptionsFor(server.address());
+    o.max_attempts = 1;
+    auto client = PlannerClient::Connect(o);
+    if (client.ok()) (void)(*client)->Analyze(AnalyzeRequestFor(RoughWall(700, 700, 3)));
+  });
+  const grasp::v1::AnalyzeRequest small = AnalyzeRequestFor(RoughWall(10, 10, 3));
+  ClientOptions probe_options = OptionsFor(server.address());
+  probe_options.max_attempts = 1;
+  auto probe = MustConnect(probe_options);
+  ASSERT_NE(probe, nullptr);
+  bool busy = false;
+  for (const auto until = Clock::now() + std::chrono::seconds(20); !busy && Clock::now() < until;) {
+    auto r = probe->Analyze(small);
+    busy = !r.ok() && r.status().code() == StatusCode::kResourceExhausted;
+    if (busy) {
+      EXPECT_EQ(r.status().retry_after(), milliseconds(100));
+    } else {
+      std::this_thread::sleep_for(milliseconds(5));
+    }
+  }
+  ASSERT_TRUE(busy) << "the occupant never filled the server";
+
+  ClientOptions o = OptionsFor(server.address());
+  o.max_attempts = 3;
+  o.initial_backoff = milliseconds(0);  // only the server's pushback can delay a retry
+  o.max_backoff = milliseconds(0);
+  o.jitter = 0;
+  auto client = MustConnect(o);
+  ASSERT_NE(client, nullptr);
+  const auto start = Clock::now();
+  auto r = client->Analyze(small);
+  const double elapsed = SecondsSince(start);
+  const ClientStats stats = client->stats();
+  EXPECT_GE(stats.attempts, 2u) << r.status().ToString();
+  EXPECT_EQ(stats.retries_resource_exhausted, stats.attempts - 1);
+  EXPECT_GE(elapsed, 0.1 * static_cast<double>(stats.attempts - 1) - 0.005);
+  if (!r.ok()) {
+    EXPECT_EQ(r.status().code(), StatusCode::kResourceExhausted);
+    EXPECT_TRUE(r.status().retry_after());
+  }
+  occupant.join();
+}
+
 TEST(PlannerClientRetryTest, FullQueueIsRetriedUntilEveryRequestSucceeds) {
   ServerProcess server(GRASP_SERVER, {"--workers", "1", "--queue", "0"});
   ASSERT_SERVER(server);

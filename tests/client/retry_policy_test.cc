@@ -10,14 +10,18 @@ namespace {
 
 using std::chrono::milliseconds;
 
-TEST(RetryPolicyTest, OnlyUnavailableAndResourceExhaustedAreRetried) {
-  EXPECT_TRUE(IsRetryable(StatusCode::kUnavailable));
-  EXPECT_TRUE(IsRetryable(StatusCode::kResourceExhausted));
+TEST(RetryPolicyTest, OnlyUnavailableAndBusyResourceExhaustedAreRetried) {
+  EXPECT_TRUE(IsRetryable(Status(StatusCode::kUnavailable, "")));
+  // Busy: the server's RetryInfo says when to come back.
+  EXPECT_TRUE(IsRetryable(
+      Status(StatusCode::kResourceExhausted, "busy").WithRetryAfter(milliseconds(100))));
+  // A limit (FAILED_PRECONDITION on the wire, or gRPC's message size): no.
+  EXPECT_FALSE(IsRetryable(Status(StatusCode::kResourceExhausted, "more than max_points")));
   for (StatusCode c :
        {StatusCode::kOk, StatusCode::kCancelled, StatusCode::kInvalidArgument,
         StatusCode::kNotFound, StatusCode::kOutOfRange, StatusCode::kDeadlineExceeded,
         StatusCode::kInternal, StatusCode::kDataLoss}) {
-    EXPECT_FALSE(IsRetryable(c)) << StatusCodeName(c);
+    EXPECT_FALSE(IsRetryable(Status(c, ""))) << StatusCodeName(c);
   }
 }
 

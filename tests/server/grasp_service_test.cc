@@ -17,6 +17,8 @@
 #include <gtest/gtest.h>
 
 #include "api/request_codec.h"
+#include "google/rpc/error_details.pb.h"
+#include "google/rpc/status.pb.h"
 #include "clawplan/discriminator/discriminator_3d.h"
 #include "grpc_channels.h"
 #include "health_reflection_calls.h"
@@ -273,11 +275,11 @@ TEST(ServiceAnalyze, BadInputsGiveTheirCodeAndNameTheField) {
        {"resample.spacing_m"}},
       {"resample beyond the point limit",
        [&](AnalyzeRequest& r) { r.mutable_resample()->set_spacing_m(1e-8); },
-       C::RESOURCE_EXHAUSTED,
+       C::FAILED_PRECONDITION,
        {"resample"}},
       {"more points than the limit",
        [&](AnalyzeRequest& r) { r = AnalyzeRequestFor(RoughWall(150, 150)); },
-       C::RESOURCE_EXHAUSTED,
+       C::FAILED_PRECONDITION,
        {"22500", "20000"}},
       {"unknown resample method",
        [&](AnalyzeRequest& r) {
@@ -304,6 +306,20 @@ TEST(ServiceAnalyze, BadInputsGiveTheirCodeAndNameTheField) {
       EXPECT_NE(status.error_message().find(part), std::string::npos)
           << "'" << part << "' not in: " << status.error_message();
     }
+    // google.rpc.Status details: one BadRequest field violation naming the
+    // field the message starts with; no RetryInfo (retrying cannot help).
+    google::rpc::Status details;
+    ASSERT_TRUE(details.ParseFromString(status.error_details())) << status.error_message();
+    EXPECT_EQ(details.code(), static_cast<int>(c.code));
+    EXPECT_EQ(details.message(), status.error_message());
+    ASSERT_EQ(details.details_size(), 1) << status.error_message();
+    google::rpc::BadRequest bad;
+    ASSERT_TRUE(details.details(0).UnpackTo(&bad)) << details.details(0).type_url();
+    ASSERT_EQ(bad.field_violations_size(), 1);
+    const std::string& field = bad.field_violations(0).field();
+    EXPECT_FALSE(field.empty());
+    EXPECT_EQ(status.error_message().rfind(field, 0), 0u) << field << " / " << status.error_message();
+    EXPECT_EQ(bad.field_violations(0).description(), status.error_message());
   }
   // The server logged each one and still answers.
   AnalyzeResponse ok;
@@ -365,11 +381,18 @@ TEST(ServiceAnalyze, FloodIsRefusedWhileHealthStaysServing) {
   const AnalyzeRequest request = AnalyzeRequestFor(RoughWall(300, 300));
   constexpr int kCalls = 8;
   std::vector<grpc::Status> statuses(kCalls);
+  std::vector<std::string> pushback(kCalls);
   std::vector<std::thread> callers;
   for (int i = 0; i < kCalls; ++i) {
     callers.emplace_back([&, i] {
       AnalyzeResponse response;
-      statuses[i] = CallAnalyze(*stub, request, &response, seconds(60));
+      grpc::ClientContext context;
+      SetTimeout(context, seconds(60));
+      statuses[i] = stub->Analyze(&context, request, &response);
+      const auto& trailers = context.GetServerTrailingMetadata();
+      if (auto it = trailers.find("grpc-retry-pushback-ms"); it != trailers.end()) {
+        pushback[i] = std::string(it->second.data(), it->second.size());
+      }
     });
   }
   std::this_thread::sleep_for(milliseconds(150));
@@ -377,11 +400,24 @@ TEST(ServiceAnalyze, FloodIsRefusedWhileHealthStaysServing) {
   EXPECT_EQ(HealthCheck(channel, "", &health_status), 1) << health_status.error_message();
   for (std::thread& t : callers) t.join();
   int ok = 0, exhausted = 0;
-  for (const grpc::Status& s : statuses) {
+  for (int i = 0; i < kCalls; ++i) {
+    const grpc::Status& s = statuses[i];
     if (s.ok()) ++ok;
     if (s.error_code() == grpc::StatusCode::RESOURCE_EXHAUSTED) {
       ++exhausted;
       EXPECT_NE(s.error_message().find("--workers 1"), std::string::npos) << s.error_message();
+      // Retryable, and the server says when: RetryInfo and the pushback
+      // trailer (100 ms, kBusyRetryAfter), no field violation.
+      EXPECT_EQ(pushback[i], "100");
+      google::rpc::Status details;
+      ASSERT_TRUE(details.ParseFromString(s.error_details()));
+      ASSERT_EQ(details.details_size(), 1);
+      google::rpc::RetryInfo retry;
+      ASSERT_TRUE(details.details(0).UnpackTo(&retry)) << details.details(0).type_url();
+      EXPECT_EQ(retry.retry_delay().seconds(), 0);
+      EXPECT_EQ(retry.retry_delay().nanos(), 100'000'000);
+    } else {
+      EXPECT_EQ(pushback[i], "");
     }
   }
   EXPECT_GE(ok, 1);
@@ -758,7 +794,7 @@ TEST(ServiceStream, ProtocolErrorsFailOnlyTheirPatch) {
   const std::vector<std::pair<C, std::string>> expected = {{C::INVALID_ARGUMENT, "chunk_index"},
                                                            {C::INVALID_ARGUMENT, "sequence_id"},
                                                            {C::OK, ""},
-                                                           {C::RESOURCE_EXHAUSTED, "20000"},
+                                                           {C::FAILED_PRECONDITION, "20000"},
                                                            {C::INVALID_ARGUMENT, "xyz_f64"},
                                                            {C::INVALID_ARGUMENT, "request"},
                                                            {C::OK, ""},
@@ -769,6 +805,9 @@ TEST(ServiceStream, ProtocolErrorsFailOnlyTheirPatch) {
     ASSERT_TRUE(stream->Read(&result));
     EXPECT_EQ(result.sequence_id(), i + 1);
     EXPECT_EQ(result.status_code(), static_cast<int>(expected[i].first)) << result.status_message();
+    // The same failure as a google.rpc.Status.
+    EXPECT_EQ(result.status().code(), result.status_code());
+    EXPECT_EQ(result.status().message(), result.status_message());
     EXPECT_NE(result.status_message().find(expected[i].second), std::string::npos)
         << result.status_message();
     if (expected[i].first == C::OK) {

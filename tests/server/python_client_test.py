@@ -5,7 +5,9 @@ Starts grasp_server on 127.0.0.1:0 (reads the bound port from its first
 stdout line), generates the grasp.v1 stubs with grpc_tools.protoc into a
 temporary directory (falling back to Debian's protoc and grpc_python_plugin
 where grpc_tools is too old for proto3 `optional`), calls Analyze on a
-small synthetic grid, GetServerInfo and the standard health service, then
+small synthetic grid (and two bad requests, decoding their google.rpc.Status
+details: a BadRequest field violation), GetServerInfo and the standard
+health service, then
 stops the server with SIGTERM and checks that it exits 0.
 
 The health check is a generic unary call with hand-encoded messages, since
@@ -29,6 +31,7 @@ import threading
 import unittest
 
 ARGS = None
+MAX_POINTS = 2000  # the server's limit: the 1600-point grid passes, 2500 do not
 
 
 def generate_stubs(proto_dir, out_dir):
@@ -41,8 +44,10 @@ def generate_stubs(proto_dir, out_dir):
     protobuf-compiler-grpc), which match python3-protobuf 3.21 and
     python3-grpcio 1.51.
     """
-    proto = os.path.join(proto_dir, "grasp", "v1", "grasp.proto")
-    common = ["-I" + proto_dir, "--python_out=" + out_dir, "--grpc_python_out=" + out_dir, proto]
+    protos = [os.path.join(proto_dir, *p) for p in (("grasp", "v1", "grasp.proto"),
+                                                    ("google", "rpc", "status.proto"),
+                                                    ("google", "rpc", "error_details.proto"))]
+    common = ["-I" + proto_dir, "--python_out=" + out_dir, "--grpc_python_out=" + out_dir] + protos
     tools = subprocess.run([sys.executable, "-m", "grpc_tools.protoc"] + common,
                            capture_output=True, text=True)
     if tools.returncode != 0:
@@ -60,10 +65,25 @@ def generate_stubs(proto_dir, out_dir):
             importlib.import_module("grasp.v1.grasp_pb2_grpc"))
 
 
+def status_details(error):
+    """google.rpc.Status from a failed call's grpc-status-details-bin trailer.
+
+    grpcio-status (which does this) is not in Debian 12; the messages are
+    the project's own wire-compatible copies (proto/google/rpc).
+    """
+    status_pb2 = importlib.import_module("google.rpc.status_pb2")
+    for key, value in error.trailing_metadata() or ():
+        if key == "grpc-status-details-bin":
+            status = status_pb2.Status()
+            status.ParseFromString(value)
+            return status
+    return None
+
+
 def start_server(binary, log):
     """grasp_server on a free loopback port; its logs go to the file `log`."""
     server = subprocess.Popen(
-        [binary, "--listen", "127.0.0.1:0", "--workers", "1"],
+        [binary, "--listen", "127.0.0.1:0", "--workers", "1", "--max-points", str(MAX_POINTS)],
         stdout=subprocess.PIPE, stderr=log, text=True)
     # The first line, with a bound on the wait.
     line = []
@@ -131,9 +151,37 @@ class PythonClientTest(unittest.TestCase):
                     self.assertEqual(bad.exception.code(), grpc.StatusCode.INVALID_ARGUMENT)
                     self.assertIn("cloud", bad.exception.details())
 
+                    # A cloud beyond the server's limit: FAILED_PRECONDITION (never worth
+                    # retrying unchanged) with a BadRequest field violation naming it.
+                    error_details_pb2 = importlib.import_module("google.rpc.error_details_pb2")
+                    with self.assertRaises(grpc.RpcError) as big:
+                        stub.Analyze(pb2.AnalyzeRequest(cloud=wavy_grid(pb2, 50, 50)), timeout=10)
+                    self.assertEqual(big.exception.code(), grpc.StatusCode.FAILED_PRECONDITION)
+                    status = status_details(big.exception)
+                    self.assertIsNotNone(status, "no grpc-status-details-bin trailer")
+                    self.assertEqual(status.code, grpc.StatusCode.FAILED_PRECONDITION.value[0])
+                    self.assertEqual(status.message, big.exception.details())
+                    self.assertEqual(len(status.details), 1)
+                    bad_request = error_details_pb2.BadRequest()
+                    self.assertTrue(status.details[0].Unpack(bad_request))
+                    self.assertEqual(status.details[0].type_url,
+                                     "type.googleapis.com/google.rpc.BadRequest")
+                    self.assertEqual([v.field for v in bad_request.field_violations], ["cloud"])
+                    self.assertIn("2500 points", bad_request.field_violations[0].description)
+                    # A bad field: INVALID_ARGUMENT naming it the same way.
+                    bad_radius = pb2.AnalyzeRequest(cloud=wavy_grid(pb2, 10, 10))
+                    bad_radius.discriminator.hook_radius_m = -1
+                    with self.assertRaises(grpc.RpcError) as bad:
+                        stub.Analyze(bad_radius, timeout=10)
+                    self.assertEqual(bad.exception.code(), grpc.StatusCode.INVALID_ARGUMENT)
+                    bad_request = error_details_pb2.BadRequest()
+                    self.assertTrue(status_details(bad.exception).details[0].Unpack(bad_request))
+                    self.assertEqual(bad_request.field_violations[0].field,
+                                     "discriminator.hook_radius_m")
+
                     info = stub.GetServerInfo(pb2.GetServerInfoRequest(), timeout=10)
                     self.assertEqual(info.worker_threads, 1)
-                    self.assertEqual(info.max_points, 5000000)
+                    self.assertEqual(info.max_points, MAX_POINTS)
                     self.assertFalse(info.auth_required)
 
                     check = channel.unary_unary(

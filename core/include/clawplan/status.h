@@ -7,6 +7,7 @@
 // codes. Messages name the problem: the file, the field, the point index.
 #pragma once
 
+#include <chrono>
 #include <optional>
 #include <string>
 #include <utility>
@@ -20,7 +21,8 @@ enum class StatusCode {
   kInvalidArgument,    // bad parameter or malformed input data
   kNotFound,           // a file that does not exist
   kOutOfRange,         // a value or a size outside what is supported
-  kResourceExhausted,  // a limit (points, memory) would be exceeded
+  kResourceExhausted,  // a limit (points, memory) would be exceeded; with retry_after():
+                       // a server that is busy now
   kDeadlineExceeded,   // the caller's deadline passed during the work
   kInternal,           // a broken invariant: a bug, never a user error
   kUnavailable,
@@ -44,12 +46,25 @@ class [[nodiscard]] Status {
   StatusCode code() const { return code_; }
   const std::string& message() const { return message_; }
 
+  // A transient error (a server busy or shutting down) says how long to
+  // wait before the same call may succeed; every other error, which would
+  // fail again unchanged, has none. The service sends it as RetryInfo and
+  // grpc-retry-pushback-ms; the client library retries only such errors
+  // and UNAVAILABLE (client_options.h).
+  const std::optional<std::chrono::milliseconds>& retry_after() const { return retry_after_; }
+  Status WithRetryAfter(std::chrono::milliseconds delay) const {
+    Status s = *this;
+    s.retry_after_ = delay;
+    return s;
+  }
+
   // "INVALID_ARGUMENT: hook radius must be > 0 (got -1)"; "OK" when ok().
   std::string ToString() const;
 
  private:
   StatusCode code_ = StatusCode::kOk;
   std::string message_;
+  std::optional<std::chrono::milliseconds> retry_after_;
 };
 
 inline Status InvalidArgument(std::string m) {

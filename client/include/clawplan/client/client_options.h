@@ -10,13 +10,17 @@
 //   max_attempts is.
 //   A call is retried only when the server (or the channel) answered
 //   UNAVAILABLE (not reachable yet, restarting, connection lost) or
-//   RESOURCE_EXHAUSTED (its queue is full), up to max_attempts attempts in
-//   all. Every other code (INVALID_ARGUMENT, DEADLINE_EXCEEDED,
-//   UNAUTHENTICATED, ...) is returned at once. The sleep before retry k
-//   (k = 1, 2, ...) is min(max_backoff, initial_backoff * multiplier^(k-1))
-//   scaled by a uniform random factor in [1 - jitter, 1 + jitter]; a
-//   server that sends trailing metadata "grpc-retry-pushback-ms: N" gets N
-//   ms instead (a negative N: no retry).
+//   RESOURCE_EXHAUSTED with RetryInfo (its queue is full: retry_after() of
+//   the returned Status), up to max_attempts attempts in all. Every other
+//   code (INVALID_ARGUMENT, FAILED_PRECONDITION for a request beyond the
+//   server's limits, a RESOURCE_EXHAUSTED without RetryInfo, which is
+//   gRPC's message size limit, DEADLINE_EXCEEDED, UNAUTHENTICATED, ...) is
+//   returned at once, so an oversized cloud is sent once. The sleep before
+//   retry k (k = 1, 2, ...) is the server's RetryInfo delay when it sent
+//   one, else min(max_backoff, initial_backoff * multiplier^(k-1)) scaled
+//   by a uniform random factor in [1 - jitter, 1 + jitter]; a server that
+//   sends trailing metadata "grpc-retry-pushback-ms: N" gets N ms instead
+//   (a negative N: no retry).
 //   Streams (AnalyzeStream) are never retried: their state is the caller's.
 #pragma once
 

@@ -9,8 +9,11 @@
 
 namespace clawplan::client {
 
-// UNAVAILABLE and RESOURCE_EXHAUSTED only.
-bool IsRetryable(StatusCode code);
+// UNAVAILABLE, and RESOURCE_EXHAUSTED with retry_after() (the server is
+// busy and said so with RetryInfo). A RESOURCE_EXHAUSTED without it is a
+// limit (FAILED_PRECONDITION on the wire, or gRPC's message size limit):
+// the same request would fail again.
+bool IsRetryable(const Status& status);
 
 // The sleep before retry `retry` (1 for the first retry):
 // min(max_backoff, initial_backoff * multiplier^(retry-1)) * (1 + jitter * (2u - 1))
