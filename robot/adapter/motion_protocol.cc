@@ -107,7 +107,9 @@ json PoseJson(const grasp::v1::ClawPose& p) {
               {"holding_force_down_n", p.holding_force_down_n()},
               {"weight_n", p.weight_n()},
               {"max_acceleration_mps2", p.max_acceleration_mps2()},
-              {"infeasible_reason", p.infeasible_reason()}};
+              {"infeasible_reason", p.infeasible_reason()},
+              {"feasible_probability", p.feasible_probability()},
+              {"estimated_hooks", p.estimated_hooks()}};
 }
 
 json PlanEventJson(const grasp::v1::PatchResult& r, const std::string& file) {

@@ -33,7 +33,9 @@ nlohmann::json ControlEventJson(const claw_control::ControlEvent& event);
 // or, for a patch the server refused, "error":{"code":..,"message":..}.
 nlohmann::json PlanEventJson(const grasp::v1::PatchResult& result, const std::string& file);
 
-// One ClawPose as JSON (units in the key names).
+// One ClawPose as JSON (units in the key names): the pose's totals without
+// its claws and hooks, P(feasible) and the number of hooks the catch model
+// estimated (multi-scale plans) included.
 nlohmann::json PoseJson(const grasp::v1::ClawPose& pose);
 
 // Milliseconds since the Unix epoch (the "t_ms" of every event).
