@@ -17,9 +17,9 @@
 #include <gtest/gtest.h>
 
 #include "api/request_codec.h"
+#include "clawplan/discriminator/discriminator_3d.h"
 #include "google/rpc/error_details.pb.h"
 #include "google/rpc/status.pb.h"
-#include "clawplan/discriminator/discriminator_3d.h"
 #include "grpc_channels.h"
 #include "health_reflection_calls.h"
 #include "local_answer.h"
@@ -318,7 +318,8 @@ TEST(ServiceAnalyze, BadInputsGiveTheirCodeAndNameTheField) {
     ASSERT_EQ(bad.field_violations_size(), 1);
     const std::string& field = bad.field_violations(0).field();
     EXPECT_FALSE(field.empty());
-    EXPECT_EQ(status.error_message().rfind(field, 0), 0u) << field << " / " << status.error_message();
+    EXPECT_EQ(status.error_message().rfind(field, 0), 0u)
+        << field << " / " << status.error_message();
     EXPECT_EQ(bad.field_violations(0).description(), status.error_message());
   }
   // The server logged each one and still answers.
@@ -330,9 +331,13 @@ TEST(ServiceAnalyze, BadInputsGiveTheirCodeAndNameTheField) {
 TEST(ServiceAnalyze, DeadlineStopsTheWorkPromptly) {
   START_SERVER(server, {});
   auto stub = Stub(PlainChannel(server.address()));
-  const AnalyzeRequest request = AnalyzeRequestFor(RoughWall(1000, 1000));
+  // Few bytes, much work: 62,500 points (1.5 MB, quick to send even on a
+  // loaded machine) with a 40 µm hook tip on a 4 µm grid (r/s = 10: about
+  // 5 s of analysis on two cores).
+  AnalyzeRequest request = AnalyzeRequestFor(RoughWall(250, 250));
+  request.mutable_discriminator()->set_hook_radius_m(40e-6);
   // 50 ms: expires while the request is still in transit or decoding;
-  // 1 s: expires in the middle of the analysis (several seconds of work).
+  // 1 s: expires in the middle of the analysis.
   for (const milliseconds deadline : {milliseconds(50), milliseconds(1000)}) {
     SCOPED_TRACE(deadline.count());
     const auto start = Clock::now();
