@@ -10,6 +10,7 @@
 #include "cli/analyze_outputs.h"
 #include "cli/command_line.h"
 #include "cli/remote_analyze.h"
+#include "cli/remote_common.h"
 #include "flags/exit_codes.h"
 
 namespace clawplan::cli {
@@ -39,9 +40,7 @@ std::string AnalyzeHelp() {
 }
 
 int RunAnalyzeCommand(const std::vector<std::string>& args) {
-  for (const std::string& a : args) {
-    if (a == "--server" || a.rfind("--server=", 0) == 0) return RunRemoteAnalyze(args);
-  }
+  if (WantsServer(args)) return RunRemoteAnalyze(args);
   flags::FlagParser flags;
   DeclareFlags(flags);
   if (auto done = ParseCommandFlags("analyze", flags, args, AnalyzeHelp)) return *done;
@@ -49,7 +48,9 @@ int RunAnalyzeCommand(const std::vector<std::string>& args) {
     return Fail(InvalidArgument("expected exactly one input FILE (see --help)"), false);
   }
   if (!flags.Has("local")) {
-    return Fail(InvalidArgument("give --local (in-process) or --server HOST:PORT"), false);
+    return Fail(InvalidArgument("give --local (in-process) or --server HOST:PORT (or set "
+                                "CLAWPLAN_SERVER)"),
+                false);
   }
   Result<AnalysisConfig> config = ParseAnalysisFlags(flags);
   if (!config.ok()) return Fail(config.status(), false);

@@ -9,23 +9,23 @@
 
 #include <nlohmann/json.hpp>
 
+#include "api/plan_codec.h"
+#include "api/request_codec.h"
 #include "clawplan/claw/claw_model_json.h"
 #include "clawplan/claw/holding_force.h"
 #include "clawplan/claw/pose_planner.h"
-#include "clawplan/io/scan_reader.h"
-#include "api/plan_codec.h"
-#include "api/request_codec.h"
 #include "clawplan/client/planner_client.h"
 #include "clawplan/discriminator/discriminator_3d.h"
+#include "clawplan/io/scan_reader.h"
 #include "clawplan/pipeline/analysis.h"
 #include "clawplan/pipeline/fine_patches.h"
 #include "clawplan/units.h"
 #include "cli/analysis_flags.h"
 #include "cli/analyze_outputs.h"
-#include "cli/remote_common.h"
 #include "cli/command_line.h"
 #include "cli/output/graspability_svg.h"
 #include "cli/pose_json.h"
+#include "cli/remote_common.h"
 #include "cli/text_output.h"
 #include "flags/exit_codes.h"
 #include "flags/flag_values.h"
@@ -107,15 +107,15 @@ std::string Ranking(const PosePlan& plan, const ClawModel& claw) {
   std::string out;
   for (std::size_t k = 0; k < plan.poses.size(); ++k) {
     const ClawPose& p = plan.poses[k];
-    out += "#" + std::to_string(k + 1) + " centre (" + Format("%.4f", p.x_m * 1e3) + ", " +
-           Format("%.4f", p.y_m * 1e3) + ") mm, yaw " + Format("%.1f", RadToDeg(p.yaw_rad)) +
-           " deg" + (p.feasible ? "" : " [infeasible: " + p.infeasible_reason + "]") +
-           (p.partial_coverage ? " [partial coverage]" : "") +
-           (p.estimated_hooks > 0
-                ? ", P(feasible) " + Format("%.3f", p.feasible_probability) + " (" +
-                      std::to_string(p.estimated_hooks) + " hooks estimated)"
-                : "") +
-           "\n";
+    out +=
+        "#" + std::to_string(k + 1) + " centre (" + Format("%.4f", p.x_m * 1e3) + ", " +
+        Format("%.4f", p.y_m * 1e3) + ") mm, yaw " + Format("%.1f", RadToDeg(p.yaw_rad)) + " deg" +
+        (p.feasible ? "" : " [infeasible: " + p.infeasible_reason + "]") +
+        (p.partial_coverage ? " [partial coverage]" : "") +
+        (p.estimated_hooks > 0 ? ", P(feasible) " + Format("%.3f", p.feasible_probability) + " (" +
+                                     std::to_string(p.estimated_hooks) + " hooks estimated)"
+                               : "") +
+        "\n";
     out += "   holding " + Format("%.2f", p.holding.holding_force_n) + " N (weight " +
            Format("%.2f", p.holding.weight_n) + " N), tolerated wall acceleration " +
            Format("%.1f", p.holding.max_wall_acceleration_mps2) +
@@ -149,10 +149,10 @@ Json Vec(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); 
 // server.
 struct PlanInputs {
   std::size_t input_points = 0, analysed_points = 0;
-  Eigen::Vector3d origin = Eigen::Vector3d::Zero();  // the analysed cloud's
-  PointPatch analysed;                     // --svg only (remote: asked for)
-  std::vector<DirectionPoints> graspable;  // --svg only, per drag direction
-  std::vector<NamedFinePatch> fine_patches;          // placed in the analysed frame
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();          // the analysed cloud's
+  PointPatch analysed;                                       // --svg only (remote: asked for)
+  std::vector<DirectionPoints> graspable;                    // --svg only, per drag direction
+  std::vector<NamedFinePatch> fine_patches;                  // placed in the analysed frame
   std::vector<std::vector<DirectionPoints>> fine_graspable;  // --svg
 };
 
@@ -295,10 +295,12 @@ Status CheckPlanArguments(const flags::FlagParser& flags) {
   if (flags.positional().size() != 1) {
     return InvalidArgument("expected exactly one input FILE (see --help)");
   }
-  if (flags.Has("local") == flags.Has("server")) {
-    return InvalidArgument("give --local (in-process) or --server HOST:PORT, one of them");
+  const bool server_flag = flags.Source("server") == flags::ValueSource::kCommandLine;
+  if (flags.Has("local") ? server_flag : !flags.Has("server")) {
+    return InvalidArgument(
+        "give --local (in-process) or --server HOST:PORT (or set CLAWPLAN_SERVER), one of them");
   }
-  if (flags.Has("float") && !flags.Has("server")) {
+  if (flags.Has("float") && flags.Has("local")) {
     return InvalidArgument("--float goes with --server");
   }
   return Status::Ok();
@@ -446,7 +448,8 @@ std::string PlanHelp() {
          "--fine-patch FILE (repeatable) adds a fine scan of part of the wall (same frame):\n"
          "hooks inside it are swept exactly, the others get P(catch) from a catch model\n"
          "learned from the fine patches along the claw-scale scan's slope (docs/multiscale.md).\n"
-         "--server HOST:PORT plans on a grasp_server (PlanGrasp) with the same outputs.\n\nflags:\n" +
+         "--server HOST:PORT plans on a grasp_server (PlanGrasp) with the same "
+         "outputs.\n\nflags:\n" +
          f.Help();
 }
 
@@ -461,7 +464,8 @@ Result<std::vector<DirectionPoints>> FineGraspable(const PointPatch& patch, cons
   Result<DiscriminatorResult> r = Discriminate(patch.points, d);
   if (!r.ok()) return r.status();
   std::vector<DirectionPoints> sets;
-  for (const DirectionResult& dr : r->directions) sets.push_back({dr.direction, dr.graspable_points});
+  for (const DirectionResult& dr : r->directions)
+    sets.push_back({dr.direction, dr.graspable_points});
   return sets;
 }
 
@@ -543,8 +547,9 @@ Result<PosePlan> PlanOnServer(const flags::FlagParser& flags, const PointPatch& 
   if (flags.Has("svg")) {
     in.analysed = AnalysedCloud(a.analysed_cloud(), flags.positional()[0]);
     for (const grasp::v1::DirectionResult& d : a.directions()) {
-      in.graspable.push_back({{d.direction().x(), d.direction().y(), d.direction().z()},
-                              {d.graspable_point_indices().begin(), d.graspable_point_indices().end()}});
+      in.graspable.push_back(
+          {{d.direction().x(), d.direction().y(), d.direction().z()},
+           {d.graspable_point_indices().begin(), d.graspable_point_indices().end()}});
     }
     // The fine patches in the analysed frame, for the drawing: placed as
     // the server placed its own copies, with the wall frame it reports
@@ -610,7 +615,7 @@ int RunPlanCommand(const std::vector<std::string>& args) {
   bool input_error = false;
   std::string server_error;
   Result<PosePlan> plan =
-      flags.Has("server")
+      !flags.Has("local")
           ? PlanOnServer(flags, *patch, claw, analysis, *options, in, server_error)
           : PlanHere(flags, std::move(patch).value(), claw, analysis, *options, in, input_error);
   if (!plan.ok()) {

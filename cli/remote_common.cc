@@ -2,12 +2,14 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 
 #include "clawplan/number_text.h"
 #include "clawplan/units.h"
+#include "flags/connection_variables.h"
+#include "flags/environment.h"
 #include "flags/flag_values.h"
+#include "flags/token_file.h"
 
 namespace clawplan::cli {
 namespace {
@@ -16,6 +18,16 @@ namespace {
 std::string Seconds(double s) { return NumberTextDigits(s, 6); }
 
 }  // namespace
+
+bool WantsServer(const std::vector<std::string>& args) {
+  bool local = false;
+  for (const std::string& a : args) {
+    if (a == "--server" || a.rfind("--server=", 0) == 0) return true;
+    if (a == "--local") local = true;
+  }
+  const char* env = flags::ProcessEnvironment()("CLAWPLAN_SERVER");
+  return !local && env != nullptr && *env != '\0';
+}
 
 void AddConnectionFlags(flags::FlagParser& f, double default_deadline_s, int default_attempts) {
   f.AddValue("server", "HOST:PORT", "address of the grasp_server");
@@ -31,9 +43,10 @@ void AddConnectionFlags(flags::FlagParser& f, double default_deadline_s, int def
              "total time of a call, retries included, seconds; 0 = none (default " +
                  Seconds(default_deadline_s) + ")");
   f.AddValue("attempts", "N",
-             "attempts per call, retrying UNAVAILABLE and RESOURCE_EXHAUSTED with "
-             "exponential backoff (default " +
+             "attempts per call, retrying UNAVAILABLE and a busy server's RESOURCE_EXHAUSTED "
+             "(after the delay it advises, else exponential backoff; default " +
                  std::to_string(default_attempts) + ")");
+  for (const auto& [flag, variable] : flags::kConnectionVariables) f.BindEnv(flag, variable);
 }
 
 Result<client::ClientOptions> ParseConnectionFlags(const flags::FlagParser& f,
@@ -41,23 +54,21 @@ Result<client::ClientOptions> ParseConnectionFlags(const flags::FlagParser& f,
                                                    int default_attempts) {
   client::ClientOptions o;
   const std::optional<std::string> server = f.Get("server");
-  if (!server || server->empty()) return InvalidArgument("--server HOST:PORT is required");
+  if (!server || server->empty()) {
+    return InvalidArgument("--server HOST:PORT (or CLAWPLAN_SERVER) is required");
+  }
   o.address = *server;
-  if (f.Has("token") && f.Has("token-file")) {
+  const bool file_from_command_line = f.Source("token-file") == flags::ValueSource::kCommandLine;
+  if (f.Has("token") && file_from_command_line) {
     return InvalidArgument("--token and --token-file: give one, not both");
   }
   if (auto t = f.Get("token")) {
     if (t->empty()) return InvalidArgument("--token: empty value");
     o.token = *t;
-  }
-  if (auto path = f.Get("token-file")) {
-    std::ifstream in(*path);
-    if (!in) return NotFound("--token-file " + *path + ": cannot open");
-    std::string line;
-    std::getline(in, line);
-    while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
-    if (line.empty()) return InvalidArgument("--token-file " + *path + ": empty first line");
-    o.token = line;
+  } else if (auto path = f.Get("token-file")) {
+    Result<std::string> token = flags::ReadTokenFile(*path, f.Origin("token-file"));
+    if (!token.ok()) return token.status();
+    o.token = *token;
   }
   o.tls = f.Has("tls");
   if (auto v = f.Get("tls-ca")) o.tls_root_ca_file = *v;

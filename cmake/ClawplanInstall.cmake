@@ -3,8 +3,9 @@
 #   target_link_libraries(app PRIVATE clawplan::core clawplan::client)
 # against an installed tree (cmake --install <build> --prefix <dir>).
 # Installed headers are the public ones only: core/include/clawplan/,
-# client/include/clawplan/client/ and the generated grasp/v1/*.pb.h that the
-# client library's headers include. tests/install checks all of it.
+# client/include/clawplan/client/ and the generated grasp/v1/*.pb.h (with
+# the google/rpc/*.pb.h they include) that the client library's headers
+# include. tests/install checks all of it.
 include(CMakePackageConfigHelpers)
 
 get_property(clawplan_exported GLOBAL PROPERTY CLAWPLAN_EXPORTED_TARGETS)
@@ -15,10 +16,13 @@ install(TARGETS grasp_server grasp_client claw_adapter sim_claw
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/core/include/ ${PROJECT_SOURCE_DIR}/client/include/
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
-install(DIRECTORY ${PROJECT_BINARY_DIR}/proto/grasp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-        FILES_MATCHING PATTERN "*.pb.h")
+install(DIRECTORY ${PROJECT_BINARY_DIR}/proto/grasp ${PROJECT_BINARY_DIR}/proto/google
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.pb.h")
 install(FILES ${PROJECT_SOURCE_DIR}/proto/grasp/v1/grasp.proto
         DESTINATION ${CMAKE_INSTALL_DATADIR}/clawplan/proto/grasp/v1)
+install(FILES ${PROJECT_SOURCE_DIR}/proto/google/rpc/status.proto
+              ${PROJECT_SOURCE_DIR}/proto/google/rpc/error_details.proto
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/clawplan/proto/google/rpc)
 
 set(clawplan_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/clawplan)
 install(EXPORT clawplanTargets NAMESPACE clawplan:: DESTINATION ${clawplan_cmake_dir})

@@ -14,6 +14,7 @@
 
 #include "clawplan/number_text.h"
 #include "flags/exit_codes.h"
+#include "flags/token_file.h"
 #include "server/admission_control.h"
 #include "server/grasp_service.h"
 #include "server/server_credentials.h"
@@ -50,7 +51,7 @@ int RunGraspServer(const ServerConfig& config) {
   if (!config.token.empty()) {
     auth = TokenAuth(config.token);
   } else if (!config.token_file.empty()) {
-    Result<std::string> token = ReadTokenFile(config.token_file);
+    Result<std::string> token = flags::ReadTokenFile(config.token_file, "--token-file");
     if (!token.ok()) {
       Fail(token.status().message());
       return flags::kExitUsage;

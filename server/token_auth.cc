@@ -52,17 +52,4 @@ grpc::Status TokenAuth::Check(const grpc::ServerContext& context) const {
   return grpc::Status::OK;
 }
 
-Result<std::string> ReadTokenFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return NotFound("--token-file " + path + ": cannot be read");
-  std::stringstream s;
-  s << in.rdbuf();
-  std::string token = s.str();
-  while (!token.empty() && std::isspace(static_cast<unsigned char>(token.back()))) {
-    token.pop_back();
-  }
-  if (token.empty()) return InvalidArgument("--token-file " + path + ": holds no token");
-  return token;
-}
-
 }  // namespace clawplan::service

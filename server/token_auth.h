@@ -43,9 +43,4 @@ class TokenAuth {
   std::string token_;
 };
 
-// The token held in `path`, trailing whitespace (the newline) dropped.
-// NOT_FOUND if the file cannot be read, INVALID_ARGUMENT if it holds no
-// token (empty or only whitespace); messages name the file.
-Result<std::string> ReadTokenFile(const std::string& path);
-
 }  // namespace clawplan::service

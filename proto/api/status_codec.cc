@@ -108,8 +108,8 @@ std::string PathIn(const std::string& message, const google::protobuf::Descripto
     path += (path.empty() ? "" : ".") + step;
     // A step ends at the end, a space, a colon or the next step's dot; else
     // it is a word that merely starts like a field ("cloud-like").
-    const bool at_end = end >= message.size() || message[end] == ' ' || message[end] == ':' ||
-                        message[end] == '.';
+    const bool at_end =
+        end >= message.size() || message[end] == ' ' || message[end] == ':' || message[end] == '.';
     if (!at_end) break;
     valid = path;
     if (end >= message.size() || message[end] != '.') break;
@@ -124,8 +124,7 @@ google::rpc::Status RpcStatus(const Status& status, grpc::StatusCode code,
   google::rpc::Status out;
   out.set_code(static_cast<int>(code));
   out.set_message(status.message());
-  if (code == grpc::StatusCode::INVALID_ARGUMENT ||
-      code == grpc::StatusCode::FAILED_PRECONDITION) {
+  if (code == grpc::StatusCode::INVALID_ARGUMENT || code == grpc::StatusCode::FAILED_PRECONDITION) {
     const std::string field = FieldNamedBy(status.message(), request);
     if (!field.empty()) {
       google::rpc::BadRequest bad;

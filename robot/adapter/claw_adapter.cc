@@ -27,9 +27,15 @@ using nlohmann::json;
 // The one PlannerClient configuration of the adapter: one attempt per call
 // (the streamer does its own reconnecting) and a short deadline, so that the
 // liveness probe of a dead or black-holed server returns quickly.
-client::ClientOptions PlannerOptions(const std::string& address) {
+client::ClientOptions PlannerOptions(const ClawAdapter::Options& options) {
   client::ClientOptions o;
-  o.address = address;
+  o.address = options.server;
+  o.token = options.token;
+  o.tls = options.tls;
+  o.tls_root_ca_file = options.tls_ca_file;
+  o.tls_client_cert_file = options.tls_client_cert_file;
+  o.tls_client_key_file = options.tls_client_key_file;
+  o.tls_server_name = options.tls_server_name;
   o.deadline = std::chrono::milliseconds(2000);
   o.max_attempts = 1;
   return o;
@@ -86,7 +92,7 @@ Result<std::unique_ptr<ClawAdapter>> ClawAdapter::Create(const Options& options,
   {
     // Checks the address (does not wait for the server).
     Result<std::unique_ptr<client::PlannerClient>> planner =
-        client::PlannerClient::Connect(PlannerOptions(options.server));
+        client::PlannerClient::Connect(PlannerOptions(options));
     if (!planner.ok()) return InvalidArgument("--server: " + planner.status().message());
   }
 
@@ -123,7 +129,7 @@ Result<std::unique_ptr<ClawAdapter>> ClawAdapter::Create(const Options& options,
     j[up ? "detail" : "error"] = detail;
     self->Emit(j);
   };
-  const client::ClientOptions planner_options = PlannerOptions(options.server);
+  const client::ClientOptions planner_options = PlannerOptions(options);
   adapter->streamer_ = std::make_unique<PlanStreamer>(
       [planner_options] { return client::PlannerClient::Connect(planner_options); },
       PlanStreamerOptions{}, std::move(callbacks));

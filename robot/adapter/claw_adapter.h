@@ -45,9 +45,13 @@ namespace clawplan::adapter {
 class ClawAdapter {
  public:
   struct Options {
-    // grasp_server address, "HOST:PORT" (any gRPC target; plaintext, no
-    // token). Required.
+    // grasp_server address, "HOST:PORT" (any gRPC target). Required.
     std::string server;
+    // How to reach it: bearer token (read from --token-file) and TLS, as
+    // the client library's ClientOptions (empty: plaintext, no token).
+    std::string token;
+    bool tls = false;
+    std::string tls_ca_file, tls_client_cert_file, tls_client_key_file, tls_server_name;
     // The claw's valve controller, Modbus TCP: what main() connects the
     // driver to, and the "modbus" of the started event.
     std::string modbus_host = "127.0.0.1";

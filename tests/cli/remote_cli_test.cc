@@ -17,9 +17,9 @@
 #include <nlohmann/json.hpp>
 
 #include "clawplan/units.h"
+#include "cli/multiscale_plan_inputs.h"
 #include "cli/remote_analyze.h"
 #include "client/unused_loopback_address.h"
-#include "cli/multiscale_plan_inputs.h"
 #include "core/claw/claw_test_walls.h"
 #include "support/command_run.h"
 #include "support/server_process.h"
@@ -32,9 +32,9 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 using test_support::CommandRun;
+using test_support::ReadFile;
 using ::testing::HasSubstr;
 using ::testing::MatchesRegex;
-using test_support::ReadFile;
 
 class RemoteCliTest : public ::testing::Test {
  protected:
@@ -294,7 +294,8 @@ TEST_F(RemoteCliTest, PlanWithAFinePatchOverServerPrintsWhatLocalPrints) {
 
 // The plan picture over --server is --local's, fine-patch insets with
 // their graspable ground included, with and without the wall frame.
-class RemotePlanSvgTest : public RemoteCliTest, public ::testing::WithParamInterface<const char*> {};
+class RemotePlanSvgTest : public RemoteCliTest,
+                          public ::testing::WithParamInterface<const char*> {};
 
 TEST_P(RemotePlanSvgTest, PlanSvgWithAFinePatchEqualsLocal) {
   const fs::path wall = dir_.File("coarse.xyz");
@@ -303,8 +304,8 @@ TEST_P(RemotePlanSvgTest, PlanSvgWithAFinePatchEqualsLocal) {
   std::ofstream(fine) << XyzMicrometres(claw_test_walls::FineTexture(22));
   const fs::path claw = dir_.File("claw.json");
   std::ofstream(claw) << kSmallClaw60Json;
-  const std::string flags = std::string(" --units um --threads 2 --top 3 --claw ") +
-                            claw.string() + " --fine-patch " + fine.string() + " " + GetParam();
+  const std::string flags = std::string(" --units um --threads 2 --top 3 --claw ") + claw.string() +
+                            " --fine-patch " + fine.string() + " " + GetParam();
   const CommandRun local =
       Exec("plan " + wall.string() + " --local" + flags + " --svg " + dir_.File("local.svg"));
   ASSERT_EQ(local.exit_code, 0) << local.err;
@@ -371,6 +372,51 @@ TEST_F(RemoteCliTest, RefusedTokenExitsNotAuthorised) {
   const CommandRun wrong = Exec(base + " --token nope");
   EXPECT_EQ(wrong.exit_code, 7) << wrong.err;
   EXPECT_EQ(Exec(base + " --token s3cret").exit_code, 0);
+}
+
+// The address and the token file from the environment, as a lab sets them
+// once for every tool; the command line wins; --local wins over
+// CLAWPLAN_SERVER; the token file is read as grasp_server reads it.
+TEST_F(RemoteCliTest, ServerAndTokenFileComeFromTheEnvironment) {
+  const fs::path token = dir_.File("token");
+  std::ofstream(token) << "  s3cret\r\n\n";  // surrounding whitespace: dropped by both sides
+  test_support::ServerProcess server(GRASP_SERVER, {"--token-file", token.string()});
+  ASSERT_TRUE(server.ok()) << server.error();
+  const fs::path wall = WallFile(dir_.File("wall.xyz"), 12, 3);
+  auto run = [&](const std::string& env, const std::string& args) {
+    return test_support::RunCommand(env + " '" + std::string(GRASP_CLIENT) + "' " + args);
+  };
+  const std::string env =
+      "CLAWPLAN_SERVER=" + server.address() + " CLAWPLAN_TOKEN_FILE=" + token.string();
+  const std::string analyze = "analyze " + wall.string() + " --units um --quiet";
+  CommandRun r = run(env, analyze);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  r = run(env, "info");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("auth"));
+  r = run(env, "plan " + wall.string() + " --units um --quiet --top 1");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  // --local runs here, whatever CLAWPLAN_SERVER says.
+  r = run("CLAWPLAN_SERVER=127.0.0.1:1", analyze + " --local");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  r = run("CLAWPLAN_SERVER=127.0.0.1:1", "plan " + wall.string() + " --units um --quiet --local");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  // The command line wins over the variables.
+  r = run("CLAWPLAN_SERVER=127.0.0.1:1 CLAWPLAN_TOKEN_FILE=" + token.string(),
+          analyze + " --server " + server.address());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  r = run(env, analyze + " --token nope");
+  EXPECT_EQ(r.exit_code, 7) << r.err;
+  // A variable's bad file is named with the variable.
+  r = run("CLAWPLAN_SERVER=" + server.address() +
+              " CLAWPLAN_TOKEN_FILE=" + dir_.File("missing"),
+          analyze);
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_THAT(r.err, HasSubstr("CLAWPLAN_TOKEN_FILE (--token-file)"));
+  // No server anywhere: say how to give one.
+  r = run("env -u CLAWPLAN_SERVER", analyze);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("CLAWPLAN_SERVER"));
 }
 
 TEST_F(RemoteCliTest, BenchPrintsThroughputPercentilesAndStatusCounts) {

@@ -54,8 +54,8 @@ TEST(FieldNamedBy, TheLongestLeadingPathOfRequestFields) {
 }
 
 TEST(StatusCodec, BadFieldsAreInvalidArgumentWithAFieldViolation) {
-  const grpc::Status s =
-      ToGrpcStatus(InvalidArgument("discriminator.tolerance must be in [0, 1e-3] (got 1)"), kAnalyze);
+  const grpc::Status s = ToGrpcStatus(
+      InvalidArgument("discriminator.tolerance must be in [0, 1e-3] (got 1)"), kAnalyze);
   EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
   const google::rpc::Status d = DetailsOf(s);
   EXPECT_EQ(d.code(), static_cast<int>(grpc::StatusCode::INVALID_ARGUMENT));

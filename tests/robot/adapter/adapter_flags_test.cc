@@ -3,6 +3,7 @@
 // naming the flag (before it connects to anything).
 #include "robot/adapter/adapter_flags.h"
 
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,8 @@ std::vector<BadFlag> BadFlags() {
       {With({"--position-step", "0"}), "--position-step"},
       {With({"--min-separation", "-1"}), "--min-separation"},
       {With({"--units", "inch"}), "--units"},
+      {With({"--tls-cert", "client.pem"}), "--tls-cert"},
+      {With({"--token-file", "/nonexistent/token"}), "--token-file"},
       {{"--server", "127.0.0.1:50051", "--modbus", "127.0.0.1:99999", "--scans", "w.xyz"},
        "--modbus"},
       {{"--server", "127.0.0.1:50051", "--modbus", "127.0.0.1", "--scans", "w.xyz"}, "--modbus"},
@@ -64,6 +67,41 @@ std::string Join(const std::vector<std::string>& args) {
   std::string s;
   for (const std::string& a : args) s += " '" + a + "'";
   return s;
+}
+
+// The connection as grasp_client takes it: token file and TLS files, and
+// CLAWPLAN_SERVER / CLAWPLAN_TOKEN_FILE / ... when the flags are absent.
+TEST(ParseAdapterFlagsTest, TokenFileTlsAndTheEnvironment) {
+  const test_support::TempDir dir;
+  const std::string token = dir.File("token");
+  test_support::WriteFile(token, "s3cret\n");
+  Result<ClawAdapter::Options> o =
+      ParseAdapterFlags(With({"--token-file", token, "--tls-ca", "ca.pem", "--tls-cert", "c.pem",
+                              "--tls-key", "k.pem", "--tls-server-name", "planner.lab"}));
+  ASSERT_TRUE(o.ok()) << o.status().ToString();
+  EXPECT_EQ(o->token, "s3cret");
+  EXPECT_FALSE(o->tls);
+  EXPECT_EQ(o->tls_ca_file, "ca.pem");
+  EXPECT_EQ(o->tls_client_cert_file, "c.pem");
+  EXPECT_EQ(o->tls_client_key_file, "k.pem");
+  EXPECT_EQ(o->tls_server_name, "planner.lab");
+
+  setenv("CLAWPLAN_SERVER", "planner.lab:50051", 1);
+  setenv("CLAWPLAN_TOKEN_FILE", token.c_str(), 1);
+  o = ParseAdapterFlags({"--modbus", "127.0.0.1:1502", "--scans", "w.xyz"});
+  ASSERT_TRUE(o.ok()) << o.status().ToString();
+  EXPECT_EQ(o->server, "planner.lab:50051");
+  EXPECT_EQ(o->token, "s3cret");
+  o = ParseAdapterFlags(Base());  // the command line wins
+  ASSERT_TRUE(o.ok());
+  EXPECT_EQ(o->server, "127.0.0.1:50051");
+  setenv("CLAWPLAN_TOKEN_FILE", dir.File("missing").c_str(), 1);
+  o = ParseAdapterFlags(Base());
+  ASSERT_FALSE(o.ok());
+  EXPECT_NE(o.status().message().find("CLAWPLAN_TOKEN_FILE (--token-file)"), std::string::npos)
+      << o.status().message();
+  unsetenv("CLAWPLAN_SERVER");
+  unsetenv("CLAWPLAN_TOKEN_FILE");
 }
 
 TEST(ParseAdapterFlagsTest, DefaultsAndEveryFlag) {
