@@ -8,6 +8,7 @@ add_library(clawplan_service STATIC
   admission_control.cc
   call_cancellation.cc
   call_log.cc
+  log_line.cc
   grasp_server.cc
   grasp_service.cc
   patch_analyzer.cc

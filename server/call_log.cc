@@ -1,26 +1,12 @@
 #include "server/call_log.h"
 
-#include <spdlog/spdlog.h>
+#include <spdlog/fmt/fmt.h>
 
 #include "api/request_codec.h"
 #include "clawplan/number_text.h"
 
 namespace clawplan::service {
 namespace {
-
-std::string Quote(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out.push_back('\\');
-    if (c == '\n') {
-      out += "\\n";
-      continue;
-    }
-    out.push_back(c);
-  }
-  out.push_back('"');
-  return out;
-}
 
 std::string Seconds(double s) { return fmt::format("{:.6f}", s); }
 
@@ -89,48 +75,53 @@ void CallRecord::DescribeRequest(const grasp::v1::AnalyzeRequest& request) {
   resample_m = request.has_resample() ? request.resample().spacing_m() : 0;
 }
 
-std::string FormatCallRecord(const CallRecord& r) {
-  std::string line = "rpc=" + r.method + " peer=" + r.peer;
-  if (r.sequence_id) line += " seq=" + std::to_string(*r.sequence_id);
+LogLine CallRecordLine(const CallRecord& r) {
+  LogLine line;
+  line.Plain("rpc", r.method).Plain("peer", r.peer);  // gRPC's own text
+  if (r.sequence_id) line.Plain("seq", std::to_string(*r.sequence_id));
   if (r.has_request) {
-    line += " points=" + std::to_string(r.points);
-    if (!r.precision.empty()) line += " precision=" + r.precision;
-    line += " analysed=" + std::to_string(r.points_analysed);
-    line += " hook_radius_m=" + NumberText(r.hook_radius_m);
-    line += " theta_min_deg=" + NumberText(r.theta_min_deg);
-    line += " directions=" + std::to_string(r.directions);
-    line += std::string(" boundary=") + (r.include_boundary ? "included" : "excluded");
-    line += std::string(" wall_frame=") + (r.wall_frame ? "yes" : "no");
-    line += " resample_m=" + (r.resample_m > 0 ? NumberText(r.resample_m) : std::string("none"));
+    line.Plain("points", std::to_string(r.points));
+    if (!r.precision.empty()) line.Plain("precision", r.precision);
+    line.Plain("analysed", std::to_string(r.points_analysed))
+        .Plain("hook_radius_m", NumberText(r.hook_radius_m))
+        .Plain("theta_min_deg", NumberText(r.theta_min_deg))
+        .Plain("directions", std::to_string(r.directions))
+        .Plain("boundary", r.include_boundary ? "included" : "excluded")
+        .Plain("wall_frame", r.wall_frame ? "yes" : "no")
+        .Plain("resample_m", r.resample_m > 0 ? NumberText(r.resample_m) : std::string("none"));
   }
-  line += std::string(" status=") + GrpcCodeName(r.status.error_code());
+  line.Plain("status", GrpcCodeName(r.status.error_code()));
   if (r.has_request) {
-    line += " queue_s=" + Seconds(r.queue_s) + " decode_s=" + Seconds(r.decode_s) +
-            " analysis_s=" + Seconds(r.analysis_s) + " encode_s=" + Seconds(r.encode_s);
+    line.Plain("queue_s", Seconds(r.queue_s))
+        .Plain("decode_s", Seconds(r.decode_s))
+        .Plain("analysis_s", Seconds(r.analysis_s))
+        .Plain("encode_s", Seconds(r.encode_s));
   }
-  line += " total_s=" + Seconds(r.total_s);
+  line.Plain("total_s", Seconds(r.total_s));
   if (!r.graspable.empty()) {
-    line += " graspable=[";
+    std::string list = "[";
     for (std::size_t i = 0; i < r.graspable.size(); ++i) {
-      if (i > 0) line += ",";
-      line += std::to_string(r.graspable[i]);
+      if (i > 0) list += ",";
+      list += std::to_string(r.graspable[i]);
     }
-    line += "]";
+    line.Plain("graspable", list + "]");
   }
-  if (!r.extra.empty()) line += " " + r.extra;
-  if (!r.frame_id.empty()) line += " frame=" + Quote(r.frame_id);
-  if (!r.status.error_message().empty()) line += " message=" + Quote(r.status.error_message());
+  for (const auto& [key, value] : r.extra) line.Plain(key, value);
+  if (!r.frame_id.empty()) line.Quoted("frame", r.frame_id);
+  if (!r.status.error_message().empty()) line.Quoted("message", r.status.error_message());
   return line;
 }
+
+std::string FormatCallRecord(const CallRecord& r) { return CallRecordLine(r).Text(); }
 
 void LogCallRecord(const CallRecord& record) {
   const grpc::StatusCode c = record.status.error_code();
   const bool server_side = c == grpc::StatusCode::INTERNAL || c == grpc::StatusCode::UNKNOWN ||
                            c == grpc::StatusCode::UNAVAILABLE || c == grpc::StatusCode::DATA_LOSS;
   if (server_side) {
-    spdlog::warn("{}", FormatCallRecord(record));
+    LogWarn(CallRecordLine(record));
   } else {
-    spdlog::info("{}", FormatCallRecord(record));
+    LogInfo(CallRecordLine(record));
   }
 }
 

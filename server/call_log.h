@@ -9,17 +9,21 @@
 //
 // StreamAnalyze logs one line per patch (with seq=ID) and one for the end
 // of the stream. A status message, when present, comes last, quoted; so
-// does frame="..." (cloud.frame.frame_id) when the client set one.
+// does frame="..." (cloud.frame.frame_id) when the client set one. Both are
+// escaped and cut to kMaxQuotedBytes (log_line.h). With --log-format json
+// the same keys are the members of one JSON object per line.
 #pragma once
 
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <grpcpp/support/status.h>
 
 #include "grasp/v1/grasp.pb.h"
+#include "server/log_line.h"
 
 namespace clawplan::service {
 
@@ -46,14 +50,18 @@ struct CallRecord {
   grpc::Status status;  // as sent to the client (after api::ToGrpcStatus)
   double queue_s = 0, decode_s = 0, analysis_s = 0, encode_s = 0, total_s = 0;
 
-  // Free-form extra pairs, e.g. "patches=5 errors=1" for a stream's end.
-  std::string extra;
+  // Extra key/value pairs the server chose, e.g. patches=5 failed=1 for a
+  // stream's end (written as plain values, after the timings).
+  std::vector<std::pair<std::string, std::string>> extra;
 
   // Fills the request fields from `request`.
   void DescribeRequest(const grasp::v1::AnalyzeRequest& request);
 };
 
-// The line, without a trailing newline.
+// The record as a log line (log_line.h: the client's strings, frame_id
+// and any message quoting them, escaped and bounded), and as key=value text
+// without a trailing newline.
+LogLine CallRecordLine(const CallRecord& record);
 std::string FormatCallRecord(const CallRecord& record);
 
 // "OK", "INVALID_ARGUMENT", ... ("UNKNOWN_CODE" for a value gRPC does not define).

@@ -17,6 +17,7 @@
 #include "flags/token_file.h"
 #include "server/admission_control.h"
 #include "server/grasp_service.h"
+#include "server/log_line.h"
 #include "server/server_credentials.h"
 #include "server/shutdown_signal.h"
 #include "server/token_auth.h"
@@ -25,13 +26,6 @@ namespace clawplan::service {
 namespace {
 
 constexpr char kServiceName[] = "grasp.v1.GraspPlanner";
-
-void SetUpLogging(const std::string& level) {
-  auto logger = spdlog::stderr_logger_mt("grasp_server");
-  spdlog::set_default_logger(logger);
-  spdlog::set_pattern("%Y-%m-%dT%H:%M:%S.%e %^%l%$ %v");
-  spdlog::set_level(spdlog::level::from_str(level));
-}
 
 void Fail(const std::string& message) {
   std::fprintf(stderr, "grasp_server: %s\n", message.c_str());
@@ -45,7 +39,7 @@ std::string BoundAddress(const std::string& listen, int port) {
 }  // namespace
 
 int RunGraspServer(const ServerConfig& config) {
-  SetUpLogging(config.log_level);
+  SetUpServerLogging(config.log_format, config.log_level);
 
   TokenAuth auth;
   if (!config.token.empty()) {
@@ -98,22 +92,24 @@ int RunGraspServer(const ServerConfig& config) {
   const std::string address = BoundAddress(config.listen, port);
   std::printf("listening on %s\n", address.c_str());
   std::fflush(stdout);
-  spdlog::info(
-      "serving {} version={} workers={} queue={} threads_per_request={} max_points={} "
-      "tile_points={} max_message_bytes={} auth={} tls={} mutual_tls={}",
-      address, ServerVersion(), config.workers, config.queue, config.threads_per_request,
-      config.max_points, config.tile_points, config.max_message_bytes,
-      auth.required() ? "token" : "none", config.tls() ? "yes" : "no",
-      config.tls_client_ca.empty() ? "no" : "yes");
+  LogMessage(false,
+             fmt::format("serving {} version={} workers={} queue={} threads_per_request={} "
+                         "max_points={} tile_points={} max_message_bytes={} auth={} tls={} "
+                         "mutual_tls={}",
+                         address, ServerVersion(), config.workers, config.queue,
+                         config.threads_per_request, config.max_points, config.tile_points,
+                         config.max_message_bytes, auth.required() ? "token" : "none",
+                         config.tls() ? "yes" : "no", config.tls_client_ca.empty() ? "no" : "yes"));
 
   // The signal watcher: first signal -> graceful Shutdown (on its own
   // thread, it blocks); a second -> stop every call now.
   std::thread watcher([&] {
     const int first = signals.Wait();
     if (first == 0) return;
-    spdlog::info("signal {}: shutting down, in-flight calls get {} s (running={} waiting={})",
-                 first, NumberText(config.shutdown_grace_s), admission.running(),
-                 admission.waiting());
+    LogMessage(false, fmt::format("signal {}: shutting down, in-flight calls get {} s (running={} "
+                                  "waiting={})",
+                                  first, NumberText(config.shutdown_grace_s), admission.running(),
+                                  admission.waiting()));
     if (health != nullptr) health->SetServingStatus(false);
     const auto grace = std::chrono::duration_cast<std::chrono::system_clock::duration>(
         std::chrono::duration<double>(config.shutdown_grace_s));
@@ -121,7 +117,7 @@ int RunGraspServer(const ServerConfig& config) {
         [&server, grace] { server->Shutdown(std::chrono::system_clock::now() + grace); });
     const int second = signals.Wait();
     if (second != 0) {
-      spdlog::warn("signal {}: cancelling the calls in flight", second);
+      LogMessage(true, fmt::format("signal {}: cancelling the calls in flight", second));
       stopping.store(true);
     }
     shutdown.join();
@@ -131,9 +127,11 @@ int RunGraspServer(const ServerConfig& config) {
   server->Wait();  // returns once Shutdown is done
   signals.Wake();  // releases the watcher's second Wait
   watcher.join();
-  spdlog::info(
-      "stopped after {:.1f} s of service",
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - serve_start).count());
+  LogMessage(
+      false,
+      fmt::format(
+          "stopped after {:.1f} s of service",
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - serve_start).count()));
   server.reset();
   spdlog::default_logger()->flush();
   return flags::kExitOk;

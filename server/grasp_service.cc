@@ -196,7 +196,7 @@ grpc::Status GraspService::StreamAnalyze(
 
   summary.status = Answer(context, end, {});
   summary.total_s = SecondsSince(start);
-  summary.extra = "patches=" + std::to_string(patches) + " failed=" + std::to_string(failed);
+  summary.extra = {{"patches", std::to_string(patches)}, {"failed", std::to_string(failed)}};
   LogCallRecord(summary);
   return summary.status;
 }

@@ -95,7 +95,11 @@ Status PatchAnalyzer::Run(const grasp::v1::AnalyzeRequest& request,
   Result<AdmissionControl::Slot> slot =
       admission_->Acquire([&cancel] { return cancel.ShouldStop(); }, &r.queue_s);
   if (!slot.ok()) return cancel.Explain(slot.status());
-  spdlog::debug("admitted rpc={} peer={} queue_s={:.6f}", r.method, r.peer, r.queue_s);
+  LogDebug(LogLine()
+               .Plain("admitted", "yes")
+               .Plain("rpc", r.method)
+               .Plain("peer", r.peer)
+               .Plain("queue_s", fmt::format("{:.6f}", r.queue_s)));
   if (cancel.ShouldStop()) return cancel.Explain(Cancelled("stopped before decoding"));
 
   auto start = std::chrono::steady_clock::now();
@@ -117,9 +121,10 @@ Status PatchAnalyzer::Run(const grasp::v1::AnalyzeRequest& request,
   }
   if (!job->fine_patches.empty() && !plan_job) {
     r.decode_s = SecondsSince(start);
-    return Prefixed(InvalidArgument("fine_patches: only the planner uses fine patches (set plan, or "
-                                    "call PlanGrasp)"),
-                    analysis_prefix);
+    return Prefixed(
+        InvalidArgument("fine_patches: only the planner uses fine patches (set plan, or "
+                        "call PlanGrasp)"),
+        analysis_prefix);
   }
   r.decode_s = SecondsSince(start);
 
@@ -200,23 +205,21 @@ Status PatchAnalyzer::Run(const grasp::v1::AnalyzeRequest& request,
     r.graspable.push_back(d.graspable_point_count());
   }
   if (plan) {
-    char text[160];
-    std::snprintf(text, sizeof text,
-                  "poses=%zu feasible=%zu contacts_reused=%s fine_patches=%zu plan_s=%.6f",
-                  plan->poses.size(), plan->summary.feasible_poses, contacts_reused ? "yes" : "no",
-                  plan->summary.fine_patches, plan_s);
-    r.extra = text;
+    char plan_s_text[32];
+    std::snprintf(plan_s_text, sizeof plan_s_text, "%.6f", plan_s);
+    r.extra.push_back({"poses", std::to_string(plan->poses.size())});
+    r.extra.push_back({"feasible", std::to_string(plan->summary.feasible_poses)});
+    r.extra.push_back({"contacts_reused", contacts_reused ? "yes" : "no"});
+    r.extra.push_back({"fine_patches", std::to_string(plan->summary.fine_patches)});
+    r.extra.push_back({"plan_s", plan_s_text});
   }
-  if (tiled.tiles_run > 0 || job->tile) {
-    char text[96];
-    if (job->tile) {
-      std::snprintf(text, sizeof text, "tile=yes contacts=%zu",
-                    report->discrimination.contacts.contacts.size());
-    } else {
-      std::snprintf(text, sizeof text, "tiles=%d tile_points=%zu", tiled.tiles_run,
-                    tiled.tile_points);
-    }
-    r.extra += (r.extra.empty() ? "" : " ") + std::string(text);
+  if (job->tile) {
+    r.extra.push_back({"tile", "yes"});
+    r.extra.push_back(
+        {"contacts", std::to_string(report->discrimination.contacts.contacts.size())});
+  } else if (tiled.tiles_run > 0) {
+    r.extra.push_back({"tiles", std::to_string(tiled.tiles_run)});
+    r.extra.push_back({"tile_points", std::to_string(tiled.tile_points)});
   }
   return Status::Ok();
 }

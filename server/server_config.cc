@@ -44,6 +44,7 @@ constexpr FlagSpec kFlags[] = {
     {"tls-key", "FILE", "server private key (PEM)"},
     {"tls-client-ca", "FILE", "CA (PEM) client certificates must chain to: mutual TLS"},
     {"log-level", "LEVEL", "trace, debug, info, warn, error, critical, off"},
+    {"log-format", "FORMAT", "text (key=value) or json (one object a line); UTC times"},
     {"shutdown-grace-s", "S", "on SIGINT/SIGTERM, seconds in-flight calls get to finish"},
     {"stream-pending", "N", "StreamAnalyze: completed patches waiting per stream"},
     {"help", "", "print this text and exit"},
@@ -76,6 +77,7 @@ std::map<std::string, std::string> DefaultTexts(int cores) {
       {"tls-key", "none"},
       {"tls-client-ca", "none: client certificates not requested"},
       {"log-level", d.log_level},
+      {"log-format", "text"},
       {"shutdown-grace-s", NumberText(d.shutdown_grace_s)},
       {"stream-pending", std::to_string(d.stream_pending)},
   };
@@ -154,6 +156,12 @@ Result<std::string> ParseLogLevel(const std::string& flag, const std::string& te
   return text;
 }
 
+Result<LogFormat> ParseLogFormat(const std::string& flag, const std::string& text) {
+  if (text == "text") return LogFormat::kText;
+  if (text == "json") return LogFormat::kJson;
+  return InvalidArgument("--" + flag + ": unknown format '" + text + "' (text or json)");
+}
+
 // listen, workers and queue (whose defaults follow `cores`), the analyzer's
 // settings and the message limit (whose default follows max_points).
 Status ReadCapacity(const FlagParser& f, int cores, ServerConfig* config) {
@@ -212,9 +220,10 @@ Status ReadTls(const FlagParser& f, ServerConfig* config) {
   return Status::Ok();
 }
 
-// log-level, shutdown-grace-s, stream-pending.
+// log-level, log-format, shutdown-grace-s, stream-pending.
 Status ReadOperation(const FlagParser& f, ServerConfig* config) {
   CLAWPLAN_RETURN_IF_ERROR(f.Read("log-level", ParseLogLevel, &config->log_level));
+  CLAWPLAN_RETURN_IF_ERROR(f.Read("log-format", ParseLogFormat, &config->log_format));
   CLAWPLAN_RETURN_IF_ERROR(
       f.Read("shutdown-grace-s", SecondsIn(0, 3600), &config->shutdown_grace_s));
   return f.Read("stream-pending", IntIn(1, 64), &config->stream_pending);

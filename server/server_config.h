@@ -18,6 +18,7 @@
 
 #include "clawplan/status.h"
 #include "flags/environment.h"
+#include "server/log_line.h"
 #include "server/patch_analyzer.h"
 
 namespace clawplan::service {
@@ -52,6 +53,7 @@ struct ServerConfig {
   std::string tls_client_ca;
   // spdlog level name: trace, debug, info, warn, error, critical, off.
   std::string log_level = "info";
+  LogFormat log_format = LogFormat::kText;  // --log-format text|json
   // On SIGINT/SIGTERM: seconds in-flight calls get to finish before they
   // are cancelled.
   double shutdown_grace_s = 30;

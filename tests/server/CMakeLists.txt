@@ -5,10 +5,11 @@ find_package(gRPC CONFIG REQUIRED)
 
 clawplan_add_test(service_unit_test
   admission_control_test.cc
+  log_line_test.cc
   patch_assembler_test.cc
   server_config_test.cc
 )
-target_link_libraries(service_unit_test PRIVATE clawplan_service)
+target_link_libraries(service_unit_test PRIVATE clawplan_service nlohmann_json::nlohmann_json)
 
 clawplan_add_test(grasp_service_test
   grasp_service_test.cc
@@ -18,7 +19,7 @@ clawplan_add_test(grasp_service_test
   process_cpu_time.cc
 )
 target_link_libraries(grasp_service_test PRIVATE clawplan_api clawplan_test_support
-                      clawplan_test_wall_requests gRPC::grpc++)
+                      clawplan_test_wall_requests gRPC::grpc++ nlohmann_json::nlohmann_json)
 target_compile_definitions(grasp_service_test PRIVATE
   CLAWPLAN_GRASP_SERVER="$<TARGET_FILE:grasp_server>"
   CLAWPLAN_EXPECTED_VERSION="${PROJECT_VERSION}")

@@ -15,6 +15,7 @@
 
 #include <google/protobuf/util/message_differencer.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "api/request_codec.h"
 #include "clawplan/discriminator/discriminator_3d.h"
@@ -379,6 +380,53 @@ TEST(ServiceAnalyze, DeadlineStopsTheWorkPromptly) {
       << server.Logs();
 }
 
+// A hostile frame_id (terminal escapes, 1 MB) reaches the log escaped and
+// bounded; --log-format json gives one JSON object a line, times in UTC.
+TEST(ServiceLog, ClientStringsAreEscapedAndJsonLinesParse) {
+  for (const std::string format : {"text", "json"}) {
+    SCOPED_TRACE(format);
+    START_SERVER(server, {"--log-format", format});
+    auto stub = Stub(PlainChannel(server.address()));
+    AnalyzeRequest request = AnalyzeRequestFor(RoughWall(20, 20));
+    request.mutable_cloud()->mutable_frame()->set_frame_id("\x1b]0;owned\x07\x1b[2J\r\n" +
+                                                           std::string(1 << 20, 'f'));
+    AnalyzeResponse response;
+    ASSERT_TRUE(CallAnalyze(*stub, request, &response).ok());
+    ASSERT_TRUE(WaitForLogs(
+        server, [](const std::string& logs) { return logs.find("Analyze") != std::string::npos; },
+        seconds(10)));
+    const std::string logs = server.Logs();
+    EXPECT_EQ(logs.find('\x1b'), std::string::npos);
+    EXPECT_EQ(logs.find('\x07'), std::string::npos);
+    EXPECT_EQ(logs.find('\r'), std::string::npos);
+    EXPECT_LT(logs.size(), 8192u);  // not the megabyte
+    EXPECT_NE(logs.find("more bytes)"), std::string::npos);
+    std::istringstream lines(logs);
+    int records = 0;
+    for (std::string line; std::getline(lines, line);) {
+      if (format == "json") {
+        const nlohmann::json j = nlohmann::json::parse(line);  // throws (fails) if not JSON
+        const std::string time = j["time"];
+        EXPECT_EQ(time.back(), 'Z') << line;
+        if (j.contains("rpc")) {
+          ++records;
+          EXPECT_EQ(j["rpc"], "Analyze");
+          EXPECT_EQ(j["status"], "OK");
+          EXPECT_EQ(j["points"], 400);
+        } else {
+          EXPECT_TRUE(j.contains("message")) << line;
+        }
+      } else {
+        // 2026-12-17T07:30:00.123Z info ...
+        ASSERT_GT(line.size(), 24u);
+        EXPECT_EQ(line[23], 'Z') << line;
+        if (line.find("rpc=Analyze") != std::string::npos) ++records;
+      }
+    }
+    EXPECT_EQ(records, 1) << logs;
+  }
+}
+
 TEST(ServiceAnalyze, FloodIsRefusedWhileHealthStaysServing) {
   START_SERVER(server, {"--workers", "1", "--queue", "1", "--threads-per-request", "1"});
   auto channel = PlainChannel(server.address());
@@ -442,7 +490,7 @@ TEST(ServiceAnalyze, SigtermLetsInFlightCallsFinish) {
     callers.emplace_back([&, i] { statuses[i] = CallAnalyze(*stub, request, &responses[i]); });
   }
   ASSERT_TRUE(WaitForLogs(
-      server, [](const std::string& logs) { return Count(logs, "admitted rpc=Analyze") >= 2; },
+      server, [](const std::string& logs) { return Count(logs, "admitted=yes rpc=Analyze") >= 2; },
       seconds(20)))
       << server.Logs();
   const int exit_status = server.SignalAndWait(SIGTERM, seconds(30));
@@ -482,7 +530,7 @@ Interrupted InterruptLongCall(const std::vector<std::string>& args,
     ended = Clock::now();
   });
   EXPECT_TRUE(WaitForLogs(
-      server, [](const std::string& logs) { return Count(logs, "admitted rpc=Analyze") >= 1; },
+      server, [](const std::string& logs) { return Count(logs, "admitted=yes rpc=Analyze") >= 1; },
       seconds(20)));
   const auto signalled = Clock::now();
   for (std::size_t i = 0; i + 1 < signals.size(); ++i) {
