@@ -121,6 +121,16 @@ Result<std::unique_ptr<PlannerClient>> PlannerClient::Connect(const ClientOption
   if (!options.tls_server_name.empty()) args.SetSslTargetNameOverride(options.tls_server_name);
   args.SetString(GRPC_ARG_PRIMARY_USER_AGENT_STRING, "clawplan-client");
   if (!options.load_balancing.empty()) args.SetLoadBalancingPolicyName(options.load_balancing);
+  if (options.keepalive_time.count() > 0) {
+    args.SetInt(GRPC_ARG_KEEPALIVE_TIME_MS, ClampToInt(options.keepalive_time.count()));
+    args.SetInt(GRPC_ARG_KEEPALIVE_TIMEOUT_MS,
+                ClampToInt(std::max<std::int64_t>(options.keepalive_timeout.count(), 1)));
+    // Pings while calls are open only (an idle channel has nothing to lose),
+    // and however long the call has sent no data (a stream waiting for the
+    // robot's next scan).
+    args.SetInt(GRPC_ARG_KEEPALIVE_PERMIT_WITHOUT_CALLS, 0);
+    args.SetInt(GRPC_ARG_HTTP2_MAX_PINGS_WITHOUT_DATA, 0);
+  }
 
   std::shared_ptr<grpc::Channel> channel =
       grpc::CreateCustomChannel(options.address, creds.value(), args);
@@ -162,8 +172,8 @@ Status PlannerClient::CallWithRetries(
 
     // The server's advice (RetryInfo; the pushback trailer below wins) when
     // it gave one, else our own backoff.
-    std::chrono::milliseconds delay = status.retry_after().value_or(
-        BackoffDelay(attempt, options_, UnitRandom()));
+    std::chrono::milliseconds delay =
+        status.retry_after().value_or(BackoffDelay(attempt, options_, UnitRandom()));
     const auto& trailers = context.GetServerTrailingMetadata();
     if (auto it = trailers.find(kPushbackKey); it != trailers.end()) {
       const std::string text(it->second.data(), it->second.size());

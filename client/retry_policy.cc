@@ -41,6 +41,9 @@ Status ValidateClientOptions(const ClientOptions& o) {
     return InvalidArgument("backoff_multiplier must be finite and >= 1");
   }
   if (!(o.jitter >= 0 && o.jitter <= 1)) return InvalidArgument("jitter must be in [0, 1]");
+  if (o.keepalive_time.count() < 0 || o.keepalive_timeout.count() < 0) {
+    return InvalidArgument("keepalive_time and keepalive_timeout must be >= 0 (0: no pings)");
+  }
   if (o.tls_client_cert_file.empty() != o.tls_client_key_file.empty()) {
     return InvalidArgument("tls_client_cert_file and tls_client_key_file: give both or neither");
   }

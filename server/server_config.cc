@@ -47,6 +47,12 @@ constexpr FlagSpec kFlags[] = {
     {"log-format", "FORMAT", "text (key=value) or json (one object a line); UTC times"},
     {"shutdown-grace-s", "S", "on SIGINT/SIGTERM, seconds in-flight calls get to finish"},
     {"stream-pending", "N", "StreamAnalyze: completed patches waiting per stream"},
+    {"keepalive-s", "S", "ping a client after S seconds without traffic; 0 = never"},
+    {"keepalive-timeout-s", "S", "drop a client whose ping answer takes longer"},
+    {"keepalive-min-ping-s", "S", "clients may ping as often as every S seconds"},
+    {"max-connection-age-s", "S",
+     "ask connections older than S to reconnect (rebalancing); 0 = never"},
+    {"max-connection-age-grace-s", "S", "calls of such a connection get S seconds to finish"},
     {"help", "", "print this text and exit"},
 };
 
@@ -80,6 +86,11 @@ std::map<std::string, std::string> DefaultTexts(int cores) {
       {"log-format", "text"},
       {"shutdown-grace-s", NumberText(d.shutdown_grace_s)},
       {"stream-pending", std::to_string(d.stream_pending)},
+      {"keepalive-s", NumberText(d.keepalive_s)},
+      {"keepalive-timeout-s", NumberText(d.keepalive_timeout_s)},
+      {"keepalive-min-ping-s", NumberText(d.keepalive_min_ping_s)},
+      {"max-connection-age-s", "0: never"},
+      {"max-connection-age-grace-s", NumberText(d.max_connection_age_grace_s)},
   };
 }
 
@@ -226,7 +237,16 @@ Status ReadOperation(const FlagParser& f, ServerConfig* config) {
   CLAWPLAN_RETURN_IF_ERROR(f.Read("log-format", ParseLogFormat, &config->log_format));
   CLAWPLAN_RETURN_IF_ERROR(
       f.Read("shutdown-grace-s", SecondsIn(0, 3600), &config->shutdown_grace_s));
-  return f.Read("stream-pending", IntIn(1, 64), &config->stream_pending);
+  CLAWPLAN_RETURN_IF_ERROR(f.Read("stream-pending", IntIn(1, 64), &config->stream_pending));
+  CLAWPLAN_RETURN_IF_ERROR(f.Read("keepalive-s", SecondsIn(0, 86400), &config->keepalive_s));
+  CLAWPLAN_RETURN_IF_ERROR(
+      f.Read("keepalive-timeout-s", SecondsIn(0.001, 3600), &config->keepalive_timeout_s));
+  CLAWPLAN_RETURN_IF_ERROR(
+      f.Read("keepalive-min-ping-s", SecondsIn(0, 3600), &config->keepalive_min_ping_s));
+  CLAWPLAN_RETURN_IF_ERROR(
+      f.Read("max-connection-age-s", SecondsIn(0, 20 * 86400), &config->max_connection_age_s));
+  return f.Read("max-connection-age-grace-s", SecondsIn(0, 86400),
+                &config->max_connection_age_grace_s);
 }
 
 }  // namespace

@@ -60,6 +60,18 @@ struct ServerConfig {
   // StreamAnalyze: completed patches that may wait for analysis before the
   // server stops reading the stream (backpressure).
   int stream_pending = 2;
+  // Connections: the server pings a client after keepalive_s without
+  // traffic and drops it when the answer takes keepalive_timeout_s (dead
+  // robots' streams end); clients may ping as often as every
+  // keepalive_min_ping_s; a connection older than max_connection_age_s
+  // (0: never) is asked to go away, its calls getting
+  // max_connection_age_grace_s to finish, so that clients spread over new
+  // replicas (Kubernetes).
+  double keepalive_s = 30;
+  double keepalive_timeout_s = 10;
+  double keepalive_min_ping_s = 1;
+  double max_connection_age_s = 0;
+  double max_connection_age_grace_s = 30;
 
   // --help was given: print Usage() and exit 0, nothing else is valid.
   bool help = false;

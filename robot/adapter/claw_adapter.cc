@@ -38,6 +38,11 @@ client::ClientOptions PlannerOptions(const ClawAdapter::Options& options) {
   o.tls_server_name = options.tls_server_name;
   o.deadline = std::chrono::milliseconds(2000);
   o.max_attempts = 1;
+  // A robot must learn fast that its planner link is dead (a frozen server,
+  // a pulled cable): a ping after 2 s of silence, dead after 2 s more, so
+  // the stream fails and the link event says "down" within about 4 s.
+  o.keepalive_time = kPlannerKeepaliveTime;
+  o.keepalive_timeout = kPlannerKeepaliveTimeout;
   return o;
 }
 

@@ -42,6 +42,11 @@
 
 namespace clawplan::adapter {
 
+// The planner link's keepalive (ClientOptions): a stream over a dead link
+// fails, and the "link" event says planner down, within about the sum.
+inline constexpr std::chrono::milliseconds kPlannerKeepaliveTime{2000};
+inline constexpr std::chrono::milliseconds kPlannerKeepaliveTimeout{2000};
+
 class ClawAdapter {
  public:
   struct Options {

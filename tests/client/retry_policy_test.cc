@@ -54,6 +54,11 @@ TEST(RetryPolicyTest, OptionsAreValidated) {
   EXPECT_EQ(ValidateClientOptions(o).code(), StatusCode::kInvalidArgument);  // no address
   o.address = "127.0.0.1:1";
   EXPECT_TRUE(ValidateClientOptions(o).ok());
+  ClientOptions keepalive = o;
+  keepalive.keepalive_time = milliseconds(-1);
+  EXPECT_NE(ValidateClientOptions(keepalive).message().find("keepalive"), std::string::npos);
+  keepalive.keepalive_time = milliseconds(0);  // no pings: fine
+  EXPECT_TRUE(ValidateClientOptions(keepalive).ok());
   ClientOptions bad = o;
   bad.max_attempts = 0;
   EXPECT_NE(ValidateClientOptions(bad).message().find("max_attempts"), std::string::npos);

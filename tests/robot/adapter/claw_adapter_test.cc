@@ -272,6 +272,43 @@ TEST(ClawAdapterTest, PlannerRestartMidStreamAnswersEachPatchOnceAndClawKeepsHol
   EXPECT_GE(plant.MinPressure(), 370.0);
 }
 
+// A planner that freezes (SIGSTOP: its kernel still acknowledges TCP, so
+// only the keepalive ping can tell) is reported down within the planner
+// link's keepalive time (kPlannerKeepaliveTime + kPlannerKeepaliveTimeout,
+// about 4 s), while the stream sits idle waiting for the next scan.
+TEST(ClawAdapterTest, FrozenPlannerIsReportedDownWithinTheKeepaliveTime) {
+  TempDir dir;
+  const int port = UnusedPort();
+  auto server = StartServerOn(port, dir.File("server.err"));
+  Plant plant;
+  ASSERT_TRUE(plant.server);
+  const std::string wall = WriteWall(dir, "wall.xyz", 5);
+  Adapter adapter({"--server", "127.0.0.1:" + std::to_string(port), "--modbus", plant.address(),
+                   "--scans", "-"},
+                  dir.File("adapter.err"));
+  ASSERT_TRUE(adapter.process().WriteLine(wall));
+  ASSERT_TRUE(adapter.WaitFor([](const json& j) { return j["event"] == "plan"; }, 60s))
+      << adapter.Dump();
+  std::this_thread::sleep_for(500ms);  // the stream is idle now
+
+  ASSERT_EQ(kill(server->pid(), SIGSTOP), 0);
+  const auto stopped = std::chrono::steady_clock::now();
+  const std::optional<json> down = adapter.WaitFor(
+      [](const json& j) {
+        return j["event"] == "link" && j["link"] == "planner" && j["up"] == false;
+      },
+      30s);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - stopped).count();
+  kill(server->pid(), SIGCONT);
+  ASSERT_TRUE(down) << "a frozen planner was never reported down\n" << adapter.Dump();
+  std::fprintf(stderr, "planner link down %.2f s after SIGSTOP\n", seconds);
+  // The documented ~4 s plus a generous allowance for a loaded machine
+  // (sanitizer builds); without keepalive the link would never go down.
+  EXPECT_LT(seconds, 4.0 + 8.0) << adapter.Dump();
+  EXPECT_NE(down->value("error", std::string()), "") << down->dump();
+}
+
 TEST(ClawAdapterTest, ModbusServerStoppedIsALinkFaultAndNeverVents) {
   TempDir dir;
   ServerProcess server(GRASP_SERVER, {});

@@ -69,6 +69,16 @@ struct ClientOptions {
   // Largest message sent or received, bytes. 128 MiB holds a 1e6-point
   // patch in double precision (24 MB) with its full answer many times over.
   std::size_t max_message_bytes = std::size_t{128} << 20;
+
+  // HTTP/2 keepalive while calls are open: a ping after `keepalive_time`
+  // without traffic, and the connection declared dead when its answer
+  // takes longer than `keepalive_timeout`. So a half-open link (a server
+  // that froze, a cable pulled) fails the open calls with UNAVAILABLE
+  // within about keepalive_time + keepalive_timeout instead of waiting for
+  // TCP (minutes) or a deadline. grasp_server accepts pings as often as
+  // every second (--keepalive-min-ping-s); 0 turns pings off.
+  std::chrono::milliseconds keepalive_time{10'000};
+  std::chrono::milliseconds keepalive_timeout{5'000};
 };
 
 }  // namespace clawplan::client
