@@ -2,9 +2,8 @@
 """A Python client of grasp_server, from proto/ unchanged.
 
 Starts grasp_server on 127.0.0.1:0 (reads the bound port from its first
-stdout line), generates the grasp.v1 stubs with grpc_tools.protoc into a
-temporary directory (falling back to Debian's protoc and grpc_python_plugin
-where grpc_tools is too old for proto3 `optional`), calls Analyze on a
+stdout line), generates the grasp.v1 stubs with proto/gen-python.sh into a
+temporary directory, calls Analyze on a
 small synthetic grid (and two bad requests, decoding their google.rpc.Status
 details: a BadRequest field violation), GetServerInfo and the standard
 health service, then
@@ -22,7 +21,6 @@ import argparse
 import importlib
 import math
 import os
-import shutil
 import signal
 import subprocess
 import sys
@@ -37,29 +35,12 @@ MAX_POINTS = 2000  # the server's limit: the 1600-point grid passes, 2500 do not
 def generate_stubs(proto_dir, out_dir):
     """grasp_pb2 and grasp_pb2_grpc generated from proto/ into out_dir.
 
-    `python3 -m grpc_tools.protoc` first. Debian 12's python3-grpc-tools
-    bundles libprotoc 3.5.1, which predates proto3 `optional` (grasp.proto
-    uses it), so when that fails the same stubs are made with Debian's
-    protoc 3.21 and grpc_python_plugin (protobuf-compiler,
-    protobuf-compiler-grpc), which match python3-protobuf 3.21 and
-    python3-grpcio 1.51.
+    With proto/gen-python.sh, the documented command for Python users
+    (Debian's protoc and grpc_python_plugin: python3-grpc-tools bundles a
+    protoc that predates proto3 `optional`).
     """
-    protos = [os.path.join(proto_dir, *p) for p in (("grasp", "v1", "grasp.proto"),
-                                                    ("google", "rpc", "status.proto"),
-                                                    ("google", "rpc", "error_details.proto"))]
-    common = ["-I" + proto_dir, "--python_out=" + out_dir, "--grpc_python_out=" + out_dir] + protos
-    tools = subprocess.run([sys.executable, "-m", "grpc_tools.protoc"] + common,
-                           capture_output=True, text=True)
-    if tools.returncode != 0:
-        protoc, plugin = shutil.which("protoc"), shutil.which("grpc_python_plugin")
-        if not protoc or not plugin:
-            raise RuntimeError("grpc_tools.protoc failed and protoc/grpc_python_plugin are "
-                               "missing:\n" + tools.stderr)
-        print("grpc_tools.protoc cannot compile grasp.proto (%s); using %s and %s"
-              % (tools.stderr.strip().splitlines()[-1] if tools.stderr.strip() else "?",
-                 protoc, plugin), file=sys.stderr)
-        subprocess.run([protoc, "--plugin=protoc-gen-grpc_python=" + plugin] + common,
-                       check=True)
+    subprocess.run([os.path.join(proto_dir, "gen-python.sh"), out_dir], check=True,
+                   stdout=subprocess.DEVNULL)
     sys.path.insert(0, out_dir)
     return (importlib.import_module("grasp.v1.grasp_pb2"),
             importlib.import_module("grasp.v1.grasp_pb2_grpc"))
