@@ -6,10 +6,9 @@
 
 #include "clawplan/number_text.h"
 #include "clawplan/units.h"
-#include "flags/connection_variables.h"
+#include "flags/client_connection.h"
 #include "flags/environment.h"
 #include "flags/flag_values.h"
-#include "flags/token_file.h"
 
 namespace clawplan::cli {
 namespace {
@@ -31,14 +30,8 @@ bool WantsServer(const std::vector<std::string>& args) {
 
 void AddConnectionFlags(flags::FlagParser& f, double default_deadline_s, int default_attempts) {
   f.AddValue("server", "HOST:PORT", "address of the grasp_server");
-  f.AddValue("token", "T", "bearer token (sent as 'authorization: Bearer T')");
-  f.AddValue("token-file", "F", "read the bearer token from file F (first line)");
-  f.AddSwitch("tls", "use TLS with the system's root certificates");
-  f.AddValue("tls-ca", "F", "use TLS, trusting the CA certificate(s) in PEM file F");
-  f.AddValue("tls-cert", "F", "client certificate (PEM) for servers that require one");
-  f.AddValue("tls-key", "F", "private key (PEM) of --tls-cert");
-  f.AddValue("tls-server-name", "NAME",
-             "check the server's certificate against NAME instead of the host");
+  f.AddValue("token", "T", "bearer token (sent as 'authorization: Bearer T'; prefer --token-file)");
+  flags::AddClientConnectionFlags(f);
   f.AddValue("deadline-s", "S",
              "total time of a call, retries included, seconds; 0 = none (default " +
                  Seconds(default_deadline_s) + ")");
@@ -46,7 +39,6 @@ void AddConnectionFlags(flags::FlagParser& f, double default_deadline_s, int def
              "attempts per call, retrying UNAVAILABLE and a busy server's RESOURCE_EXHAUSTED "
              "(after the delay it advises, else exponential backoff; default " +
                  std::to_string(default_attempts) + ")");
-  for (const auto& [flag, variable] : flags::kConnectionVariables) f.BindEnv(flag, variable);
 }
 
 Result<client::ClientOptions> ParseConnectionFlags(const flags::FlagParser& f,
@@ -58,26 +50,18 @@ Result<client::ClientOptions> ParseConnectionFlags(const flags::FlagParser& f,
     return InvalidArgument("--server HOST:PORT (or CLAWPLAN_SERVER) is required");
   }
   o.address = *server;
-  const bool file_from_command_line = f.Source("token-file") == flags::ValueSource::kCommandLine;
-  if (f.Has("token") && file_from_command_line) {
-    return InvalidArgument("--token and --token-file: give one, not both");
-  }
   if (auto t = f.Get("token")) {
     if (t->empty()) return InvalidArgument("--token: empty value");
     o.token = *t;
-  } else if (auto path = f.Get("token-file")) {
-    Result<std::string> token = flags::ReadTokenFile(*path, f.Origin("token-file"));
-    if (!token.ok()) return token.status();
-    o.token = *token;
   }
-  o.tls = f.Has("tls");
-  if (auto v = f.Get("tls-ca")) o.tls_root_ca_file = *v;
-  if (auto v = f.Get("tls-cert")) o.tls_client_cert_file = *v;
-  if (auto v = f.Get("tls-key")) o.tls_client_key_file = *v;
-  if (o.tls_client_cert_file.empty() != o.tls_client_key_file.empty()) {
-    return InvalidArgument("--tls-cert and --tls-key: give both or neither");
-  }
-  if (auto v = f.Get("tls-server-name")) o.tls_server_name = *v;
+  Result<flags::ClientConnection> c = flags::ReadClientConnection(f, f.Has("token"));
+  if (!c.ok()) return c.status();
+  if (!c->token.empty()) o.token = c->token;
+  o.tls = c->tls;
+  o.tls_root_ca_file = c->tls_root_ca_file;
+  o.tls_client_cert_file = c->tls_client_cert_file;
+  o.tls_client_key_file = c->tls_client_key_file;
+  o.tls_server_name = c->tls_server_name;
   double deadline_s = default_deadline_s;
   if (auto v = f.Get("deadline-s")) {
     Result<double> d = ParseNumber(*v, "--deadline-s");

@@ -19,7 +19,7 @@ namespace clawplan::cli {
 // --tls-key, --tls-server-name, --deadline-s, --attempts. The defaults of
 // the last two are given, as they differ between commands. Absent flags
 // are read from the environment (CLAWPLAN_SERVER, ...); the command line
-// wins (flags/connection_variables.h).
+// wins (flags/client_connection.h).
 void AddConnectionFlags(flags::FlagParser& flags, double default_deadline_s, int default_attempts);
 
 // For commands that run --local or on a server (analyze, plan): true when

@@ -3,10 +3,9 @@
 #include <cmath>
 #include <cstddef>
 
-#include "flags/connection_variables.h"
+#include "flags/client_connection.h"
 #include "flags/flag_parser.h"
 #include "flags/flag_values.h"
-#include "flags/token_file.h"
 
 namespace clawplan::adapter {
 namespace {
@@ -26,12 +25,6 @@ constexpr const char* kExitCodes =
 flags::FlagParser MakeParser() {
   flags::FlagParser p;
   p.AddValue("server", "HOST:PORT", "grasp_server address; required");
-  p.AddValue("token-file", "F", "bearer token for the server, read from file F");
-  p.AddSwitch("tls", "use TLS with the system's root certificates");
-  p.AddValue("tls-ca", "F", "use TLS, trusting the CA certificate(s) in PEM file F");
-  p.AddValue("tls-cert", "F", "client certificate (PEM) for servers that require one");
-  p.AddValue("tls-key", "F", "private key (PEM) of --tls-cert");
-  p.AddValue("tls-server-name", "NAME", "check the server's certificate against NAME");
   p.AddValue("modbus", "HOST:PORT", "the claw's valve controller, Modbus TCP; required");
   p.AddValue("scans", "FILE|DIR|-", "a scan file, a directory of scans, or - (paths on stdin)");
   p.AddValue("rate", "HZ", "at most this many scans per second, (0, 1000] (default 1)");
@@ -44,7 +37,7 @@ flags::FlagParser MakeParser() {
   p.AddValue("modbus-unit", "ID", "Modbus unit id, 1..247 (default 1)");
   p.AddValue("modbus-timeout-ms", "MS", "Modbus reply timeout, 1..60000 ms (default 200)");
   p.AddSwitch("help", "this text");
-  for (const auto& [flag, variable] : flags::kConnectionVariables) p.BindEnv(flag, variable);
+  flags::AddClientConnectionFlags(p);
   return p;
 }
 
@@ -100,19 +93,14 @@ Result<ClawAdapter::Options> ParseAdapterFlags(const std::vector<std::string>& a
   Result<std::string> server = required("server");
   if (!server.ok()) return server.status();
   o.server = *server;
-  if (std::optional<std::string> path = p.Get("token-file")) {
-    Result<std::string> token = flags::ReadTokenFile(*path, p.Origin("token-file"));
-    if (!token.ok()) return InvalidArgument(token.status().message());
-    o.token = *token;
-  }
-  o.tls = p.Has("tls");
-  o.tls_ca_file = p.Get("tls-ca").value_or("");
-  o.tls_client_cert_file = p.Get("tls-cert").value_or("");
-  o.tls_client_key_file = p.Get("tls-key").value_or("");
-  o.tls_server_name = p.Get("tls-server-name").value_or("");
-  if (o.tls_client_cert_file.empty() != o.tls_client_key_file.empty()) {
-    return InvalidArgument("--tls-cert and --tls-key: give both or neither");
-  }
+  Result<flags::ClientConnection> c = flags::ReadClientConnection(p);
+  if (!c.ok()) return InvalidArgument(c.status().message());
+  o.token = c->token;
+  o.tls = c->tls;
+  o.tls_ca_file = c->tls_root_ca_file;
+  o.tls_client_cert_file = c->tls_client_cert_file;
+  o.tls_client_key_file = c->tls_client_key_file;
+  o.tls_server_name = c->tls_server_name;
   Result<std::string> modbus = required("modbus");
   if (!modbus.ok()) return modbus.status();
   CLAWPLAN_RETURN_IF_ERROR(ModbusAddress(*modbus, &o));
