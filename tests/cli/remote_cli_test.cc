@@ -66,6 +66,20 @@ class RemoteCliTest : public ::testing::Test {
     return path;
   }
 
+  // The multi-scale scene of tests/core/claw/multiscale_planner_test.cc as
+  // files: a flat 1 mm claw-scale grid at 24 µm, a 97 x 97 texture patch at
+  // 4 µm in its middle, and the 60 µm small claw.
+  struct MultiScaleFiles {
+    fs::path wall, fine, claw;
+  };
+  MultiScaleFiles WriteMultiScaleFiles() const {
+    MultiScaleFiles f{dir_.File("coarse.xyz"), dir_.File("texture.xyz"), dir_.File("claw.json")};
+    std::ofstream(f.wall) << test_support::XyzMicrometres(claw_test_walls::FlatClawScale(43, 24e-6));
+    std::ofstream(f.fine) << test_support::XyzMicrometres(claw_test_walls::FineTexture(22));
+    std::ofstream(f.claw) << test_support::kSmallClaw60Json;
+    return f;
+  }
+
   static test_support::ServerProcess* server_;
   const test_support::TempDir dir_;
 };
@@ -233,12 +247,8 @@ using test_support::kSmallClaw60Json;
 // tests/core/claw/multiscale_planner_test.cc (a flat 1 mm claw-scale grid at
 // 24 µm, a 97 x 97 texture patch at 4 µm in its middle).
 TEST_F(RemoteCliTest, PlanWithAFinePatchOverServerPrintsWhatLocalPrints) {
-  const fs::path wall = dir_.File("coarse.xyz");
-  std::ofstream(wall) << XyzMicrometres(claw_test_walls::FlatClawScale(43, 24e-6));
-  const fs::path fine = dir_.File("texture.xyz");
-  std::ofstream(fine) << XyzMicrometres(claw_test_walls::FineTexture(22));
-  const fs::path claw = dir_.File("claw.json");
-  std::ofstream(claw) << kSmallClaw60Json;
+  const MultiScaleFiles files = WriteMultiScaleFiles();
+  const fs::path &wall = files.wall, &fine = files.fine, &claw = files.claw;
   const std::string flags =
       " --units um --threads 2 --top 12 --min-separation 0 "
       "--return-infeasible --claw " +
@@ -298,12 +308,8 @@ class RemotePlanSvgTest : public RemoteCliTest,
                           public ::testing::WithParamInterface<const char*> {};
 
 TEST_P(RemotePlanSvgTest, PlanSvgWithAFinePatchEqualsLocal) {
-  const fs::path wall = dir_.File("coarse.xyz");
-  std::ofstream(wall) << XyzMicrometres(claw_test_walls::FlatClawScale(43, 24e-6));
-  const fs::path fine = dir_.File("texture.xyz");
-  std::ofstream(fine) << XyzMicrometres(claw_test_walls::FineTexture(22));
-  const fs::path claw = dir_.File("claw.json");
-  std::ofstream(claw) << kSmallClaw60Json;
+  const MultiScaleFiles files = WriteMultiScaleFiles();
+  const fs::path &wall = files.wall, &fine = files.fine, &claw = files.claw;
   const std::string flags = std::string(" --units um --threads 2 --top 3 --claw ") + claw.string() +
                             " --fine-patch " + fine.string() + " " + GetParam();
   const CommandRun local =
@@ -408,8 +414,7 @@ TEST_F(RemoteCliTest, ServerAndTokenFileComeFromTheEnvironment) {
   r = run(env, analyze + " --token nope");
   EXPECT_EQ(r.exit_code, 7) << r.err;
   // A variable's bad file is named with the variable.
-  r = run("CLAWPLAN_SERVER=" + server.address() +
-              " CLAWPLAN_TOKEN_FILE=" + dir_.File("missing"),
+  r = run("CLAWPLAN_SERVER=" + server.address() + " CLAWPLAN_TOKEN_FILE=" + dir_.File("missing"),
           analyze);
   EXPECT_NE(r.exit_code, 0);
   EXPECT_THAT(r.err, HasSubstr("CLAWPLAN_TOKEN_FILE (--token-file)"));
