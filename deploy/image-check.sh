@@ -139,7 +139,8 @@ contents="$("$engine" run --rm --pull=never --no-healthcheck --network none --us
   for c in gcc g++ cc c++ cpp clang clang++ ld as make cmake ninja; do
     if command -v "$c" > /dev/null; then echo "BAD tool $c at $(command -v "$c")"; fi
   done
-  for d in /src /build /usr/include; do [ -e "$d" ] && echo "BAD directory $d"; done
+  for d in /src /build; do if [ -e "$d" ]; then echo "BAD directory $d"; fi; done
+  if [ -n "$(ls -A /usr/include 2>/dev/null)" ]; then echo "BAD headers in /usr/include"; fi
   find / -xdev \( -name CMakeLists.txt -o -name "*.cc" -o -name "*.cpp" -o -name "*.proto" \) -print 2>/dev/null |
     head -5 | sed "s/^/BAD source file /"
   dpkg-query -W -f "\${Package}\n" | grep -E -- "-dev$|^(gcc|g\+\+|cpp|clang|binutils|make|cmake|ninja-build)(-[0-9]+)?$|gtest|gmock|googletest|benchmark|pcl|python3" |
@@ -152,7 +153,7 @@ if grep -q '^BAD' <<< "$contents"; then
   grep '^BAD' <<< "$contents" >&2
   fail "the image holds build tools, -dev/test packages or sources (listed above)"
 fi
-pass "image has no compiler or build tool, no /src /build /usr/include, no sources, no -dev/test packages ($(sed -n 's/^packages //p' <<< "$contents") packages)"
+pass "image has no compiler or build tool, no /src or /build, no headers, no sources, no -dev/test packages ($(sed -n 's/^packages //p' <<< "$contents") packages)"
 image_user="$("$engine" image inspect --format '{{.Config.User}}' "$tag")"
 [[ "$(sed -n 's/^user //p' <<< "$contents")" == "10001:10001" && -n "$image_user" && "$image_user" != root && "$image_user" != 0 ]] ||
   fail "image user: USER '$image_user', clawplan is $(sed -n 's/^user //p' <<< "$contents") (want 10001:10001)"
@@ -186,11 +187,15 @@ if grep -q 'systemd connection' "$work/run.err"; then
 elif [[ -s "$work/run.err" ]]; then
   cat "$work/run.err" >&2
 fi
-hostport="$("$engine" port "$cid" 50051/tcp | head -1)"
-address="127.0.0.1:${hostport##*:}"
-log "container $name (${cid:0:12}) published on $address"
-
 state() { "$engine" inspect --format '{{.State.Status}} {{.State.ExitCode}}' "$cid"; }
+hostport="$("$engine" port "$cid" 50051/tcp 2> /dev/null | head -1 || true)"
+address="127.0.0.1:${hostport##*:}"
+if [[ -n "$hostport" ]]; then
+  log "container $name (${cid:0:12}) published on $address"
+else
+  log "container $name (${cid:0:12}): no published port (state: $(state))"
+fi
+
 serving=0
 for _ in $(seq 1 60); do
   read -r status code <<< "$(state)"
@@ -202,7 +207,7 @@ for _ in $(seq 1 60); do
 done
 [[ $serving -eq 1 ]] || fail "no SERVING health answer on $address within 30 s (state: $(state))"
 pass "health SERVING on $address from the host's grasp_client"
-"$engine" exec "$cid" "${health_cmd[@]:1}" > /dev/null || fail "the image's HEALTHCHECK command (${health_cmd[*]:1}) inside the container"
+"$engine" exec "$cid" "${health_cmd[@]}" > /dev/null || fail "the image's HEALTHCHECK command (${health_cmd[*]}) inside the container"
 if [[ "$engine" == podman ]]; then
   podman healthcheck run "$cid" > /dev/null || fail "podman healthcheck run"
 fi
@@ -248,9 +253,9 @@ grep -q '^#1 centre' "$work/plan.txt" || { cat "$work/plan.txt"; fail "PlanGrasp
 pass "PlanGrasp: $(head -1 "$work/plan.txt" | sed 's/^[^:]*: //'); best $(grep -m1 '^#1' "$work/plan.txt"); equal to --local"
 
 # ---------------------------------------------------------------- drain on SIGTERM
-# A long Analyze (500 x 500 points, 4 directions: seconds of work), SIGTERM
+# A long Analyze (700 x 700 points, 4 directions: seconds of work), SIGTERM
 # once the server has admitted it: the call must still finish OK.
-"$client" synth "$work/long.xyz" --nx 500 --ny 500 --spacing 4um --rms 30um --correlation 30um --seed 3 > /dev/null ||
+"$client" synth "$work/long.xyz" --nx 700 --ny 700 --spacing 4um --rms 30um --correlation 30um --seed 3 > /dev/null ||
   fail "grasp_client synth (the long request)"
 calls_before="$("$engine" logs "$cid" 2>&1 | grep -c 'admitted rpc=' || true)"
 "$client" analyze "$work/long.xyz" --server "$address" --deadline-s 120 --claw-directions > "$work/long.txt" 2>&1 &
@@ -282,8 +287,8 @@ exit_code="$(timeout 60 "$engine" wait "$cid" | tail -1)" || fail "the container
 [[ "$exit_code" == 0 ]] || fail "the container exited with $exit_code after SIGTERM (want 0)"
 shutdown_line="$("$engine" logs "$cid" 2>&1 | grep -m1 'shutting down')" || fail "no 'shutting down' line in the server's log"
 grep -q 'running=1' <<< "$shutdown_line" || fail "SIGTERM did not reach the server during the call: $shutdown_line"
-grep -q 'rpc=Analyze .*points=250000 .*status=OK' <("$engine" logs "$cid" 2>&1) ||
-  fail "no status=OK record of the 250000-point Analyze in the server's log"
+grep -q 'rpc=Analyze .*points=490000 .*status=OK' <("$engine" logs "$cid" 2>&1) ||
+  fail "no status=OK record of the 490000-point Analyze in the server's log"
 pass "drain: the Analyze in flight at SIGTERM finished OK ($(grep -m1 '^  time' "$work/long.txt" | sed 's/^ *//')), container exited 0 $((SECONDS - t_term)) s after SIGTERM"
 log "server: ${shutdown_line#* info }"
 log "server: $("$engine" logs "$cid" 2>&1 | grep -m1 'stopped after' | sed 's/.* info //')"
