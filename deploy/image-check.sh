@@ -187,6 +187,9 @@ if grep -q 'systemd connection' "$work/run.err"; then
 elif [[ -s "$work/run.err" ]]; then
   cat "$work/run.err" >&2
 fi
+# The server's log so far, in a file: grep the file, never `logs | grep -m1`
+# (grep quitting early fails the pipeline under pipefail).
+server_log() { "$engine" logs "$cid" > "$work/server.log" 2>&1 || true; echo "$work/server.log"; }
 state() { "$engine" inspect --format '{{.State.Status}} {{.State.ExitCode}}' "$cid"; }
 hostport="$("$engine" port "$cid" 50051/tcp 2> /dev/null | head -1 || true)"
 address="127.0.0.1:${hostport##*:}"
@@ -212,7 +215,7 @@ if [[ "$engine" == podman ]]; then
   podman healthcheck run "$cid" > /dev/null || fail "podman healthcheck run"
 fi
 pass "the image's HEALTHCHECK command answers inside the container"
-startup="$("$engine" logs "$cid" 2>&1 | grep -m1 ' serving ')" || fail "no 'serving ...' startup line in the server's log"
+startup="$(grep -m1 ' serving ' "$(server_log)")" || fail "no 'serving ...' startup line in the server's log"
 log "server: ${startup#* info }"
 
 # The process: PID 1 is grasp_server, as uid/gid 10001, not root.
@@ -257,12 +260,12 @@ pass "PlanGrasp: $(head -1 "$work/plan.txt" | sed 's/^[^:]*: //'); best $(grep -
 # once the server has admitted it: the call must still finish OK.
 "$client" synth "$work/long.xyz" --nx 700 --ny 700 --spacing 4um --rms 30um --correlation 30um --seed 3 > /dev/null ||
   fail "grasp_client synth (the long request)"
-calls_before="$("$engine" logs "$cid" 2>&1 | grep -c 'admitted rpc=' || true)"
+calls_before="$(grep -c 'admitted rpc=' "$(server_log)" || true)"
 "$client" analyze "$work/long.xyz" --server "$address" --deadline-s 120 --claw-directions > "$work/long.txt" 2>&1 &
 client_pid=$!
 admitted=0
 for _ in $(seq 1 600); do
-  if [[ "$("$engine" logs "$cid" 2>&1 | grep -c 'admitted rpc=' || true)" -gt "$calls_before" ]]; then admitted=1; break; fi
+  if [[ "$(grep -c 'admitted rpc=' "$(server_log)" || true)" -gt "$calls_before" ]]; then admitted=1; break; fi
   kill -0 "$client_pid" 2> /dev/null || break
   sleep 0.1
 done
@@ -285,12 +288,12 @@ client_pid=""
 grep -q 'graspable points' "$work/long.txt" || { cat "$work/long.txt"; fail "the Analyze in flight at SIGTERM gave no result"; }
 exit_code="$(timeout 60 "$engine" wait "$cid" | tail -1)" || fail "the container did not exit within 60 s of SIGTERM"
 [[ "$exit_code" == 0 ]] || fail "the container exited with $exit_code after SIGTERM (want 0)"
-shutdown_line="$("$engine" logs "$cid" 2>&1 | grep -m1 'shutting down')" || fail "no 'shutting down' line in the server's log"
+shutdown_line="$(grep -m1 'shutting down' "$(server_log)")" || fail "no 'shutting down' line in the server's log"
 grep -q 'running=1' <<< "$shutdown_line" || fail "SIGTERM did not reach the server during the call: $shutdown_line"
-grep -q 'rpc=Analyze .*points=490000 .*status=OK' <("$engine" logs "$cid" 2>&1) ||
+grep -q 'rpc=Analyze .*points=490000 .*status=OK' "$(server_log)" ||
   fail "no status=OK record of the 490000-point Analyze in the server's log"
 pass "drain: the Analyze in flight at SIGTERM finished OK ($(grep -m1 '^  time' "$work/long.txt" | sed 's/^ *//')), container exited 0 $((SECONDS - t_term)) s after SIGTERM"
 log "server: ${shutdown_line#* info }"
-log "server: $("$engine" logs "$cid" 2>&1 | grep -m1 'stopped after' | sed 's/.* info //')"
+log "server: $(sed -n 's/.* info \(stopped after.*\)/\1/p' "$(server_log)")"
 
 log "ALL PASSED in $((SECONDS - start_s)) s (image $((size_bytes / 1000000)) MB)"
