@@ -37,7 +37,7 @@ constexpr FlagSpec kFlags[] = {
      "clouds of more points are discriminated in exact tiles of about N points, spread "
      "over the request's threads; 0 = never"},
     {"max-message-bytes", "N", "receive limit of one message, bytes"},
-    {"token", "T", "bearer token every GraspPlanner call must carry"},
+    {"token", "T", "bearer token every GraspPlanner call must carry (trailing whitespace dropped)"},
     {"token-file", "FILE", "read the token from FILE (trailing whitespace dropped)"},
     {"tls-cert", "FILE", "server certificate chain (PEM): serve TLS"},
     {"tls-key", "FILE", "server private key (PEM)"},
@@ -187,8 +187,15 @@ Status ReadAuth(const FlagParser& f, ServerConfig* config) {
                            ": give the token or a file holding it, not both");
   }
   if (token) {
-    if (token->empty()) return InvalidArgument(f.Origin("token") + ": the token is empty");
-    config->token = *token;
+    // Trailing whitespace dropped, as from --token-file: a Kubernetes Secret
+    // made with --from-file=token=token.txt keeps the file's final newline,
+    // which no client's 'authorization' header can carry back.
+    std::string value = *token;
+    while (!value.empty() && std::isspace(static_cast<unsigned char>(value.back()))) {
+      value.pop_back();
+    }
+    if (value.empty()) return InvalidArgument(f.Origin("token") + ": the token is empty");
+    config->token = value;
   }
   if (token_file) {
     if (token_file->empty()) return InvalidArgument(f.Origin("token-file") + ": empty path");

@@ -91,6 +91,19 @@ TEST(ServiceConfig, TokenFlagOverridesBothTokenVariables) {
   EXPECT_NE(Error(Parse({"--token="})).find("empty"), std::string::npos);
 }
 
+TEST(ServiceConfig, TokenTrailingWhitespaceDropped) {
+  // As --token-file does; e.g. CLAWPLAN_TOKEN from a Kubernetes Secret made
+  // from a token file that ends in a newline.
+  Result<ServerConfig> c = Parse({}, {{"CLAWPLAN_TOKEN", "s3cret\n"}});
+  ASSERT_TRUE(c.ok()) << Error(c);
+  EXPECT_EQ(c->token, "s3cret");
+  c = Parse({"--token", "tok \r\n"});
+  ASSERT_TRUE(c.ok()) << Error(c);
+  EXPECT_EQ(c->token, "tok");
+  EXPECT_EQ(Error(Parse({}, {{"CLAWPLAN_TOKEN", "\n"}})),
+            "CLAWPLAN_TOKEN (--token): the token is empty");
+}
+
 TEST(ServiceConfig, TlsFlagsGoTogether) {
   EXPECT_TRUE(Parse({"--tls-cert", "c", "--tls-key", "k"})->tls());
   EXPECT_NE(Error(Parse({"--tls-cert", "c"})).find("--tls-key"), std::string::npos);
