@@ -25,6 +25,13 @@ data:
   # Below terminationGracePeriodSeconds (40) in deployment.yaml.
   CLAWPLAN_SHUTDOWN_GRACE_S: "30"
   CLAWPLAN_STREAM_PENDING: "2"
+  # Rebalancing: a connection older than 5 min is asked to reconnect (its
+  # calls get 30 s to finish), so clients spread over replicas the HPA adds;
+  # claw_adapter resends what a closed stream left unanswered.
+  CLAWPLAN_MAX_CONNECTION_AGE_S: "300"
+  CLAWPLAN_MAX_CONNECTION_AGE_GRACE_S: "30"
+  # Logs as one JSON object a line, for the cluster's log shipper.
+  CLAWPLAN_LOG_FORMAT: "json"
   # TLS: create the Secret grasp-planner-tls (secret.example.yaml), then
   # uncomment these; the Deployment mounts it at /etc/clawplan/tls. Also
   # switch the probes to the exec form (see deployment.yaml): the kubelet's
