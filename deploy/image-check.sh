@@ -260,17 +260,17 @@ pass "PlanGrasp: $(head -1 "$work/plan.txt" | sed 's/^[^:]*: //'); best $(grep -
 # once the server has admitted it: the call must still finish OK.
 "$client" synth "$work/long.xyz" --nx 700 --ny 700 --spacing 4um --rms 30um --correlation 30um --seed 3 > /dev/null ||
   fail "grasp_client synth (the long request)"
-calls_before="$(grep -c 'admitted rpc=' "$(server_log)" || true)"
+calls_before="$(grep -c 'admitted=yes rpc=' "$(server_log)" || true)"
 "$client" analyze "$work/long.xyz" --server "$address" --deadline-s 120 --claw-directions > "$work/long.txt" 2>&1 &
 client_pid=$!
 admitted=0
 for _ in $(seq 1 600); do
-  if [[ "$(grep -c 'admitted rpc=' "$(server_log)" || true)" -gt "$calls_before" ]]; then admitted=1; break; fi
+  if [[ "$(grep -c 'admitted=yes rpc=' "$(server_log)" || true)" -gt "$calls_before" ]]; then admitted=1; break; fi
   kill -0 "$client_pid" 2> /dev/null || break
   sleep 0.1
 done
 if [[ $admitted -eq 0 ]]; then
-  if [[ -z "${CLAWPLAN_LOG_LEVEL+set}" ]]; then fail "the long Analyze was never admitted (no 'admitted rpc=' in 60 s)"; fi
+  if [[ -z "${CLAWPLAN_LOG_LEVEL+set}" ]]; then fail "the long Analyze was never admitted (no 'admitted=yes rpc=' in 60 s)"; fi
   sleep 2  # a log level without 'admitted' lines: give the upload time
 fi
 t_term=$SECONDS

@@ -162,7 +162,7 @@ TEST(FanOutTest, KillingOneOfThreeServersMidRunKeepsTheResultExact) {
       // (The server logs a call before its answer reaches the client: after
       // one logged tile the client may not have that answer yet; by the
       // second, the first one's has long arrived.)
-      const std::size_t started = Count(logs, "admitted rpc=Analyze");
+      const std::size_t started = Count(logs, "admitted=yes rpc=Analyze");
       const std::size_t finished = Count(logs, "tile=yes");
       if (finished >= 2 && started > finished) {
         victim.SignalAndWait(SIGKILL, std::chrono::seconds(5));
