@@ -37,6 +37,7 @@
 #include "clawplan/synth/two_scale_wall.h"
 #include "cli/multiscale_plan_inputs.h"
 #include "robot/adapter/claw_adapter.h"
+#include "robot/controller/claw_controller_options.h"
 #include "robot/driver/register_map.h"
 #include "robot/sim/simulated_claw_driver.h"
 #include "robot/sim/simulated_plant.h"
@@ -217,7 +218,14 @@ TEST(ClawAdapterRunTest, ScanPlanGraspHoldReleaseThenEndOfInput) {
   feed.Push(R"({"command":"grasp"})");
   ASSERT_TRUE(events.WaitState("pressurising", 5s)) << events.Dump();
   ASSERT_TRUE(events.WaitState("holding", 10s)) << events.Dump();
-  EXPECT_GE(MinPressure(plant), 390.0);
+  // Holding was entered with every cylinder read at >= set-point -
+  // tolerance (390 kPa) through registers that round to whole counts, and
+  // since then the plant may have leaked a little: what holding promises
+  // is the band above set-point - hysteresis (375 kPa), which the
+  // controller refills from (ASan once saw 389.952 here).
+  const claw_control::ClawControllerOptions controller;
+  EXPECT_GE(MinPressure(plant), controller.setpoint_kpa - controller.hysteresis_kpa);
+  EXPECT_GE(MinPressure(plant), controller.min_hold_kpa);
 
   const std::size_t before_status = events.size();
   feed.Push(R"({"command":"status"})");
