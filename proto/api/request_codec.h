@@ -54,7 +54,8 @@ struct AnalysisJob {
 //                     other than the cloud's, combined with tile
 //   RESOURCE_EXHAUSTED more points than limits.max_points (the cloud and its
 //                     fine patches together), or a resample grid that would
-//                     be larger (checked before allocating)
+//                     be larger (checked before allocating); the server
+//                     sends it as FAILED_PRECONDITION (status_codec.h)
 Result<AnalysisJob> DecodeAnalyzeRequest(const grasp::v1::AnalyzeRequest& request,
                                          const RequestLimits& limits);
 

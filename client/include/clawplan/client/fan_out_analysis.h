@@ -22,7 +22,7 @@
 // timings and the work counters (sums over tiles, halos included).
 //
 // Failures: each tile call has the client's deadline and retries
-// (UNAVAILABLE, RESOURCE_EXHAUSTED; see client_options.h); with
+// (UNAVAILABLE, a busy server's RESOURCE_EXHAUSTED; see client_options.h); with
 // round_robin a retry goes to another server that is up, so killing one
 // server mid-run costs its tiles one retry. A tile that still fails fails
 // the whole analysis with its status, prefixed "tile K of N: " (no partial
