@@ -13,22 +13,11 @@
 namespace clawplan {
 namespace {
 
+using claw_test_walls::FineTexture;  // 97 x 97 at 4 µm, RMS 7 µm, correlation 30 µm
 using claw_test_walls::SmallClaw;
 using ::testing::HasSubstr;
 
 constexpr double kDeg = 3.141592653589793 / 180;
-
-// A 97 x 97 texture at 4 µm (0.384 mm square, centred), RMS 7 µm,
-// correlation 30 µm.
-PointPatch Texture(std::uint64_t seed, std::size_t n = 97) {
-  RoughWallOptions o;
-  o.nx = o.ny = n;
-  o.spacing_m = 4e-6;
-  o.rms_height_m = 7e-6;
-  o.correlation_length_m = 30e-6;
-  o.seed = seed;
-  return MakeGaussianRoughWall(o);
-}
 
 // A flat claw-scale scan over the same square at 24 µm (no pair within
 // 2 r = 20 µm, so it resolves no contact).
@@ -85,7 +74,7 @@ TEST(MultiScalePlanner, WithoutFinePatchesItIsTheSingleCloudPlanner) {
 // A hook path inside a fine patch is swept exactly: the same catch as the
 // single-cloud planner on the patch's points.
 TEST(MultiScalePlanner, HookPathsInsideAFinePatchAreTheSingleCloudAnswer) {
-  const PointPatch fine = Texture(21);
+  const PointPatch fine = FineTexture(21);
   const PointPatch coarse = FlatClawScale();
   const ClawModel claw = SmallClaw();
   PlanningScene scene;
@@ -126,7 +115,7 @@ TEST(MultiScalePlanner, HookPathsInsideAFinePatchAreTheSingleCloudAnswer) {
 TEST(MultiScalePlanner, HooksOutsideThePatchesAreEstimatedAndPosesRankByProbability) {
   // A 1 mm claw-scale square; the texture patch (0.384 mm) in its middle.
   const PointPatch coarse = FlatClawScale(43, 24e-6);
-  const PointPatch fine = Texture(22);
+  const PointPatch fine = FineTexture(22);
   ClawModel claw = SmallClaw();
   claw.stroke_m = 60e-6;
   PlanningScene scene;
@@ -173,14 +162,14 @@ TEST(MultiScalePlanner, BadFinePatchesAreNamed) {
     return PlanClawPoses(scene, claw, Options()).status();
   };
   // Outside the claw-scale scan.
-  PointPatch shifted = Texture(23, 40);
+  PointPatch shifted = FineTexture(23, 40);
   for (Eigen::Vector3d& p : shifted.points) p.x() += 0.3e-3;
   Status s = plan_with({{"far", shifted.points}});
   EXPECT_EQ(s.code(), StatusCode::kInvalidArgument);
   EXPECT_THAT(s.message(), HasSubstr("fine_patches[0] ('far'): points: x-y box"));
   EXPECT_THAT(s.message(), HasSubstr("not inside the claw-scale scan"));
   // Overlapping.
-  const PointPatch a = Texture(24, 40), b = Texture(25, 40);
+  const PointPatch a = FineTexture(24, 40), b = FineTexture(25, 40);
   s = plan_with({{"a", a.points}, {"b", b.points}});
   EXPECT_THAT(s.message(), HasSubstr("fine_patches[1] ('b'): points overlap fine_patches[0] ('a')"));
   // Too coarse for the tip radius: 24 µm spacing, no pair within 20 µm.
@@ -188,7 +177,7 @@ TEST(MultiScalePlanner, BadFinePatchesAreNamed) {
   s = plan_with({{"coarse", coarse_patch.points}});
   EXPECT_THAT(s.message(), HasSubstr("fine_patches[0] ('coarse'): points: no two points lie within 2 r"));
   // NaN and too few points.
-  PointPatch nan = Texture(26, 40);
+  PointPatch nan = FineTexture(26, 40);
   nan.points[17].z() = NAN;
   s = plan_with({{"nan", nan.points}});
   EXPECT_THAT(s.message(), HasSubstr("fine_patches[0] ('nan'): points[17] is not finite"));
