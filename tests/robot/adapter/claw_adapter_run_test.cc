@@ -236,7 +236,9 @@ TEST(ClawAdapterRunTest, ScanPlanGraspHoldReleaseThenEndOfInput) {
   EXPECT_EQ((*status)["modbus_up"], true);
   EXPECT_EQ((*status)["unanswered_patches"], 0);
   ASSERT_EQ((*status)["pressures_kpa"].size(), 4u);
-  for (const json& p : (*status)["pressures_kpa"]) EXPECT_GE(p.get<double>(), 390.0);
+  for (const json& p : (*status)["pressures_kpa"]) {
+    EXPECT_GE(p.get<double>(), controller.setpoint_kpa - controller.hysteresis_kpa);
+  }
 
   feed.Push(R"({"command":"release","other_claws_holding":true})");
   ASSERT_TRUE(events.WaitState("releasing", 5s)) << events.Dump();

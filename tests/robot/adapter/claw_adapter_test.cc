@@ -24,6 +24,7 @@
 #include "clawplan/synth/synthetic_wall.h"
 #include "core/claw/claw_test_walls.h"
 #include "pipe_process.h"
+#include "robot/controller/claw_controller_options.h"
 #include "robot/sim/plant_modbus_server.h"
 #include "robot/sim/simulated_plant.h"
 #include "support/server_process.h"
@@ -148,8 +149,16 @@ TEST(ClawAdapterTest, ScanPlanGraspHoldReleaseEndToEnd) {
   ASSERT_TRUE(adapter.process().WriteLine(R"({"command":"grasp"})"));
   ASSERT_TRUE(adapter.WaitState("pressurising", 5s)) << adapter.Dump();
   ASSERT_TRUE(adapter.WaitState("holding", 10s)) << adapter.Dump();
+  // Holding is entered at >= set-point - tolerance (390 kPa) as read through
+  // registers that round to whole counts, and the plant leaks a little after
+  // that: what holding promises is the band above set-point - hysteresis,
+  // which the controller refills from (ASan once saw 389.994 here).
+  const claw_control::ClawControllerOptions controller;
   for (claw::Cylinder c : claw::kAllCylinders) {
-    EXPECT_GE(plant.plant.Read(c).pressure_kpa, 390.0) << claw::CylinderName(c);
+    EXPECT_GE(plant.plant.Read(c).pressure_kpa,
+              controller.setpoint_kpa - controller.hysteresis_kpa)
+        << claw::CylinderName(c);
+    EXPECT_GE(plant.plant.Read(c).pressure_kpa, controller.min_hold_kpa) << claw::CylinderName(c);
   }
 
   // Refused while the motion side does not vouch for the other claws.
