@@ -4,13 +4,15 @@
 # library, the command-line tools and the tests alike.
 #
 #   base           Status/Result, units, number text
+#   compute        the process's compute-thread budget (ComputePool) and the usable
+#                  cores (affinity, cgroup quota)
 #   patch          PointPatch and PointsView (-> base)
 #   geometry       exact orientation predicate
 #   resample       cropping, regular grids and resampling onto them (-> patch)
 #   io             PCD, PLY, XYZ/CSV readers and the XYZ writer (-> resample for
 #                  the grid shape of XYZ and PLY files, patch)
 #   frame          wall-frame estimation (-> patch)
-#   discriminator  the 3D discriminator (-> geometry, patch)
+#   discriminator  the 3D discriminator (-> compute, geometry, patch)
 #   profile        2D profiles and the 2D discriminator (-> patch)
 #   roughness      least squares references, Gaussian filter, height parameters (-> patch)
 #   synth          seeded synthetic walls, two-scale walls (-> resample, roughness)
@@ -25,6 +27,8 @@
 clawplan_core_library(base SOURCES base/status.cc base/units.cc base/number_text.cc)
 clawplan_core_library(patch SOURCES patch/point_patch.cc DEPENDS base EXTERNAL Eigen3::Eigen)
 clawplan_core_library(geometry SOURCES geometry/orient2d.cc)
+clawplan_core_library(compute SOURCES compute/compute_pool.cc compute/usable_cores.cc
+  EXTERNAL Threads::Threads)
 clawplan_core_library(resample
   SOURCES resample/bicubic.cc resample/crop.cc resample/grid_resampler.cc resample/grid_shape.cc
           resample/neighbour_grid.cc resample/regular_grid.cc resample/scattered_interpolation.cc
@@ -38,7 +42,7 @@ clawplan_core_library(discriminator
   SOURCES discriminator/contact_finder.cc discriminator/discriminator_3d.cc
           discriminator/discriminator_options.cc discriminator/grasp_evaluation.cc
           discriminator/occupancy_grid.cc discriminator/point_validation.cc discriminator/radius_grid.cc
-  DEPENDS geometry patch base EXTERNAL Threads::Threads)
+  DEPENDS compute geometry patch base EXTERNAL Threads::Threads)
 clawplan_core_library(profile
   SOURCES profile/profile.cc profile/datum_interpolation.cc profile/discriminator_2d.cc
           profile/profile_extraction.cc profile/curve_typing.cc
@@ -77,8 +81,8 @@ set_source_files_properties(roughness/least_squares_plane.cc synth/synthetic_wal
 # clawplan::core: the whole core (every concept above but claw_json).
 add_library(clawplan_core INTERFACE)
 target_link_libraries(clawplan_core INTERFACE
-  clawplan_base clawplan_patch clawplan_geometry clawplan_io clawplan_frame clawplan_resample
-  clawplan_discriminator clawplan_profile clawplan_roughness clawplan_synth clawplan_pipeline
+  clawplan_base clawplan_compute clawplan_patch clawplan_geometry clawplan_io clawplan_frame
+  clawplan_resample clawplan_discriminator clawplan_profile clawplan_roughness clawplan_synth clawplan_pipeline
   clawplan_tiling clawplan_multiscale clawplan_claw)
 clawplan_exported_library(clawplan_core core)
 

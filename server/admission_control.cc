@@ -10,19 +10,25 @@ AdmissionControl::Slot& AdmissionControl::Slot::operator=(Slot&& other) noexcept
     Release();
     owner_ = other.owner_;
     other.owner_ = nullptr;
+    seat_ = std::move(other.seat_);
   }
   return *this;
 }
 
+AdmissionControl::Slot::Slot(AdmissionControl* owner) : owner_(owner) {
+  if (owner->pool_ != nullptr) seat_ = owner->pool_->TakeSeat();
+}
+
 void AdmissionControl::Slot::Release() {
   if (owner_ != nullptr) {
+    seat_.Leave();  // before the next analysis takes its seat
     owner_->ReleaseOne();
     owner_ = nullptr;
   }
 }
 
-AdmissionControl::AdmissionControl(int workers, int queue)
-    : workers_(workers < 1 ? 1 : workers), queue_(queue < 0 ? 0 : queue) {}
+AdmissionControl::AdmissionControl(int workers, int queue, ComputePool* pool)
+    : workers_(workers < 1 ? 1 : workers), queue_(queue < 0 ? 0 : queue), pool_(pool) {}
 
 int AdmissionControl::running() const {
   std::lock_guard<std::mutex> lock(mu_);

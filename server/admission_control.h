@@ -5,7 +5,10 @@
 // both are full is refused at once (RESOURCE_EXHAUSTED with retry_after
 // kBusyRetryAfter: RetryInfo on the wire), so a flood costs the server no
 // more than workers + queue requests' memory and never delays the answers
-// to the others. Thread-safe.
+// to the others. With a ComputePool, each slot also holds a seat in the
+// pool's thread budget for as long as it is held (compute_pool.h), so the
+// analyses running plus the helper threads they borrow never exceed the
+// pool's capacity. Thread-safe.
 #pragma once
 
 #include <chrono>
@@ -15,6 +18,7 @@
 #include <list>
 #include <mutex>
 
+#include "clawplan/compute/compute_pool.h"
 #include "clawplan/status.h"
 
 namespace clawplan::service {
@@ -31,7 +35,9 @@ class AdmissionControl {
   class Slot {
    public:
     Slot() = default;
-    Slot(Slot&& other) noexcept : owner_(other.owner_) { other.owner_ = nullptr; }
+    Slot(Slot&& other) noexcept : owner_(other.owner_), seat_(std::move(other.seat_)) {
+      other.owner_ = nullptr;
+    }
     Slot& operator=(Slot&& other) noexcept;
     ~Slot() { Release(); }
 
@@ -41,12 +47,14 @@ class AdmissionControl {
 
    private:
     friend class AdmissionControl;
-    explicit Slot(AdmissionControl* owner) : owner_(owner) {}
+    explicit Slot(AdmissionControl* owner);
     AdmissionControl* owner_ = nullptr;
+    ComputePool::Seat seat_;
   };
 
-  // workers >= 1, queue >= 0.
-  AdmissionControl(int workers, int queue);
+  // workers >= 1, queue >= 0; `pool` (optional, not owned) must outlive
+  // every slot.
+  AdmissionControl(int workers, int queue, ComputePool* pool = nullptr);
   AdmissionControl(const AdmissionControl&) = delete;
   AdmissionControl& operator=(const AdmissionControl&) = delete;
 
@@ -61,6 +69,8 @@ class AdmissionControl {
                        int poll_interval_ms = 10);
 
   int workers() const { return workers_; }
+  // The pool the analyses borrow threads from (nullptr: none).
+  ComputePool* compute_pool() const { return pool_; }
   int queue_capacity() const { return queue_; }
   // Snapshot of the analyses running and the requests waiting.
   int running() const;
@@ -74,6 +84,7 @@ class AdmissionControl {
 
   const int workers_;
   const int queue_;
+  ComputePool* const pool_;
   mutable std::mutex mu_;
   std::condition_variable cv_;
   int running_ = 0;

@@ -66,7 +66,8 @@ int RunGraspServer(const ServerConfig& config) {
   }
 
   std::atomic<bool> stopping{false};
-  AdmissionControl admission(config.workers, config.queue);
+  ComputePool compute(config.compute_threads);
+  AdmissionControl admission(config.workers, config.queue, &compute);
   GraspService service(config, &auth, &admission, &stopping);
 
   grpc::EnableDefaultHealthCheckService(true);
@@ -109,14 +110,16 @@ int RunGraspServer(const ServerConfig& config) {
   const std::string address = BoundAddress(config.listen, port);
   std::printf("listening on %s\n", address.c_str());
   std::fflush(stdout);
-  LogMessage(false,
-             fmt::format("serving {} version={} workers={} queue={} threads_per_request={} "
-                         "max_points={} tile_points={} max_message_bytes={} auth={} tls={} "
-                         "mutual_tls={}",
-                         address, ServerVersion(), config.workers, config.queue,
-                         config.threads_per_request, config.max_points, config.tile_points,
-                         config.max_message_bytes, auth.required() ? "token" : "none",
-                         config.tls() ? "yes" : "no", config.tls_client_ca.empty() ? "no" : "yes"));
+  LogMessage(
+      false,
+      fmt::format(
+          "serving {} version={} compute_threads={} workers={} queue={} threads_per_request={} "
+          "max_points={} tile_points={} max_message_bytes={} auth={} tls={} "
+          "mutual_tls={}",
+          address, ServerVersion(), config.compute_threads, config.workers, config.queue,
+          config.threads_per_request, config.max_points, config.tile_points,
+          config.max_message_bytes, auth.required() ? "token" : "none", config.tls() ? "yes" : "no",
+          config.tls_client_ca.empty() ? "no" : "yes"));
 
   // The signal watcher: first signal -> graceful Shutdown (on its own
   // thread, it blocks); a second -> stop every call now.

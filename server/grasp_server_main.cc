@@ -1,9 +1,9 @@
 // grasp_server: the grasp.v1.GraspPlanner gRPC service. See --help.
 #include <cstdio>
 #include <string>
-#include <thread>
 #include <vector>
 
+#include "clawplan/compute/usable_cores.h"
 #include "flags/environment.h"
 #include "flags/exit_codes.h"
 #include "server/grasp_server.h"
@@ -12,7 +12,8 @@
 int main(int argc, char** argv) {
   namespace svc = clawplan::service;
   namespace flags = clawplan::flags;
-  const int cores = static_cast<int>(std::thread::hardware_concurrency());
+  // In a container or under taskset: the cores this process may use.
+  const int cores = clawplan::UsableCores();
   const std::vector<std::string> args(argv + 1, argv + argc);
   clawplan::Result<svc::ServerConfig> config =
       svc::ParseServerConfig(args, flags::ProcessEnvironment(), cores);

@@ -11,6 +11,7 @@
 #include "api/response_codec.h"
 #include "api/tile_codec.h"
 #include "clawplan/claw/pose_planner.h"
+#include "clawplan/compute/usable_cores.h"
 #include "clawplan/pipeline/analysis.h"
 #include "clawplan/pipeline/fine_patches.h"
 #include "clawplan/tiling/tiled_discriminator.h"
@@ -130,16 +131,17 @@ Status PatchAnalyzer::Run(const grasp::v1::AnalyzeRequest& request,
 
   AnalysisOptions& options = job->options;
   options.discriminator.num_threads = settings_.threads_per_request;
+  options.discriminator.compute_pool = admission_->compute_pool();
   options.discriminator.should_stop = [&cancel] { return cancel.ShouldStop(); };
   TiledStats tiled;
   // The occupancy footprint needs the whole cloud's grid: not tiled.
   if (!job->tile && settings_.tile_points > 0 && options.discriminator.occupancy_cell_m == 0) {
     TilingOptions tiling;
     tiling.target_tile_points = settings_.tile_points;
+    // Without a compute pool (tests) the tiles run threads_per_request at
+    // once; with one, one after another on the threads the pool lends.
     tiling.concurrent_tiles =
-        settings_.threads_per_request > 0
-            ? settings_.threads_per_request
-            : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+        settings_.threads_per_request > 0 ? settings_.threads_per_request : UsableCores();
     const std::size_t limit = settings_.tile_points;
     options.find_contacts = [tiling, limit, &tiled](PointsView points,
                                                     const DiscriminatorOptions& o) {
@@ -163,6 +165,7 @@ Status PatchAnalyzer::Run(const grasp::v1::AnalyzeRequest& request,
     const PointPatch& patch = report->analysed;
     PosePlannerOptions po = plan_job->RelativeTo(patch.origin);
     po.num_threads = settings_.threads_per_request;
+    po.compute_pool = admission_->compute_pool();
     po.discriminator_tolerance = options.discriminator.tolerance;
     po.should_stop = [&cancel] { return cancel.ShouldStop(); };
     const DiscriminatorOptions& d = options.discriminator;

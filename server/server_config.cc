@@ -29,16 +29,19 @@ struct FlagSpec {
 // The order of --help. Every value flag is bound to its variable (EnvName).
 constexpr FlagSpec kFlags[] = {
     {"listen", "HOST:PORT", "address to listen on; port 0 picks a free one"},
+    {"compute-threads", "N",
+     "compute threads all analyses share: one per running analysis, the rest lent to "
+     "their parallel loops"},
     {"workers", "N", "analyses that run at once"},
     {"queue", "N", "requests that may wait for a worker; beyond: RESOURCE_EXHAUSTED"},
-    {"threads-per-request", "N", "discriminator threads per analysis, 0 = all cores"},
+    {"threads-per-request", "N",
+     "most threads one analysis may use, 0 = all compute threads (as many as are free)"},
     {"max-points", "N", "points per request, as received and after resampling"},
     {"tile-points", "N",
      "clouds of more points are discriminated in exact tiles of about N points, spread "
      "over the request's threads; 0 = never"},
     {"max-message-bytes", "N", "receive limit of one message, bytes"},
-    {"token", "T",
-     "bearer token every GraspPlanner call must carry (trailing whitespace dropped)"},
+    {"token", "T", "bearer token every GraspPlanner call must carry (trailing whitespace dropped)"},
     {"token-file", "FILE",
      "read the token from FILE (the token alone, whitespace around it dropped)"},
     {"tls-cert", "FILE", "server certificate chain (PEM): serve TLS"},
@@ -71,7 +74,8 @@ std::map<std::string, std::string> DefaultTexts(int cores) {
   const ServerConfig d;
   return {
       {"listen", d.listen},
-      {"workers", std::to_string(cores) + " (the cores)"},
+      {"compute-threads", std::to_string(cores) + " (the usable cores: affinity, cgroup quota)"},
+      {"workers", std::to_string(cores) + " (compute-threads)"},
       {"queue", std::to_string(2 * cores) + " (2 * workers)"},
       {"threads-per-request", std::to_string(d.threads_per_request)},
       {"max-points", std::to_string(d.max_points)},
@@ -174,11 +178,13 @@ Result<LogFormat> ParseLogFormat(const std::string& flag, const std::string& tex
   return InvalidArgument("--" + flag + ": unknown format '" + text + "' (text or json)");
 }
 
-// listen, workers and queue (whose defaults follow `cores`), the analyzer's
+// listen, compute threads, workers and queue (whose defaults follow `cores`), the analyzer's
 // settings and the message limit (whose default follows max_points).
 Status ReadCapacity(const FlagParser& f, int cores, ServerConfig* config) {
   CLAWPLAN_RETURN_IF_ERROR(f.Read("listen", ParseListen, &config->listen));
-  config->workers = cores;
+  config->compute_threads = cores;
+  CLAWPLAN_RETURN_IF_ERROR(f.Read("compute-threads", IntIn(1, 1024), &config->compute_threads));
+  config->workers = config->compute_threads;
   CLAWPLAN_RETURN_IF_ERROR(f.Read("workers", IntIn(1, 1024), &config->workers));
   config->queue = 2 * config->workers;
   CLAWPLAN_RETURN_IF_ERROR(f.Read("queue", IntIn(0, 1'000'000), &config->queue));

@@ -26,14 +26,19 @@ namespace clawplan::service {
 struct ServerConfig {
   // HOST:PORT to listen on; PORT 0 picks a free port (reported on stdout).
   std::string listen = "127.0.0.1:50051";
+  // Compute threads the whole server runs (a ComputePool of this
+  // capacity): each running analysis is one, and the rest are lent to the
+  // analyses' parallel loops while free, so load never runs more compute
+  // threads than this.
+  int compute_threads = 1;  // default: the usable cores (UsableCores())
   // Analyses that run at once (Analyze calls and stream patches alike).
-  int workers = 1;  // default: the number of cores
+  int workers = 1;  // default: compute_threads
   // Requests that may wait for a worker; beyond workers + queue a request
   // is RESOURCE_EXHAUSTED at once.
   int queue = 2;  // default: 2 * workers
   // The analyzer's settings; their defaults are AnalyzerSettings's
   // (patch_analyzer.h), the one place they are written.
-  // Discriminator threads per analysis; 0 = all cores.
+  // The most compute threads one analysis may use; 0 = compute_threads.
   int threads_per_request = AnalyzerSettings{}.threads_per_request;
   // Points per request, as received and after resampling.
   std::size_t max_points = AnalyzerSettings{}.max_points;
@@ -86,13 +91,13 @@ struct ServerConfig {
 // variable for a value from the environment ("CLAWPLAN_WORKERS
 // (--workers): expected ..."), for: an unknown flag, a missing value, a
 // flag given twice, a positional argument, a value that does not parse or
-// is out of range (workers 1..1024, queue 0..1000000, threads-per-request
+// is out of range (compute-threads 1..1024, workers 1..1024, queue 0..1000000, threads-per-request
 // 0..1024, max-points 3..715827882, tile-points 0 or 16..715827882,
 // max-message-bytes 1024..2147483647, shutdown-grace-s 0..3600,
 // stream-pending 1..64), a bad --listen (not HOST:PORT, port 0..65535), an
 // unknown log level, --token together with --token-file, an empty token,
 // --tls-cert without --tls-key (or the reverse), --tls-client-ca without
-// --tls-cert. `cores` is what the defaults of workers and queue derive
+// --tls-cert. `cores` is what the defaults of compute-threads, workers and queue derive
 // from (>= 1). With --help only the command line's syntax is checked (no
 // value, no variable) and the result has just help set.
 Result<ServerConfig> ParseServerConfig(const std::vector<std::string>& args,

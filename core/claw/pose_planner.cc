@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
-#include <memory>
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -127,7 +127,7 @@ Status IndexGrasps(PointsView points, const ContactSet& contacts, const PosePlan
       const auto t = Clock::now();
       const DirectionResult g =
           EvaluateGrasp(steep, points.size(), Eigen::Vector3d(dw.x(), dw.y(), 0),
-                        search.claw.theta_min_rad, options.num_threads);
+                        search.claw.theta_min_rad, options.num_threads, options.compute_pool);
       sum.grasp_s += Since(t);
       if (k < 2 && !g.graspable_triangles.empty()) graspable[k] = true;
       search.index[y][k] = HookSweepIndex(g, dw, search.tol);
@@ -188,16 +188,17 @@ Result<SweepTally> SweepAllPoses(const PoseSearch& search, const PoseCoverage& c
   std::vector<SweepTally> chunks(chunk_count);
   const int threads = EffectiveThreads(options.num_threads, chunk_count);
   std::vector<ClawPose> scratch(static_cast<std::size_t>(threads));
-  const bool finished =
-      ParallelChunks(chunk_count, threads, options.should_stop, [&](std::size_t chunk, int slot) {
-        const int y = static_cast<int>(chunk / search.ny);
-        const int j = static_cast<int>(chunk % search.ny);
-        ClawPose& pose = scratch[static_cast<std::size_t>(slot)];
-        for (std::size_t i = 0; i < search.nx; ++i) {
-          EvaluatePoseInto(search, coverage, options, y, j, static_cast<int>(i), pose);
-          TallyPose(pose, options, chunks[chunk]);
-        }
-      });
+  const bool finished = ParallelChunks(chunk_count, threads, options.compute_pool,
+                                       options.should_stop, [&](std::size_t chunk, int slot) {
+                                         const int y = static_cast<int>(chunk / search.ny);
+                                         const int j = static_cast<int>(chunk % search.ny);
+                                         ClawPose& pose = scratch[static_cast<std::size_t>(slot)];
+                                         for (std::size_t i = 0; i < search.nx; ++i) {
+                                           EvaluatePoseInto(search, coverage, options, y, j,
+                                                            static_cast<int>(i), pose);
+                                           TallyPose(pose, options, chunks[chunk]);
+                                         }
+                                       });
   if (!finished) return Cancelled("pose planning cancelled");
   SweepTally all;
   for (SweepTally& c : chunks) all.Merge(c);
@@ -271,12 +272,14 @@ Status ValidateSearchRange(const PosePlannerOptions& o) {
 }
 
 // The discriminator options of the planner's FindContacts calls.
-DiscriminatorOptions PlannerDiscriminator(const ClawModel& claw, const PosePlannerOptions& options) {
+DiscriminatorOptions PlannerDiscriminator(const ClawModel& claw,
+                                          const PosePlannerOptions& options) {
   DiscriminatorOptions d;
   d.hook_radius_m = claw.hook_tip_radius_m;
   d.theta_min_rad = claw.theta_min_rad;
   d.tolerance = options.discriminator_tolerance;
   d.num_threads = options.num_threads;
+  d.compute_pool = options.compute_pool;
   d.should_stop = options.should_stop;
   return d;
 }
@@ -315,8 +318,8 @@ Status CheckFinePatches(const std::vector<FinePatch>& patches, const PoseCoverag
           label + ": points: x-y box [" + NumberTextDigits(lo.x(), 6) + ", " +
           NumberTextDigits(hi.x(), 6) + "] x [" + NumberTextDigits(lo.y(), 6) + ", " +
           NumberTextDigits(hi.y(), 6) + "] m is not inside the claw-scale scan's [" +
-          NumberTextDigits(coverage.x0(), 6) + ", " + NumberTextDigits(coverage.x1(), 6) +
-          "] x [" + NumberTextDigits(coverage.y0(), 6) + ", " + NumberTextDigits(coverage.y1(), 6) +
+          NumberTextDigits(coverage.x0(), 6) + ", " + NumberTextDigits(coverage.x1(), 6) + "] x [" +
+          NumberTextDigits(coverage.y0(), 6) + ", " + NumberTextDigits(coverage.y1(), 6) +
           "] m (same wall frame and origin expected)");
     }
     out[i].name = label;
@@ -398,7 +401,7 @@ Status BuildMultiScale(PointsView claw_scale, const std::vector<FinePatch>& patc
         const Eigen::Vector2d& dw = search.index[y][k].drag();
         const DirectionResult g =
             EvaluateGrasp(steep, patches[i].points.size(), Eigen::Vector3d(dw.x(), dw.y(), 0),
-                          claw.theta_min_rad, options.num_threads);
+                          claw.theta_min_rad, options.num_threads, options.compute_pool);
         patch.index[y][k] = HookSweepIndex(g, dw, search.tol);
       }
     }
@@ -415,21 +418,23 @@ Status BuildMultiScale(PointsView claw_scale, const std::vector<FinePatch>& patc
   m.slope_step_rad = options.catch_model_slope_step_rad;
   m.max_slope_rad = options.catch_model_max_slope_rad;
   m.num_threads = options.num_threads;
+  m.compute_pool = options.compute_pool;
   m.should_stop = options.should_stop;
   Result<CatchModel> model = CatchModel::Build(samples, multi.slopes, drags, m);
   if (!model.ok()) return model.status();
   if (model->summary().targets == 0 && model->summary().targets_without_slope > 0) {
-    return InvalidArgument("fine patches: the claw-scale scan has no surface under any of their "
-                           "contacts (same wall frame and origin expected)");
+    return InvalidArgument(
+        "fine patches: the claw-scale scan has no surface under any of their "
+        "contacts (same wall frame and origin expected)");
   }
   multi.model = std::move(*model);
   multi.row_correlation.resize(search.yaws.size());
   for (std::size_t y = 0; y < search.yaws.size(); ++y) {
     for (int k = 0; k < kSecondaryClawCount; ++k) {
       const std::size_t dir = y * kSecondaryClawCount + static_cast<std::size_t>(k);
-      multi.row_correlation[y][k] =
-          MeanPairCorrelation(claw.claws[k].hook_count, claw.claws[k].hook_spacing_m,
-                              [&](double offset) { return multi.model.LateralCorrelation(dir, offset); });
+      multi.row_correlation[y][k] = MeanPairCorrelation(
+          claw.claws[k].hook_count, claw.claws[k].hook_spacing_m,
+          [&](double offset) { return multi.model.LateralCorrelation(dir, offset); });
     }
   }
   multi.band = search.tol + 2 * claw.hook_tip_radius_m;
@@ -547,7 +552,8 @@ Status ValidatePosePlannerOptions(const PosePlannerOptions& o) {
     return FieldOutOfRange("PosePlannerOptions.fine_patch_cell_m", "finite and >= 0",
                            NumberTextDigits(o.fine_patch_cell_m, kMessageDigits));
   }
-  if (!(o.catch_model_max_slope_rad > 0 && o.catch_model_max_slope_rad <= 80 * std::numbers::pi / 180)) {
+  if (!(o.catch_model_max_slope_rad > 0 &&
+        o.catch_model_max_slope_rad <= 80 * std::numbers::pi / 180)) {
     return FieldOutOfRange("PosePlannerOptions.catch_model_max_slope_rad", "in (0, 80 degrees]",
                            NumberTextDigits(o.catch_model_max_slope_rad, kMessageDigits));
   }
@@ -608,8 +614,7 @@ Result<PosePlan> PlanClawPoses(const PlanningScene& scene, const ClawModel& claw
                                const PosePlannerOptions& options) {
   if (scene.fine_patches.empty()) {
     if (scene.claw_scale_contacts != nullptr) {
-      return PlanClawPosesWithContacts(scene.claw_scale, *scene.claw_scale_contacts, claw,
-                                       options);
+      return PlanClawPosesWithContacts(scene.claw_scale, *scene.claw_scale_contacts, claw, options);
     }
     return PlanClawPoses(scene.claw_scale, claw, options);
   }

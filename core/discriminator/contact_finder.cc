@@ -87,7 +87,7 @@ class ContactFinder {
     auto t0 = std::chrono::steady_clock::now();
     adjacency_.resize(chunk_count_);
     std::vector<Scratch> scratch(threads_);
-    if (!ParallelChunks(chunk_count_, threads_, options_.should_stop,
+    if (!ParallelChunks(chunk_count_, threads_, options_.compute_pool, options_.should_stop,
                         [&](std::size_t chunk, int slot) {
                           BuildAdjacency(chunk, scratch[slot]);
                           ReportProgress();
@@ -103,7 +103,7 @@ class ContactFinder {
     t0 = std::chrono::steady_clock::now();
     std::vector<std::vector<Contact>> out(chunk_count_);  // shrunk per chunk
     std::vector<std::size_t> candidates(chunk_count_, 0), boundary(chunk_count_, 0);
-    if (!ParallelChunks(chunk_count_, threads_, options_.should_stop,
+    if (!ParallelChunks(chunk_count_, threads_, options_.compute_pool, options_.should_stop,
                         [&](std::size_t chunk, int slot) {
                           FindChunkContacts(chunk, scratch[slot], out[chunk], candidates[chunk],
                                             boundary[chunk]);

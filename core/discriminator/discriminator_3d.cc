@@ -12,8 +12,9 @@ Result<DiscriminatorResult> EvaluateAllDirections(ContactSet contacts, std::size
     if (options.should_stop && options.should_stop()) {
       return Cancelled("discrimination cancelled during the grasp test");
     }
-    result.directions.push_back(
-        EvaluateGrasp(result.contacts, point_count, d, options.theta_min_rad, options.num_threads));
+    result.directions.push_back(EvaluateGrasp(result.contacts, point_count, d,
+                                              options.theta_min_rad, options.num_threads,
+                                              options.compute_pool));
   }
   result.summary.contact = result.contacts.stats;
   result.summary.contacts = result.contacts.contacts.size();

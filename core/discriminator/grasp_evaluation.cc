@@ -11,7 +11,7 @@ namespace clawplan {
 
 DirectionResult EvaluateGrasp(const ContactSet& set, std::size_t point_count,
                               const Eigen::Vector3d& direction, double theta_min_rad,
-                              int num_threads) {
+                              int num_threads, ComputePool* pool) {
   const auto start = std::chrono::steady_clock::now();
   DirectionResult result;
   result.direction = direction.normalized();
@@ -40,7 +40,8 @@ DirectionResult EvaluateGrasp(const ContactSet& set, std::size_t point_count,
   const bool prefilter = theta_min_rad >= 0 && theta_min_rad < std::numbers::pi / 2;
   const double reject_below =
       prefilter ? std::cos(std::numbers::pi / 2 - theta_min_rad) - 1e-9 : -INFINITY;
-  ParallelChunks(ranges, EffectiveThreads(num_threads, ranges), nullptr, [&](std::size_t k, int) {
+  const int threads = EffectiveThreads(num_threads, ranges);
+  ParallelChunks(ranges, threads, pool, nullptr, [&](std::size_t k, int) {
     std::vector<GraspableTriangle>& out = partial[k];
     for (std::size_t i = bounds[k]; i < bounds[k + 1]; ++i) {
       const Contact& c = contacts[i];

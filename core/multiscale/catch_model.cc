@@ -358,7 +358,8 @@ Result<CatchModel> CatchModel::Build(std::span<const FinePatchSample> patches,
     RunScratch run;
   };
   std::vector<Worker> workers(static_cast<std::size_t>(threads));
-  const bool finished = ParallelChunks(drags.size(), threads, options.should_stop, [&](
+  ComputePool* const pool = options.compute_pool;
+  const bool finished = ParallelChunks(drags.size(), threads, pool, options.should_stop, [&](
                                                                                      std::size_t k,
                                                                                      int slot) {
     const Eigen::Vector2d d = drags[k].normalized();

@@ -163,7 +163,11 @@ Result<ContactSet> FindContactsTiled(PointsView points, const DiscriminatorOptio
   for (int t : run) ts.tile_points += plan.tiles[t].global.size();
   ts.tiles_run = static_cast<int>(run.size());
 
-  const int workers = std::min<int>(tiling.concurrent_tiles, static_cast<int>(run.size()));
+  // With a compute pool the tiles run one after another, each on the
+  // threads the pool lends (its budget, not concurrent_tiles, bounds them).
+  const int workers = options.compute_pool != nullptr
+                          ? 1
+                          : std::min<int>(tiling.concurrent_tiles, static_cast<int>(run.size()));
   DiscriminatorOptions tile_options = plan.tile_options;
   tile_options.on_progress = nullptr;
   if (workers > 1) tile_options.num_threads = 1;

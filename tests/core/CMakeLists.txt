@@ -1,5 +1,6 @@
 # Tests of the geometry core, one folder a concept (core/<concept>).
 add_subdirectory(base)
+add_subdirectory(compute)
 add_subdirectory(geometry)
 add_subdirectory(discriminator)
 add_subdirectory(io)

@@ -73,6 +73,8 @@
 
 namespace clawplan {
 
+class ComputePool;  // clawplan/compute/compute_pool.h
+
 struct PositionRange {
   double x_min = 0, x_max = 0, y_min = 0, y_max = 0;  // metres, inclusive
 };
@@ -136,8 +138,11 @@ struct PosePlannerOptions {
   double catch_model_max_slope_rad = 1.0471975511965976;    // 60 degrees
   // Limit on searched poses (centres x yaws), >= 1; more is RESOURCE_EXHAUSTED.
   std::size_t max_poses = 20'000'000;
-  // Discriminator threads (0 = hardware concurrency) and relative tolerance.
+  // Discriminator threads (0 = the usable cores) and relative tolerance.
   int num_threads = 0;
+  // Not owned; when set, extra threads are borrowed from it (see
+  // DiscriminatorOptions::compute_pool).
+  ComputePool* compute_pool = nullptr;
   double discriminator_tolerance = 1e-9;
   // Polled between stages and yaws; true stops with CANCELLED.
   std::function<bool()> should_stop;

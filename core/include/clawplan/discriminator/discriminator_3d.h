@@ -65,9 +65,12 @@ struct DiscriminatorResult {
 Result<ContactSet> FindContacts(PointsView points, const DiscriminatorOptions& options);
 
 // Steps 7-8 for one drag direction `d` (normalised here; must be non-zero)
-// over contacts found on a cloud of `point_count` points.
+// over contacts found on a cloud of `point_count` points, on up to
+// `num_threads` threads (0 = the usable cores), borrowed from `pool` when
+// given.
 DirectionResult EvaluateGrasp(const ContactSet& contacts, std::size_t point_count,
-                              const Eigen::Vector3d& d, double theta_min_rad, int num_threads = 1);
+                              const Eigen::Vector3d& d, double theta_min_rad, int num_threads = 1,
+                              ComputePool* pool = nullptr);
 
 // EvaluateGrasp for every drag direction of `options` over `contacts`
 // (found on a cloud of `point_count` points), with the summary filled in

@@ -15,6 +15,8 @@
 
 namespace clawplan {
 
+class ComputePool;  // clawplan/compute/compute_pool.h
+
 // An axis-aligned rectangle in the wall plane (metres, the coordinates of
 // the points as given to the discriminator).
 struct FootprintRect {
@@ -55,8 +57,12 @@ struct DiscriminatorOptions {
   // caller asks to include them"). Default: excluded, counted apart.
   bool include_boundary = false;
 
-  // Worker threads; 0 means std::thread::hardware_concurrency().
+  // Worker threads; 0 means the usable cores (clawplan/compute/usable_cores.h).
   int num_threads = 0;
+  // Not owned; when set, the threads beyond the caller's are borrowed from
+  // this pool's budget (compute_pool.h) instead of started per call, so
+  // num_threads is the most the call may use, not what it gets.
+  ComputePool* compute_pool = nullptr;
 
   // Polled between work chunks (about every thousand points). Returning
   // true stops the computation, which then returns CANCELLED. May be called

@@ -80,6 +80,8 @@
 
 namespace clawplan {
 
+class ComputePool;  // clawplan/compute/compute_pool.h
+
 inline constexpr int kCorrelationLags = 8;
 
 // One fine patch as the model reads it. The pointers must outlive Build().
@@ -107,7 +109,8 @@ struct CatchModelOptions {
   // lanes (2 x the lateral tolerance apart) see mostly the same asperities,
   // so little information is lost. >= 1.
   std::size_t max_targets = 600'000;
-  int num_threads = 0;                          // 0 = hardware concurrency
+  int num_threads = 0;                          // 0 = the usable cores
+  ComputePool* compute_pool = nullptr;          // not owned; lends the threads
   std::function<bool()> should_stop;            // polled per direction
 };
 

@@ -1,0 +1,3 @@
+clawplan_add_test(compute_pool_test compute_pool_test.cc)
+target_link_libraries(compute_pool_test PRIVATE clawplan_core_internal)
+clawplan_add_test(usable_cores_test usable_cores_test.cc)
