@@ -169,20 +169,32 @@ TEST(PlannerClientRetryTest, BusyRefusalsArePushedBackAndTheClientWaits) {
   ServerProcess server(GRASP_SERVER,
                        {"--workers", "1", "--queue", "0", "--threads-per-request", "1"});
   ASSERT_SERVER(server);
-  // Occupies the only worker for seconds.
+  // Occupies the only worker for seconds. The request is built first, so
+  // that on a loaded machine the probes below wait only for its analysis.
+  const grasp::v1::AnalyzeRequest large = AnalyzeRequestFor(RoughWall(700, 700, 3));
+  std::atomic<bool> occupant_done{false};
   std::thread occupant([&] {
     ClientOptions o = OptionsFor(server.address());
     o.max_attempts = 1;
     auto client = PlannerClient::Connect(o);
-    if (client.ok()) (void)(*client)->Analyze(AnalyzeRequestFor(RoughWall(700, 700, 3)));
+    if (client.ok()) (void)(*client)->Analyze(large);
+    occupant_done = true;
   });
+  // Joined on every way out, failed assertions included.
+  struct Joiner {
+    std::thread& t;
+    ~Joiner() {
+      if (t.joinable()) t.join();
+    }
+  } joiner{occupant};
   const grasp::v1::AnalyzeRequest small = AnalyzeRequestFor(RoughWall(10, 10, 3));
   ClientOptions probe_options = OptionsFor(server.address());
   probe_options.max_attempts = 1;
   auto probe = MustConnect(probe_options);
   ASSERT_NE(probe, nullptr);
   bool busy = false;
-  for (const auto until = Clock::now() + std::chrono::seconds(20); !busy && Clock::now() < until;) {
+  for (const auto until = Clock::now() + std::chrono::seconds(60);
+       !busy && !occupant_done && Clock::now() < until;) {
     auto r = probe->Analyze(small);
     busy = !r.ok() && r.status().code() == StatusCode::kResourceExhausted;
     if (busy) {
@@ -191,7 +203,8 @@ TEST(PlannerClientRetryTest, BusyRefusalsArePushedBackAndTheClientWaits) {
       std::this_thread::sleep_for(milliseconds(5));
     }
   }
-  ASSERT_TRUE(busy) << "the occupant never filled the server";
+  ASSERT_TRUE(busy) << "the occupant never filled the server (its analysis "
+                    << (occupant_done ? "ended first)" : "did not start in 60 s)");
 
   ClientOptions o = OptionsFor(server.address());
   o.max_attempts = 3;

@@ -23,6 +23,7 @@ TEST(ServiceConfig, DefaultsFollowTheCores) {
   const Result<ServerConfig> c = Parse({}, {}, 4);
   ASSERT_TRUE(c.ok()) << Error(c);
   EXPECT_EQ(c->listen, "127.0.0.1:50051");
+  EXPECT_EQ(c->compute_threads, 4);
   EXPECT_EQ(c->workers, 4);
   EXPECT_EQ(c->queue, 8);
   EXPECT_EQ(c->threads_per_request, 0);
@@ -37,8 +38,14 @@ TEST(ServiceConfig, DefaultsFollowTheCores) {
   // The queue default follows --workers.
   EXPECT_EQ(Parse({"--workers", "3"})->queue, 6);
   EXPECT_EQ(Parse({}, {{"CLAWPLAN_WORKERS", "5"}})->queue, 10);
+  // Workers follow the compute threads, the queue follows the workers.
+  EXPECT_EQ(Parse({"--compute-threads", "3"})->workers, 3);
+  EXPECT_EQ(Parse({"--compute-threads", "3"})->queue, 6);
+  EXPECT_EQ(Parse({"--compute-threads", "3", "--workers", "5"})->workers, 5);
+  EXPECT_EQ(Parse({}, {{"CLAWPLAN_COMPUTE_THREADS", "2"}})->compute_threads, 2);
   // No core count still means one worker.
   EXPECT_EQ(Parse({}, {}, 0)->workers, 1);
+  EXPECT_EQ(Parse({}, {}, 0)->compute_threads, 1);
 }
 
 TEST(ServiceConfig, AnalyzerDefaultsHaveOneSource) {
@@ -113,6 +120,8 @@ TEST(ServiceConfig, TlsFlagsGoTogether) {
 
 TEST(ServiceConfig, BadValuesNameTheirOrigin) {
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"--compute-threads", "0"}, "--compute-threads"},
+      {{"--compute-threads", "1025"}, "--compute-threads"},
       {{"--workers", "0"}, "--workers"},
       {{"--workers", "2x"}, "--workers"},
       {{"--workers", ""}, "--workers"},
@@ -202,7 +211,10 @@ TEST(ServiceConfig, HelpNeedsNothingElse) {
   ASSERT_TRUE(c.ok()) << Error(c);
   EXPECT_TRUE(c->help);
   const std::string usage = Usage(4);
-  EXPECT_NE(usage.find("default 4 (the cores)"), std::string::npos) << usage;
+  EXPECT_NE(usage.find("env CLAWPLAN_COMPUTE_THREADS, default 4 (the usable cores"),
+            std::string::npos)
+      << usage;
+  EXPECT_NE(usage.find("env CLAWPLAN_WORKERS, default 4 (compute-threads)"), std::string::npos);
   EXPECT_NE(usage.find("CLAWPLAN_MAX_MESSAGE_BYTES"), std::string::npos);
   EXPECT_NE(usage.find("env CLAWPLAN_LISTEN, default 127.0.0.1:50051"), std::string::npos) << usage;
   EXPECT_NE(usage.find("env CLAWPLAN_QUEUE, default 8 (2 * workers)"), std::string::npos);
