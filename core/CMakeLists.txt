@@ -23,7 +23,7 @@
 #                  discriminator)
 #   claw_json      claw model files (-> claw, nlohmann_json)
 clawplan_core_library(base SOURCES base/status.cc base/units.cc base/number_text.cc)
-clawplan_core_library(patch SOURCES patch/point_patch.cc DEPENDS base EXTERNAL Eigen3::Eigen)
+clawplan_core_library(patch SOURCES patch/point_patch.cc patch/finite_points.cc DEPENDS base EXTERNAL Eigen3::Eigen)
 clawplan_core_library(geometry SOURCES geometry/orient2d.cc)
 clawplan_core_library(resample
   SOURCES resample/bicubic.cc resample/crop.cc resample/grid_resampler.cc resample/grid_shape.cc

@@ -3,6 +3,8 @@
 #include <chrono>
 #include <string>
 
+#include "clawplan/finite_points.h"
+
 namespace clawplan {
 namespace {
 
@@ -35,6 +37,16 @@ Result<AnalysisReport> RunAnalysis(PointPatch patch, const AnalysisOptions& opti
   report.input_points = patch.size();
   CLAWPLAN_RETURN_IF_ERROR(NeedThreePoints(patch, "as given"));
   Stopwatch watch;
+
+  if (options.drop_non_finite) {
+    Result<FiniteSubset> kept = DropNonFinitePoints(patch);
+    if (!kept.ok()) return kept.status();
+    report.dropped_non_finite = kept->dropped();
+    CLAWPLAN_RETURN_IF_ERROR(NeedThreePoints(patch, "after dropping non-finite points"));
+    if (kept->dropped() > 0 && !options.crop && !options.resample) {
+      report.received_index = std::move(kept->kept);
+    }
+  }
 
   if (options.estimate_wall_frame) {
     Result<WallFrame> frame = EstimateWallFrame(patch, options.wall_frame);

@@ -1,6 +1,7 @@
 # Tests of the geometry core, one folder a concept (core/<concept>).
 add_subdirectory(base)
 add_subdirectory(geometry)
+add_subdirectory(patch)
 add_subdirectory(discriminator)
 add_subdirectory(io)
 add_subdirectory(frame)

@@ -19,7 +19,7 @@ FORBIDDEN = re.compile(r'^(grpc|grpcpp|google/protobuf|spdlog|pcl|api/|server/|c
 INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]([^">]+)[">]', re.M)
 # Headers at the top of clawplan/ and the concept they belong to.
 TOP_LEVEL = {'status.h': 'base', 'units.h': 'base', 'number_text.h': 'base',
-             'point_patch.h': 'patch', 'points_view.h': 'patch'}
+             'point_patch.h': 'patch', 'points_view.h': 'patch', 'finite_points.h': 'patch'}
 
 
 def concept_of_include(path, concepts):

@@ -2,6 +2,7 @@
 //
 // RunAnalysis is the single pipeline that the CLI's --local mode and the
 // gRPC service both call, so that a remote answer equals a local one:
+//   0. drop non-finite points (optional, finite_points.h);
 //   1. wall frame (optional): fit the wall plane, rotate into the spec's
 //      frame (x, y in the wall, y up, z out of the wall);
 //   2. crop (optional) to a rectangle of the (framed) wall plane;
@@ -12,8 +13,10 @@
 // is analysed exactly as given.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "clawplan/discriminator/discriminator_3d.h"
 #include "clawplan/frame/wall_frame.h"
@@ -26,6 +29,13 @@
 namespace clawplan {
 
 struct AnalysisOptions {
+  // Remove points with a NaN or infinite coordinate before anything else
+  // (depth cameras fill organized clouds with NaN); without it such a point
+  // is an error naming it. The report says how many were dropped and, while
+  // the analysed cloud is the kept points in order (no crop, no resample),
+  // how to map its indices back to the cloud as given.
+  bool drop_non_finite = false;
+
   // Estimate the wall frame from the cloud and analyse in it.
   bool estimate_wall_frame = false;
   WallFrameOptions wall_frame;
@@ -64,7 +74,16 @@ struct AnalysisTimings {
 };
 
 struct AnalysisReport {
-  std::size_t input_points = 0;
+  std::size_t input_points = 0;  // as given, dropped points included
+  // Points removed by options.drop_non_finite.
+  std::size_t dropped_non_finite = 0;
+  // When points were dropped and the analysed cloud is the kept points in
+  // their order (neither crop nor resample): received_index[i] is the index
+  // in the cloud as given of analysed point i (FiniteSubset::kept). Empty
+  // otherwise: indices refer to `analysed` only (as they always do after a
+  // crop or a resample). The response codecs map indices through it
+  // (ToReceivedIndex), so answers number points as the caller sent them.
+  std::vector<std::uint32_t> received_index;
   // The cloud that was analysed: point indices in every result refer to it.
   PointPatch analysed;
   std::optional<WallFrame> wall_frame;
@@ -79,8 +98,8 @@ struct AnalysisReport {
 };
 
 // Runs the pipeline above on `patch`. Errors: INVALID_ARGUMENT for bad
-// options (naming the field) or a cloud with fewer than 3 points (before or
-// after cropping/resampling); RESOURCE_EXHAUSTED past max_points or the
+// options (naming the field) or a cloud with fewer than 3 points (as given,
+// after dropping non-finite points, after cropping/resampling); RESOURCE_EXHAUSTED past max_points or the
 // resampler's limit; CANCELLED when options.discriminator.should_stop
 // fired; any error of the stages, unchanged.
 Result<AnalysisReport> RunAnalysis(PointPatch patch, const AnalysisOptions& options);
