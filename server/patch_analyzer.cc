@@ -192,7 +192,7 @@ Status PatchAnalyzer::Run(const grasp::v1::AnalyzeRequest& request,
   }
   if (plan) {
     api::EncodePosePlan(*plan, report->analysed.origin, contacts_reused, plan_out.poses,
-                        plan_out.reason, plan_out.summary);
+                        plan_out.reason, plan_out.summary, report->received_index);
   }
   r.encode_s = SecondsSince(start);
 

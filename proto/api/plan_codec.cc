@@ -5,6 +5,7 @@
 #include <numbers>
 #include <string>
 
+#include "clawplan/finite_points.h"
 #include "clawplan/number_text.h"
 #include "clawplan/units.h"
 
@@ -341,7 +342,8 @@ grasp::v1::CatchSource EncodeCatchSource(CatchSource source) {
 
 void EncodePosePlan(const PosePlan& plan, const Eigen::Vector3d& origin, bool contacts_reused,
                     google::protobuf::RepeatedPtrField<grasp::v1::ClawPose>* poses,
-                    std::string* reason, grasp::v1::PlanSummary* summary) {
+                    std::string* reason, grasp::v1::PlanSummary* summary,
+                    const std::vector<std::uint32_t>& received_index) {
   if (poses != nullptr) {
     poses->Reserve(static_cast<int>(plan.poses.size()));
     for (const ClawPose& p : plan.poses) {
@@ -394,7 +396,12 @@ void EncodePosePlan(const PosePlan& plan, const Eigen::Vector3d& origin, bool co
           wh->set_stroke_reserve_m(h.stroke_reserve_m);
           wh->set_self_locking(h.self_locking);
           SetVec3(h.contact.contact_normal, wh->mutable_catch_normal());
-          for (std::uint32_t v : h.contact.triangle) wh->add_triangle(v);
+          // Scan triangles in the numbering the client sent (finite_points.h);
+          // fine-patch triangles index the fine patch.
+          const bool scan = h.source == CatchSource::kScan;
+          for (std::uint32_t v : h.contact.triangle) {
+            wh->add_triangle(scan ? ToReceivedIndex(received_index, v) : v);
+          }
         }
       }
       w->set_infeasible_reason(p.infeasible_reason);

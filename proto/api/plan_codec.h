@@ -12,8 +12,10 @@
 // added) and relative to that origin in the core.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -65,9 +67,13 @@ grasp::v1::CatchSource EncodeCatchSource(CatchSource source);
 
 // `plan` (computed on points relative to `origin`) into `poses`, `reason`
 // and `summary` (each may be null). `contacts_reused` goes into the summary.
+// `received_index` is the analysis's AnalysisReport::received_index: the
+// triangles of CATCH_SOURCE_SCAN hooks are mapped through it (empty: as
+// they are), so they number the points as the client sent them.
 void EncodePosePlan(const PosePlan& plan, const Eigen::Vector3d& origin, bool contacts_reused,
                     google::protobuf::RepeatedPtrField<grasp::v1::ClawPose>* poses,
-                    std::string* reason, grasp::v1::PlanSummary* summary);
+                    std::string* reason, grasp::v1::PlanSummary* summary,
+                    const std::vector<std::uint32_t>& received_index = {});
 
 // The inverse of EncodePosePlan, for clients: the plan relative to
 // summary.origin_m (the analysed cloud's origin), as the planner returned

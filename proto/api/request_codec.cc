@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "api/tile_codec.h"
+#include "clawplan/finite_points.h"
 #include "clawplan/number_text.h"
 #include "clawplan/units.h"
 
@@ -33,8 +34,17 @@ Status CheckRect(const grasp::v1::Rect& r, const std::string& field) {
   return Status::Ok();
 }
 
-Status DecodeCloud(const grasp::v1::PointCloud& cloud, const RequestLimits& limits,
+// `may_drop`: cloud.drop_non_finite is allowed (the analysed cloud only);
+// with it set, non-finite points are kept in `patch` for RunAnalysis to
+// drop (AnalysisOptions::drop_non_finite), which maps the answer's indices.
+Status DecodeCloud(const grasp::v1::PointCloud& cloud, const RequestLimits& limits, bool may_drop,
                    PointPatch& patch) {
+  if (cloud.drop_non_finite() && !may_drop) {
+    return InvalidArgument(
+        "cloud.drop_non_finite: only for the analysed cloud (AnalyzeRequest.cloud); send a "
+        "fine patch's finite points");
+  }
+  const bool drop = cloud.drop_non_finite();
   const bool has_float = cloud.xyz_size() > 0, has_double = cloud.xyz_f64_size() > 0;
   if (!has_float && !has_double) {
     return InvalidArgument("cloud: empty (cloud.xyz and cloud.xyz_f64 hold no points)");
@@ -81,11 +91,20 @@ Status DecodeCloud(const grasp::v1::PointCloud& cloud, const RequestLimits& limi
     } else {
       p = {cloud.xyz_f64(3 * i), cloud.xyz_f64(3 * i + 1), cloud.xyz_f64(3 * i + 2)};
     }
-    if (!p.allFinite()) {
+    if (!p.allFinite() && !drop) {
       return InvalidArgument(std::string(field) + ": point " + std::to_string(i) +
                              " has a non-finite coordinate");
     }
     patch.points[i] = p;
+  }
+  if (drop) {
+    const std::size_t finite = CountFinitePoints(patch.points);
+    if (finite < 3) {
+      return InvalidArgument("cloud: " + std::to_string(finite) + " finite points of " +
+                             std::to_string(n) +
+                             " after dropping non-finite ones (cloud.drop_non_finite); the "
+                             "discriminator needs at least 3");
+    }
   }
   patch.width = cloud.width();
   patch.height = cloud.height();
@@ -135,7 +154,7 @@ Status DecodeFinePatches(const AnalyzeRequest& request, const RequestLimits& lim
     out.name = fp.name();
     RequestLimits left = limits;
     left.max_points = limits.max_points > points ? limits.max_points - points : 0;
-    Status s = DecodeCloud(fp.cloud(), left, out.patch);
+    Status s = DecodeCloud(fp.cloud(), left, /*may_drop=*/false, out.patch);
     if (!s.ok()) {
       if (s.code() == StatusCode::kResourceExhausted) {
         return ResourceExhausted(label + ": the cloud and the fine patches hold more than the "
@@ -214,7 +233,8 @@ Status DecodeTile(const AnalyzeRequest& request, AnalysisJob& job) {
                       : request.has_resample()                                    ? "resample"
                       : request.has_plan()                                        ? "plan"
                       : request.has_claw()                                        ? "claw"
-                                                                                  : nullptr;
+                      : request.cloud().drop_non_finite() ? "cloud.drop_non_finite"
+                                                          : nullptr;
   if (clash != nullptr) {
     return InvalidArgument(std::string("tile: cannot be combined with ") + clash +
                            " (prepare the whole cloud before splitting it into tiles)");
@@ -249,8 +269,9 @@ grasp::v1::DiscriminatorParams DefaultDiscriminatorParams() {
 Result<AnalysisJob> DecodeAnalyzeRequest(const AnalyzeRequest& request,
                                          const RequestLimits& limits) {
   AnalysisJob job;
-  CLAWPLAN_RETURN_IF_ERROR(DecodeCloud(request.cloud(), limits, job.patch));
+  CLAWPLAN_RETURN_IF_ERROR(DecodeCloud(request.cloud(), limits, /*may_drop=*/true, job.patch));
   AnalysisOptions& o = job.options;
+  o.drop_non_finite = request.cloud().drop_non_finite();
   o.max_points = limits.max_points;
   CLAWPLAN_RETURN_IF_ERROR(DecodeDiscriminator(request.discriminator(), o.discriminator));
 
@@ -326,6 +347,7 @@ grasp::v1::AnalyzeRequest EncodeAnalyzeRequest(const PointPatch& patch, const An
   AnalyzeRequest request;
   grasp::v1::PointCloud* cloud = request.mutable_cloud();
   EncodeCloud(patch, use_float, cloud);
+  cloud->set_drop_non_finite(o.drop_non_finite);
   cloud->mutable_frame()->set_kind(o.estimate_wall_frame ? grasp::v1::FRAME_KIND_SENSOR
                                                          : grasp::v1::FRAME_KIND_WALL);
   cloud->mutable_frame()->set_frame_id(patch.source);

@@ -37,7 +37,11 @@ struct AnalysisJob {
 };
 
 // Validates and converts `request`. Unset parameters take the defaults of
-// DefaultDiscriminatorParams(). Errors name the field, e.g.
+// DefaultDiscriminatorParams(). With cloud.drop_non_finite the patch keeps
+// its non-finite points and options.drop_non_finite is set: RunAnalysis
+// drops them first and reports the map that puts the answer's indices back
+// into the numbering of the points sent (finite_points.h); limits.max_points
+// counts the points sent, dropped ones included. Errors name the field, e.g.
 // "cloud.xyz: length 10 is not a multiple of 3":
 //   INVALID_ARGUMENT  empty cloud, fewer than 3 points, both or neither of
 //                     xyz / xyz_f64, length not a multiple of 3, NaN/Inf
@@ -51,7 +55,10 @@ struct AnalysisJob {
 //                     fine_patches[i]: the cloud errors above with the
 //                     patch named ("fine_patches[1] ('left arm').cloud.xyz:
 //                     point 3 has a non-finite coordinate"), a frame kind
-//                     other than the cloud's, combined with tile
+//                     other than the cloud's, combined with tile, with
+//                     cloud.drop_non_finite set
+//                     cloud.drop_non_finite: fewer than 3 finite points
+//                     ("cloud: 2 finite points of 100 ..."); with tile
 //   RESOURCE_EXHAUSTED more points than limits.max_points (the cloud and its
 //                     fine patches together), or a resample grid that would
 //                     be larger (checked before allocating); the server
@@ -62,6 +69,8 @@ Result<AnalysisJob> DecodeAnalyzeRequest(const grasp::v1::AnalyzeRequest& reques
 // The request that asks the server for `options` on `patch`. Coordinates
 // go as xyz_f64 relative to patch.origin, so the server sees exactly the
 // doubles the caller has (use_float: xyz as float, half the bytes, rounded).
+// options.drop_non_finite becomes cloud.drop_non_finite (the patch may then
+// hold NaN/Inf points: they are sent as they are).
 grasp::v1::AnalyzeRequest EncodeAnalyzeRequest(const PointPatch& patch,
                                                const AnalysisOptions& options,
                                                const grasp::v1::ResultDetail& detail,

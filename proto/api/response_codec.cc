@@ -1,5 +1,8 @@
 #include "api/response_codec.h"
 
+#include <limits>
+
+#include "clawplan/finite_points.h"
 #include "clawplan/units.h"
 
 namespace clawplan::api {
@@ -17,8 +20,12 @@ void EncodeAnalyzeResponse(const AnalysisReport& report, const AnalysisOptions& 
                            const grasp::v1::ResultDetail& detail, grasp::v1::AnalyzeResponse* out) {
   const PointPatch& cloud = report.analysed;
   const DiscriminatorResult& result = report.discrimination;
+  // Indices go out numbered as the client sent the points (see
+  // AnalysisReport::received_index).
+  const std::vector<std::uint32_t>& received = report.received_index;
   out->set_points_received(report.input_points);
   out->set_points_analysed(cloud.size());
+  out->set_dropped_non_finite_points(report.dropped_non_finite);
   if (cloud.organized()) {
     out->set_organized_width(static_cast<std::uint32_t>(cloud.width));
     out->set_organized_height(static_cast<std::uint32_t>(cloud.height));
@@ -36,8 +43,10 @@ void EncodeAnalyzeResponse(const AnalysisReport& report, const AnalysisOptions& 
     ToProto(dir.direction, d->mutable_direction());
     d->set_graspable_point_count(dir.graspable_points.size());
     d->set_graspable_triangle_count(dir.graspable_triangles.size());
-    d->mutable_graspable_point_indices()->Add(dir.graspable_points.begin(),
-                                              dir.graspable_points.end());
+    d->mutable_graspable_point_indices()->Reserve(static_cast<int>(dir.graspable_points.size()));
+    for (std::uint32_t i : dir.graspable_points) {
+      d->add_graspable_point_indices(ToReceivedIndex(received, i));
+    }
     if (detail.point_coordinates()) {
       d->mutable_graspable_point_xyz_m()->Reserve(
           static_cast<int>(3 * dir.graspable_points.size()));
@@ -52,9 +61,9 @@ void EncodeAnalyzeResponse(const AnalysisReport& report, const AnalysisOptions& 
       d->mutable_graspable_triangles()->Reserve(
           static_cast<int>(3 * dir.graspable_triangles.size()));
       for (const GraspableTriangle& t : dir.graspable_triangles) {
-        d->add_graspable_triangles(t.triangle[0]);
-        d->add_graspable_triangles(t.triangle[1]);
-        d->add_graspable_triangles(t.triangle[2]);
+        d->add_graspable_triangles(ToReceivedIndex(received, t.triangle[0]));
+        d->add_graspable_triangles(ToReceivedIndex(received, t.triangle[1]));
+        d->add_graspable_triangles(ToReceivedIndex(received, t.triangle[2]));
       }
     }
     if (detail.triangle_details()) {
@@ -112,11 +121,24 @@ void EncodeAnalyzeResponse(const AnalysisReport& report, const AnalysisOptions& 
   if (detail.analysed_cloud()) {
     grasp::v1::PointCloud* c = out->mutable_analysed_cloud();
     ToProto(cloud.origin, c->mutable_origin_m());
-    c->mutable_xyz_f64()->Reserve(static_cast<int>(3 * cloud.size()));
-    for (const Eigen::Vector3d& p : cloud.points) {
-      c->add_xyz_f64(p.x());
-      c->add_xyz_f64(p.y());
-      c->add_xyz_f64(p.z());
+    if (received.empty()) {
+      c->mutable_xyz_f64()->Reserve(static_cast<int>(3 * cloud.size()));
+      for (const Eigen::Vector3d& p : cloud.points) {
+        c->add_xyz_f64(p.x());
+        c->add_xyz_f64(p.y());
+        c->add_xyz_f64(p.z());
+      }
+    } else {
+      // In the numbering of the answer's indices: the points as sent, NaN
+      // where one was dropped.
+      c->mutable_xyz_f64()->Resize(static_cast<int>(3 * report.input_points),
+                                   std::numeric_limits<double>::quiet_NaN());
+      for (std::size_t i = 0; i < cloud.size(); ++i) {
+        const std::size_t at = 3 * std::size_t{received[i]};
+        c->set_xyz_f64(static_cast<int>(at), cloud.points[i].x());
+        c->set_xyz_f64(static_cast<int>(at + 1), cloud.points[i].y());
+        c->set_xyz_f64(static_cast<int>(at + 2), cloud.points[i].z());
+      }
     }
     if (cloud.organized()) {
       c->set_width(static_cast<std::uint32_t>(cloud.width));

@@ -12,6 +12,9 @@ namespace clawplan::api {
 
 // Fills `out` from `report`; `detail` says which optional parts to add.
 // `options` are the options the analysis ran with (echoed as `effective`).
+// Point indices (graspable points, triangles, the analysed cloud's order)
+// are mapped through report.received_index, so that with dropped
+// non-finite points they number the points as the client sent them.
 void EncodeAnalyzeResponse(const AnalysisReport& report, const AnalysisOptions& options,
                            const grasp::v1::ResultDetail& detail, grasp::v1::AnalyzeResponse* out);
 

@@ -206,7 +206,8 @@ void RunRequest(const grasp::v1::AnalyzeRequest& request, const PlanDecoder& dec
                        " contacts");
   api::EncodeAnalyzeResponse(*report, options, job->detail, response);
   if (plan) {
-    api::EncodePosePlan(*plan, report->analysed.origin, contacts_reused, poses, reason, summary);
+    api::EncodePosePlan(*plan, report->analysed.origin, contacts_reused, poses, reason, summary,
+                        report->received_index);
   }
   // The answer must serialize (and reparse) like any gRPC reply.
   std::string wire;
