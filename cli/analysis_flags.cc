@@ -15,7 +15,9 @@ constexpr std::size_t kMaxCountFlag = 4'000'000'000;
 
 void AddAnalysisFlags(flags::FlagParser& f) {
   f.AddValue("units", "m|mm|um", "unit of the coordinates in the input file (default m)");
-  f.AddSwitch("drop-non-finite", "drop NaN/Inf points instead of rejecting the file");
+  f.AddSwitch("drop-non-finite",
+              "drop NaN/Inf points instead of rejecting the file (indices then refer to the "
+              "points kept; the JSON counts the dropped ones)");
   f.AddValue("hook-radius", "LEN", "hook-tip radius r, e.g. 10um, 0.01mm, 1e-5 (default 10um)");
   f.AddValue("theta-min", "DEG", "minimum graspable angle theta_min in degrees (default 40)");
   f.AddValue("direction", "X,Y,Z", "drag direction of the hook tip (default 0,-1,0)", true);
@@ -35,6 +37,12 @@ void AddAnalysisFlags(flags::FlagParser& f) {
   f.AddValue("gaussian-cutoff", "LEN", "Gaussian roughness filter cut-off (default off)");
   f.AddSwitch("no-roughness", "skip the roughness parameters");
   f.AddValue("max-points", "N", "refuse to analyse more points than this (default 25000000)");
+}
+
+Result<PointPatch> ReadInput(const std::string& file, AnalysisConfig& config) {
+  ScanReadOptions read = config.read;
+  read.dropped_non_finite_count = &config.dropped_non_finite;
+  return ReadScan(file, read);
 }
 
 Result<AnalysisConfig> ParseAnalysisFlags(const flags::FlagParser& f) {

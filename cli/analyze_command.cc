@@ -57,7 +57,7 @@ int RunAnalyzeCommand(const std::vector<std::string>& args) {
   const std::string& file = flags.positional()[0];
   const bool quiet = flags.Has("quiet");
 
-  Result<PointPatch> patch = ReadScan(file, config->read);
+  Result<PointPatch> patch = ReadInput(file, *config);
   if (!patch.ok()) return Fail(patch.status(), true);
 
   AnalysisOptions options = config->analysis;

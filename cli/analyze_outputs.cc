@@ -1,6 +1,7 @@
 #include "cli/analyze_outputs.h"
 
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include "clawplan/io/scan_reader.h"
@@ -20,13 +21,16 @@ std::string Micro(double metres) {
   return buf;
 }
 
-void PrintSummary(const std::string& file, const std::string& units,
+void PrintSummary(const std::string& file, const std::string& units, std::size_t reader_dropped,
                   const grasp::v1::AnalyzeResponse& r) {
   const grasp::v1::DiscriminatorParams& d = r.effective();
   std::printf("clawplan analyze: %s\n", file.c_str());
-  std::printf("  points read %llu (units %s), analysed %llu%s%s\n",
+  const unsigned long long dropped = reader_dropped + r.dropped_non_finite_points();
+  const std::string dropped_text =
+      dropped > 0 ? ", " + std::to_string(dropped) + " non-finite dropped" : "";
+  std::printf("  points read %llu (units %s)%s, analysed %llu%s%s\n",
               static_cast<unsigned long long>(r.points_received()), units.c_str(),
-              static_cast<unsigned long long>(r.points_analysed()),
+              dropped_text.c_str(), static_cast<unsigned long long>(r.points_analysed()),
               r.has_wall_frame() ? ", in the fitted wall frame" : "",
               r.has_resample() ? ", after resampling" : "");
   if (r.has_resample()) {
@@ -129,13 +133,14 @@ Status EmitAnalyzeOutputs(const flags::FlagParser& flags, const std::string& fil
     }
   }
   if (auto out = flags.Get("json")) {
-    const JsonContext context =
+    JsonContext context =
         MakeJsonContext(file, config.units_name, config.analysis, flags.Has("triangle-details"));
+    context.reader_dropped_non_finite = config.dropped_non_finite;
     CLAWPLAN_RETURN_IF_ERROR(
         WriteTextOutput(*out, ResponseToJson(response, context).dump(1) + "\n"));
   }
   if (!flags.Has("quiet") && flags.Get("json").value_or("") != "-") {
-    PrintSummary(file, config.units_name, response);
+    PrintSummary(file, config.units_name, config.dropped_non_finite, response);
   }
   return Status::Ok();
 }

@@ -127,7 +127,7 @@ int RunRemoteAnalyze(const std::vector<std::string>& args) {
   if (!config.ok()) return Fail(config.status(), false);
   const std::string& file = flags.positional()[0];
 
-  Result<PointPatch> patch = ReadScan(file, config->read);
+  Result<PointPatch> patch = ReadInput(file, *config);
   if (!patch.ok()) return Fail(patch.status(), true);
   const AnalysisOptions& options = config->analysis;
   if (!options.resample && options.max_points > 0 && patch->size() > options.max_points) {

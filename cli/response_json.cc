@@ -75,7 +75,9 @@ json ResponseToJson(const grasp::v1::AnalyzeResponse& response, const JsonContex
   json doc;
   doc["input"] = {{"file", context.input_file},
                   {"units", context.input_units},
-                  {"points_read", response.points_received()}};
+                  {"points_read", response.points_received()},
+                  {"dropped_non_finite_points",
+                   context.reader_dropped_non_finite + response.dropped_non_finite_points()}};
   doc["points"] = response.points_analysed();
   doc["parameters"] = {
       {"hook_radius_m", effective.hook_radius_m()},

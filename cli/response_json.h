@@ -8,6 +8,7 @@
 // triangle details). JsonContext carries those.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -29,6 +30,9 @@ struct JsonContext {
   // Add "graspable_triangle_details" to each direction (the response must
   // have been asked for detail.triangle_details).
   bool triangle_details = false;
+  // Points the reader dropped before the analysis (--drop-non-finite);
+  // "input.dropped_non_finite_points" adds AnalyzeResponse's own count.
+  std::uint64_t reader_dropped_non_finite = 0;
 };
 
 // The context for a run of `options` on `input_file`.

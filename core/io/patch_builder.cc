@@ -39,7 +39,10 @@ bool ParseAs(std::string_view token, double* value) {
 }  // namespace
 
 PatchBuilder::PatchBuilder(const ScanReadOptions& options, std::string_view name)
-    : name_(name), scale_(MetresPer(options.units)), drop_non_finite_(options.drop_non_finite) {}
+    : name_(name),
+      scale_(MetresPer(options.units)),
+      drop_non_finite_(options.drop_non_finite),
+      dropped_count_(options.dropped_non_finite_count) {}
 
 Status PatchBuilder::AddNonFinite(double x, double y, double z, std::size_t index,
                                   std::size_t line) {
@@ -58,6 +61,7 @@ PointPatch PatchBuilder::Finish(std::size_t width, std::size_t height) && {
   PointPatch patch;
   patch.points = std::move(points_);
   patch.source = std::move(name_);
+  if (dropped_count_ != nullptr) *dropped_count_ = dropped_;
   if (dropped_ == 0 && width > 0 && height > 0 && width * height == patch.points.size()) {
     patch.width = width;
     patch.height = height;

@@ -62,6 +62,7 @@ class PatchBuilder {
   std::string name_;
   double scale_;
   bool drop_non_finite_;
+  std::size_t* dropped_count_;  // ScanReadOptions::dropped_non_finite_count
   std::size_t dropped_ = 0;
   std::vector<Eigen::Vector3d> points_;
 };

@@ -71,6 +71,9 @@ struct ScanReadOptions {
   LengthUnit units = LengthUnit::kMetre;
   // Drop points with a NaN or infinite coordinate instead of failing.
   bool drop_non_finite = false;
+  // When not null, receives the number of points dropped (0 unless
+  // drop_non_finite) once a read succeeds; left alone on an error.
+  std::size_t* dropped_non_finite_count = nullptr;
 };
 
 // Reads the scan at `path`, choosing the format with ScanFormatFromPath().
