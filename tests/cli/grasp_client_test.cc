@@ -105,6 +105,30 @@ TEST_F(GraspClientTest, HookRadiusAcceptsEveryNotation) {
   }
 }
 
+TEST_F(GraspClientTest, DropNonFiniteCountsTheDroppedPoints) {
+  std::string text = ReadFile(RoughWallFile().string());
+  text += "nan nan nan\n1 inf 2\n";
+  const fs::path wall = dir_.Write("holes.xyz", text);
+  const CommandRun refused = Exec("analyze " + wall.string() + " --local --units um --quiet");
+  EXPECT_EQ(refused.exit_code, 3) << refused.err;
+  EXPECT_THAT(refused.err, HasSubstr("point 900 has a non-finite coordinate"));
+  const CommandRun r = Exec("analyze " + wall.string() +
+                            " --local --units um --no-roughness --drop-non-finite --json -");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto doc = nlohmann::json::parse(r.out);
+  EXPECT_EQ(doc["input"]["dropped_non_finite_points"].get<int>(), 2);
+  EXPECT_EQ(doc["input"]["points_read"].get<int>(), 900);
+  EXPECT_EQ(doc["points"].get<int>(), 900);
+  const CommandRun text_out =
+      Exec("analyze " + wall.string() + " --local --units um --no-roughness --drop-non-finite");
+  ASSERT_EQ(text_out.exit_code, 0) << text_out.err;
+  EXPECT_THAT(text_out.out, HasSubstr("points read 900 (units um), 2 non-finite dropped"));
+  const CommandRun plain =
+      Exec("analyze " + RoughWallFile().string() + " --local --units um --no-roughness --json -");
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  EXPECT_EQ(nlohmann::json::parse(plain.out)["input"]["dropped_non_finite_points"].get<int>(), 0);
+}
+
 TEST_F(GraspClientTest, DumpPointsWritesTheAnalysedCloud) {
   const fs::path wall = RoughWallFile();
   const fs::path dump = dir_.File("analysed.xyz");

@@ -3,6 +3,7 @@
 // answer (graspable points, triangles, analysed_cloud, plan triangles)
 // numbered as the points were sent; the option off is unchanged; its
 // errors name the field.
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <string>
