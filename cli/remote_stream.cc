@@ -58,6 +58,7 @@ bool IsScanFile(const fs::path& p) {
 struct Pending {
   std::string name;
   Clock::time_point sent;
+  std::size_t dropped_non_finite = 0;  // by the reader (--drop-non-finite)
 };
 
 // An exit code to return now, or none to go on.
@@ -137,10 +138,11 @@ class StreamProgress {
  public:
   explicit StreamProgress(const StreamArgs& args) : args_(args) {}
 
-  // Patch `id` (file `name`) is about to be sent.
-  void Sending(std::uint64_t id, const std::string& name) {
+  // Patch `id` (file `name`, `dropped` points dropped by the reader) is
+  // about to be sent.
+  void Sending(std::uint64_t id, const std::string& name, std::size_t dropped) {
     std::lock_guard<std::mutex> lock(mutex_);
-    pending_[id] = Pending{name, Clock::now()};
+    pending_[id] = Pending{name, Clock::now(), dropped};
   }
 
   // The file could not be read: "[ID] NAME: not sent: MESSAGE".
@@ -170,8 +172,10 @@ class StreamProgress {
     ++answered_;
     std::string name = "?";
     double seconds = 0;
+    std::size_t dropped = 0;
     if (auto it = pending_.find(result.sequence_id()); it != pending_.end()) {
       name = it->second.name;
+      dropped = it->second.dropped_non_finite;
       seconds = std::chrono::duration<double>(Clock::now() - it->second.sent).count();
       pending_.erase(it);
     }
@@ -185,7 +189,7 @@ class StreamProgress {
       return;
     }
     if (!args_.quiet) PrintAnswer(result.sequence_id(), name, result.response(), seconds);
-    if (args_.json_dir) WriteJson(name, result.response());
+    if (args_.json_dir) WriteJson(name, dropped, result.response());
   }
 
   // After the stream's Finish: its error, or patches left unanswered, then
@@ -236,9 +240,11 @@ class StreamProgress {
   }
 
   // --json-dir/NAME.json: the answer's JSON report.
-  void WriteJson(const std::string& name, const grasp::v1::AnalyzeResponse& r) {
-    const JsonContext context = MakeJsonContext(name, args_.config.units_name,
-                                                args_.config.analysis, /*triangle_details=*/false);
+  void WriteJson(const std::string& name, std::size_t dropped,
+                 const grasp::v1::AnalyzeResponse& r) {
+    JsonContext context = MakeJsonContext(name, args_.config.units_name, args_.config.analysis,
+                                          /*triangle_details=*/false);
+    context.reader_dropped_non_finite = dropped;
     const fs::path out = fs::path(*args_.json_dir) / (name + ".json");
     if (Status s = WriteTextOutput(out.string(), ResponseToJson(r, context).dump(1) + "\n");
         !s.ok()) {
@@ -265,7 +271,10 @@ std::size_t SendFiles(const std::vector<fs::path>& files, const StreamArgs& args
   for (std::size_t i = 0; i < files.size(); ++i) {
     const std::uint64_t sequence_id = i + 1;
     const std::string name = files[i].filename().string();
-    Result<PointPatch> patch = ReadScan(files[i].string(), args.config.read);
+    std::size_t dropped = 0;
+    ScanReadOptions read = args.config.read;
+    read.dropped_non_finite_count = &dropped;
+    Result<PointPatch> patch = ReadScan(files[i].string(), read);
     if (!patch.ok()) {
       progress.NotRead(sequence_id, name, patch.status());
       continue;
@@ -273,7 +282,7 @@ std::size_t SendFiles(const std::vector<fs::path>& files, const StreamArgs& args
     grasp::v1::AnalyzeRequest request =
         api::EncodeAnalyzeRequest(*patch, args.config.analysis, detail, args.use_float);
     patch = PointPatch();  // free the file's points before sending
-    progress.Sending(sequence_id, name);
+    progress.Sending(sequence_id, name, dropped);
     Status s = stream.Send(sequence_id, std::move(request));
     if (!s.ok()) {
       if (progress.SendFailed(sequence_id, name, s)) break;
