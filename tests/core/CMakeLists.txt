@@ -2,6 +2,7 @@
 add_subdirectory(base)
 add_subdirectory(compute)
 add_subdirectory(geometry)
+add_subdirectory(patch)
 add_subdirectory(discriminator)
 add_subdirectory(io)
 add_subdirectory(frame)
