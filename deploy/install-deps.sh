@@ -26,6 +26,8 @@ BUILD_PACKAGES=(
   libgrpc++-dev libprotobuf-dev protobuf-compiler protobuf-compiler-grpc
   libmodbus-dev            # claw valve manifold / pressure regulators
   nlohmann-json3-dev       # JSON output and claw-model files (client tools)
+  prometheus-cpp-dev       # grasp_server's Prometheus metrics (--metrics-listen)
+  libcivetweb-dev          # the metrics' HTTP server (prometheus-cpp's Exposer runs on it)
 )
 
 # Tests, benchmarks, fuzzing and the checks around the repository.
@@ -35,6 +37,7 @@ TEST_PACKAGES=(
   libbenchmark-dev
   python3-grpcio python3-grpc-tools  # tests: a Python client from proto/ unchanged
   python3-yaml             # tests: deploy manifests parse and agree
+  python3-prometheus-client  # tests: /metrics parsed by Prometheus's own Python parser
   openssl                  # tests: throwaway TLS certificates
   libpcl-dev               # tests only: PCL writes the reference PCD files
   clang-14 libclang-rt-14-dev  # deploy/fuzz.sh: libFuzzer + ASan/UBSan runtimes
@@ -45,6 +48,7 @@ TEST_PACKAGES=(
 RUNTIME_PACKAGES=(
   libstdc++6 ca-certificates
   libgrpc++1.51 libgrpc29 libprotobuf32 libabsl20220623 libspdlog1.10 libfmt9
+  libprometheus-cpp-core1.0 libprometheus-cpp-pull1.0 libcivetweb1  # grasp_server's metrics
 )
 
 set_name=all
