@@ -75,6 +75,21 @@ void CallRecord::DescribeRequest(const grasp::v1::AnalyzeRequest& request) {
   resample_m = request.has_resample() ? request.resample().spacing_m() : 0;
 }
 
+void CallRecord::DescribeAnswer(const grasp::v1::AnalyzeResponse& response,
+                                const grasp::v1::PlanSummary* plan) {
+  const grasp::v1::Timings& t = response.timings();
+  const std::pair<const char*, double> stages[] = {
+      {"wall_frame", t.wall_frame_s()}, {"crop", t.crop_s()},
+      {"resample", t.resample_s()},     {"neighbours", t.neighbours_s()},
+      {"triangles", t.triangles_s()},   {"discriminate", t.discriminate_s()},
+      {"roughness", t.roughness_s()},   {"plan", plan != nullptr ? plan->total_s() : 0.0},
+  };
+  answer_stages.clear();
+  for (const auto& [name, seconds] : stages) {
+    if (seconds > 0) answer_stages.emplace_back(name, seconds);
+  }
+}
+
 LogLine CallRecordLine(const CallRecord& r) {
   LogLine line;
   line.Plain("rpc", r.method).Plain("peer", r.peer);  // gRPC's own text

@@ -54,8 +54,19 @@ struct CallRecord {
   // stream's end (written as plain values, after the timings).
   std::vector<std::pair<std::string, std::string>> extra;
 
+  // The answer's own stage times in seconds, for the metrics only (the log
+  // line keeps analysis_s): ("wall_frame", s), ("crop", s), ("resample",
+  // s), ("neighbours", s), ("triangles", s), ("discriminate", s),
+  // ("roughness", s), ("plan", s), in that order, each only when the stage
+  // ran (its time > 0). Empty unless DescribeAnswer was called (OK answers).
+  std::vector<std::pair<std::string, double>> answer_stages;
+
   // Fills the request fields from `request`.
   void DescribeRequest(const grasp::v1::AnalyzeRequest& request);
+  // Fills answer_stages from `response.timings` and, when a plan was made,
+  // `plan->total_s` (nullptr: no plan).
+  void DescribeAnswer(const grasp::v1::AnalyzeResponse& response,
+                      const grasp::v1::PlanSummary* plan);
 };
 
 // The record as a log line (log_line.h: the client's strings, frame_id

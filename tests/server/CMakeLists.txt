@@ -7,7 +7,9 @@ clawplan_add_test(service_unit_test
   admission_control_test.cc
   log_line_test.cc
   patch_assembler_test.cc
+  prometheus_text.cc
   server_config_test.cc
+  service_metrics_test.cc
 )
 target_link_libraries(service_unit_test PRIVATE clawplan_service nlohmann_json::nlohmann_json)
 
