@@ -19,7 +19,9 @@
 #include "server/admission_control.h"
 #include "server/grasp_service.h"
 #include "server/log_line.h"
+#include "server/metrics_endpoint.h"
 #include "server/server_credentials.h"
+#include "server/service_metrics.h"
 #include "server/shutdown_signal.h"
 #include "server/token_auth.h"
 
@@ -67,7 +69,24 @@ int RunGraspServer(const ServerConfig& config) {
 
   std::atomic<bool> stopping{false};
   AdmissionControl admission(config.workers, config.queue);
-  GraspService service(config, &auth, &admission, &stopping);
+  // Metrics (off unless --metrics-listen): bound before the gRPC port, so
+  // that a bad metrics address stops the start before "listening on".
+  std::unique_ptr<ServiceMetrics> metrics;
+  std::unique_ptr<MetricsEndpoint> metrics_endpoint;
+  if (!config.metrics_listen.empty()) {
+    metrics = std::make_unique<ServiceMetrics>(ServerVersion(), [&admission] {
+      return WorkLoad{admission.running(), admission.waiting(), admission.workers(),
+                      admission.queue_capacity()};
+    });
+    Result<std::unique_ptr<MetricsEndpoint>> endpoint =
+        MetricsEndpoint::Start(config.metrics_listen, *metrics);
+    if (!endpoint.ok()) {
+      Fail(endpoint.status().message());
+      return flags::kExitInternal;  // cannot start
+    }
+    metrics_endpoint = std::move(endpoint).value();
+  }
+  GraspService service(config, &auth, &admission, &stopping, metrics.get());
 
   grpc::EnableDefaultHealthCheckService(true);
   grpc::reflection::InitProtoReflectionServerBuilderPlugin();
@@ -108,15 +127,21 @@ int RunGraspServer(const ServerConfig& config) {
 
   const std::string address = BoundAddress(config.listen, port);
   std::printf("listening on %s\n", address.c_str());
+  // The second line, written with the first in one flush (a reader that
+  // stops after the first line leaves no write of ours pending).
+  if (metrics_endpoint != nullptr) {
+    std::printf("metrics on http://%s/metrics\n", metrics_endpoint->address().c_str());
+  }
   std::fflush(stdout);
   LogMessage(false,
              fmt::format("serving {} version={} workers={} queue={} threads_per_request={} "
                          "max_points={} tile_points={} max_message_bytes={} auth={} tls={} "
-                         "mutual_tls={}",
+                         "mutual_tls={} metrics={}",
                          address, ServerVersion(), config.workers, config.queue,
                          config.threads_per_request, config.max_points, config.tile_points,
                          config.max_message_bytes, auth.required() ? "token" : "none",
-                         config.tls() ? "yes" : "no", config.tls_client_ca.empty() ? "no" : "yes"));
+                         config.tls() ? "yes" : "no", config.tls_client_ca.empty() ? "no" : "yes",
+                         metrics_endpoint != nullptr ? metrics_endpoint->address() : "off"));
 
   // The signal watcher: first signal -> graceful Shutdown (on its own
   // thread, it blocks); a second -> stop every call now.

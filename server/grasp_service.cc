@@ -50,13 +50,20 @@ const api::RequestTypes& StreamRequestTypes() {
 const char* ServerVersion() { return CLAWPLAN_VERSION; }
 
 GraspService::GraspService(const ServerConfig& config, const TokenAuth* auth,
-                           AdmissionControl* admission, const std::atomic<bool>* stopping)
+                           AdmissionControl* admission, const std::atomic<bool>* stopping,
+                           ServiceMetrics* metrics)
     : config_(config),
       auth_(auth),
       admission_(admission),
       stopping_(stopping),
+      metrics_(metrics),
       analyzer_(AnalyzerSettings{config.max_points, config.threads_per_request, config.tile_points},
                 admission) {}
+
+void GraspService::Finish(const CallRecord& record) {
+  LogCallRecord(record);
+  if (metrics_ != nullptr) metrics_->Record(record);
+}
 
 grpc::Status GraspService::Analyze(grpc::ServerContext* context,
                                    const grasp::v1::AnalyzeRequest* request,
@@ -71,10 +78,15 @@ grpc::Status GraspService::Analyze(grpc::ServerContext* context,
     status = Answer(context, analyzer_.Analyze(*request, cancel, response, &record),
                     {grasp::v1::AnalyzeRequest::descriptor()});
   }
-  if (!status.ok()) response->Clear();
+  if (status.ok()) {
+    record.DescribeAnswer(*response,
+                          response->has_plan_summary() ? &response->plan_summary() : nullptr);
+  } else {
+    response->Clear();
+  }
   record.status = status;
   record.total_s = SecondsSince(start);
-  LogCallRecord(record);
+  Finish(record);
   return status;
 }
 
@@ -91,10 +103,14 @@ grpc::Status GraspService::PlanGrasp(grpc::ServerContext* context,
     status = Answer(context, analyzer_.PlanGrasp(*request, cancel, response, &record),
                     {grasp::v1::PlanGraspRequest::descriptor()});
   }
-  if (!status.ok()) response->Clear();
+  if (status.ok()) {
+    record.DescribeAnswer(response->analysis(), &response->summary());
+  } else {
+    response->Clear();
+  }
   record.status = status;
   record.total_s = SecondsSince(start);
-  LogCallRecord(record);
+  Finish(record);
   return status;
 }
 
@@ -108,7 +124,7 @@ grpc::Status GraspService::StreamAnalyze(
   if (grpc::Status denied = auth_->Check(*context); !denied.ok()) {
     summary.status = denied;
     summary.total_s = SecondsSince(start);
-    LogCallRecord(summary);
+    Finish(summary);
     return denied;
   }
   CallCancellation cancel(context, stopping_);
@@ -165,9 +181,13 @@ grpc::Status GraspService::StreamAnalyze(
     }
     patch.reset();  // free the points before writing the answer
     const grpc::Status wire = api::ToGrpcStatus(status, StreamRequestTypes());
+    if (status.ok()) {
+      const grasp::v1::AnalyzeResponse& answer = result.response();
+      record.DescribeAnswer(answer, answer.has_plan_summary() ? &answer.plan_summary() : nullptr);
+    }
     record.status = wire;
     record.total_s = SecondsSince(patch_start);
-    LogCallRecord(record);
+    Finish(record);
     ++patches;
     if (!status.ok()) {
       ++failed;
@@ -197,7 +217,7 @@ grpc::Status GraspService::StreamAnalyze(
   summary.status = Answer(context, end, {});
   summary.total_s = SecondsSince(start);
   summary.extra = {{"patches", std::to_string(patches)}, {"failed", std::to_string(failed)}};
-  LogCallRecord(summary);
+  Finish(summary);
   return summary.status;
 }
 
@@ -221,7 +241,7 @@ grpc::Status GraspService::GetServerInfo(grpc::ServerContext* context,
   }
   record.status = status;
   record.total_s = SecondsSince(start);
-  LogCallRecord(record);
+  Finish(record);
   return status;
 }
 

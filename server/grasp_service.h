@@ -3,7 +3,7 @@
 // Every method first checks the bearer token (token_auth.h) and answers
 // UNAUTHENTICATED without one. Errors are the core's statuses mapped once,
 // here, with api::ToGrpcStatus. Every request is logged as one structured
-// line (call_log.h).
+// line (call_log.h) and, with metrics on, counted once (service_metrics.h).
 //
 //  Analyze        PatchAnalyzer: admission (RESOURCE_EXHAUSTED at once when
 //                 workers and queue are full), decode, analysis, encode. A
@@ -42,6 +42,7 @@
 #include "server/admission_control.h"
 #include "server/patch_analyzer.h"
 #include "server/server_config.h"
+#include "server/service_metrics.h"
 #include "server/token_auth.h"
 
 namespace clawplan::service {
@@ -51,10 +52,11 @@ const char* ServerVersion();
 
 class GraspService final : public grasp::v1::GraspPlanner::Service {
  public:
-  // `auth`, `admission` and `stopping` must outlive the service. When
-  // `stopping` becomes true every call in flight stops (UNAVAILABLE).
+  // `auth`, `admission`, `stopping` and `metrics` must outlive the service.
+  // When `stopping` becomes true every call in flight stops (UNAVAILABLE).
+  // Every call's record goes to `metrics` (null: no metrics).
   GraspService(const ServerConfig& config, const TokenAuth* auth, AdmissionControl* admission,
-               const std::atomic<bool>* stopping);
+               const std::atomic<bool>* stopping, ServiceMetrics* metrics = nullptr);
 
   grpc::Status Analyze(grpc::ServerContext* context, const grasp::v1::AnalyzeRequest* request,
                        grasp::v1::AnalyzeResponse* response) override;
@@ -68,10 +70,15 @@ class GraspService final : public grasp::v1::GraspPlanner::Service {
                              grasp::v1::ServerInfo* response) override;
 
  private:
+  // Logs `record` and counts it in the metrics: once per call, patch or
+  // stream.
+  void Finish(const CallRecord& record);
+
   const ServerConfig config_;
   const TokenAuth* const auth_;
   AdmissionControl* const admission_;
   const std::atomic<bool>* const stopping_;
+  ServiceMetrics* const metrics_;
   PatchAnalyzer analyzer_;
 };
 

@@ -54,6 +54,9 @@ constexpr FlagSpec kFlags[] = {
     {"max-connection-age-s", "S",
      "ask connections older than S to reconnect (rebalancing); 0 = never"},
     {"max-connection-age-grace-s", "S", "calls of such a connection get S seconds to finish"},
+    {"metrics-listen", "HOST:PORT",
+     "serve Prometheus metrics at http://HOST:PORT/metrics (no TLS, no auth: keep it off "
+     "public interfaces); port 0 picks a free one; empty = off"},
     {"help", "", "print this text and exit"},
 };
 
@@ -92,6 +95,7 @@ std::map<std::string, std::string> DefaultTexts(int cores) {
       {"keepalive-min-ping-s", NumberText(d.keepalive_min_ping_s)},
       {"max-connection-age-s", "0: never"},
       {"max-connection-age-grace-s", NumberText(d.max_connection_age_grace_s)},
+      {"metrics-listen", "none: no metrics"},
   };
 }
 
@@ -257,6 +261,14 @@ Status ReadOperation(const FlagParser& f, ServerConfig* config) {
                 &config->max_connection_age_grace_s);
 }
 
+// metrics-listen: HOST:PORT, or empty for none (so that --metrics-listen=
+// turns off metrics a CLAWPLAN_METRICS_LISTEN variable asked for).
+Status ReadMetrics(const FlagParser& f, ServerConfig* config) {
+  const std::optional<std::string> text = f.Get("metrics-listen");
+  if (!text || text->empty()) return Status::Ok();
+  return f.Read("metrics-listen", ParseListen, &config->metrics_listen);
+}
+
 }  // namespace
 
 int DefaultMaxMessageBytes(std::size_t max_points) {
@@ -282,6 +294,7 @@ Result<ServerConfig> ParseServerConfig(const std::vector<std::string>& args,
   CLAWPLAN_RETURN_IF_ERROR(ReadAuth(f, &config));
   CLAWPLAN_RETURN_IF_ERROR(ReadTls(f, &config));
   CLAWPLAN_RETURN_IF_ERROR(ReadOperation(f, &config));
+  CLAWPLAN_RETURN_IF_ERROR(ReadMetrics(f, &config));
   return config;
 }
 
@@ -298,12 +311,18 @@ std::string Usage(int cores) {
          "'authorization: Bearer TOKEN' (else UNAUTHENTICATED); the health and\n"
          "reflection services stay open. Prefer --token-file: a --token value is\n"
          "visible to other users in the process list.\n"
+         "\nMetrics are off by default. --metrics-listen HOST:PORT serves them in the\n"
+         "Prometheus text format at http://HOST:PORT/metrics, apart from the gRPC port,\n"
+         "and prints 'metrics on http://HOST:PORT/metrics' (the bound port) as the\n"
+         "second stdout line. That address has neither TLS nor authentication (the\n"
+         "gRPC port keeps its token): give it one only the monitoring reaches (a pod's\n"
+         "port, loopback), never a public interface. IPv4 only.\n"
          "\nSIGINT/SIGTERM: stop accepting calls, report NOT_SERVING, let in-flight\n"
          "calls finish for up to --shutdown-grace-s, then cancel them and exit 0; a\n"
          "second signal cancels them at once.\n"
          "\nExit codes (flags/exit_codes.h): 0 after a clean shutdown (and for --help),\n"
-         "1 the server could not start (address in use, TLS material rejected), 2 a bad\n"
-         "flag, value or unreadable file.\n";
+         "1 the server could not start (its address or the metrics address in use, TLS\n"
+         "material rejected), 2 a bad flag, value or unreadable file.\n";
 }
 
 }  // namespace clawplan::service

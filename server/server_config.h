@@ -72,6 +72,10 @@ struct ServerConfig {
   double keepalive_min_ping_s = 1;
   double max_connection_age_s = 0;
   double max_connection_age_grace_s = 30;
+  // HOST:PORT serving Prometheus metrics at /metrics (service_metrics.h,
+  // metrics_endpoint.h), apart from the gRPC port; empty = no metrics (the
+  // default). PORT 0 picks a free port (reported on stdout).
+  std::string metrics_listen;
 
   // --help was given: print Usage() and exit 0, nothing else is valid.
   bool help = false;
@@ -89,7 +93,8 @@ struct ServerConfig {
 // is out of range (workers 1..1024, queue 0..1000000, threads-per-request
 // 0..1024, max-points 3..715827882, tile-points 0 or 16..715827882,
 // max-message-bytes 1024..2147483647, shutdown-grace-s 0..3600,
-// stream-pending 1..64), a bad --listen (not HOST:PORT, port 0..65535), an
+// stream-pending 1..64), a bad --listen or --metrics-listen (not
+// HOST:PORT, port 0..65535; an empty --metrics-listen is off), an
 // unknown log level, --token together with --token-file, an empty token,
 // --tls-cert without --tls-key (or the reverse), --tls-client-ca without
 // --tls-cert. `cores` is what the defaults of workers and queue derive

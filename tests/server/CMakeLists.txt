@@ -53,6 +53,44 @@ else()
 endif()
 set_tests_properties(python_client PROPERTIES TIMEOUT 120)
 
+# --metrics-listen end to end: the real binary scraped over HTTP, its
+# counters against the calls made.
+clawplan_add_test(metrics_endpoint_test
+  metrics_endpoint_test.cc
+  grpc_channels.cc
+  http_get.cc
+  prometheus_text.cc
+)
+target_link_libraries(metrics_endpoint_test PRIVATE clawplan_api clawplan_test_support
+                      clawplan_test_wall_requests gRPC::grpc++)
+target_compile_definitions(metrics_endpoint_test PRIVATE
+  CLAWPLAN_GRASP_SERVER="$<TARGET_FILE:grasp_server>"
+  CLAWPLAN_EXPECTED_VERSION="${PROJECT_VERSION}")
+add_dependencies(metrics_endpoint_test grasp_server)
+
+# The same /metrics read by Prometheus's own text parser (Debian's
+# python3-prometheus-client), with a Python gRPC client making the calls.
+set(CLAWPLAN_METRICS_PYTHON "")
+if(CLAWPLAN_SERVICE_PYTHON)
+  execute_process(COMMAND ${CLAWPLAN_SERVICE_PYTHON} -c "import prometheus_client.parser"
+                  RESULT_VARIABLE import_failed OUTPUT_QUIET ERROR_QUIET)
+  if(import_failed EQUAL 0)
+    set(CLAWPLAN_METRICS_PYTHON ${CLAWPLAN_SERVICE_PYTHON})
+  endif()
+endif()
+if(CLAWPLAN_METRICS_PYTHON)
+  add_test(NAME python_metrics
+           COMMAND ${CLAWPLAN_METRICS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/metrics_python_test.py
+                   --server $<TARGET_FILE:grasp_server>
+                   --proto-dir ${PROJECT_SOURCE_DIR}/proto)
+else()
+  message(WARNING "python_metrics test: no python3 can import grpc and prometheus_client "
+                  "(apt-get install python3-grpcio python3-prometheus-client); it will fail")
+  add_test(NAME python_metrics
+           COMMAND sh -c "echo 'python_metrics: no python3 with grpc and prometheus_client (install python3-grpcio python3-prometheus-client)' >&2; exit 1")
+endif()
+set_tests_properties(python_metrics PROPERTIES TIMEOUT 120)
+
 # PlanGrasp and the plan option of Analyze / StreamAnalyze against the real
 # binary, compared with the pose planner in-process on tests/claw's walls.
 clawplan_add_test(plan_grasp_test plan_grasp_test.cc grpc_channels.cc)

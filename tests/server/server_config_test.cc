@@ -213,5 +213,37 @@ TEST(ServiceConfig, HelpNeedsNothingElse) {
   EXPECT_FALSE(Parse({"--help", "--bogus"}).ok());
 }
 
+TEST(ServiceConfig, MetricsAreOffUnlessAnAddressIsGiven) {
+  EXPECT_EQ(Parse({})->metrics_listen, "");
+  EXPECT_EQ(Parse({"--metrics-listen", "0.0.0.0:9090"})->metrics_listen, "0.0.0.0:9090");
+  EXPECT_EQ(Parse({"--metrics-listen=127.0.0.1:0"})->metrics_listen, "127.0.0.1:0");
+  EXPECT_EQ(Parse({}, {{"CLAWPLAN_METRICS_LISTEN", "localhost:9100"}})->metrics_listen,
+            "localhost:9100");
+  // Empty is off, so the command line can turn off what the variable asks.
+  const Result<ServerConfig> off =
+      Parse({"--metrics-listen="}, {{"CLAWPLAN_METRICS_LISTEN", "0.0.0.0:9090"}});
+  ASSERT_TRUE(off.ok()) << Error(off);
+  EXPECT_EQ(off->metrics_listen, "");
+  EXPECT_EQ(Parse({}, {{"CLAWPLAN_METRICS_LISTEN", ""}})->metrics_listen, "");
+
+  for (const std::string bad : {"9090", "host", ":9090", "h:port", "127.0.0.1:65536", "[::1:80"}) {
+    SCOPED_TRACE(bad);
+    Result<ServerConfig> c = Parse({"--metrics-listen", bad});
+    ASSERT_FALSE(c.ok());
+    EXPECT_EQ(c.status().code(), StatusCode::kInvalidArgument);
+    EXPECT_EQ(Error(c).rfind("--metrics-listen: ", 0), 0u) << Error(c);
+    c = Parse({}, {{"CLAWPLAN_METRICS_LISTEN", bad}});
+    ASSERT_FALSE(c.ok());
+    EXPECT_EQ(Error(c).rfind("CLAWPLAN_METRICS_LISTEN (--metrics-listen): ", 0), 0u) << Error(c);
+  }
+  EXPECT_NE(
+      Error(Parse({"--metrics-listen", "a:1", "--metrics-listen", "b:2"})).find("--metrics-listen"),
+      std::string::npos);
+  const std::string usage = Usage(4);
+  EXPECT_NE(usage.find("env CLAWPLAN_METRICS_LISTEN, default none: no metrics"), std::string::npos)
+      << usage;
+  EXPECT_NE(usage.find("Metrics are off by default"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace clawplan::service

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -40,34 +41,55 @@ ServerProcess::ServerProcess(const std::string& binary, const std::vector<std::s
   }
   close(out[1]);
   close(log_fd);
-  // Read the first line with a deadline.
+  // Read the first line (and the metrics line) with a deadline.
   fcntl(out[0], F_SETFL, O_NONBLOCK);
-  std::string line;
   const auto deadline = std::chrono::steady_clock::now() + startup;
-  while (std::chrono::steady_clock::now() < deadline) {
-    char c;
-    const ssize_t n = read(out[0], &c, 1);
-    if (n == 1) {
-      if (c == '\n') break;
-      line.push_back(c);
-      continue;
+  auto read_line = [&] {
+    std::string line;
+    while (std::chrono::steady_clock::now() < deadline) {
+      char c;
+      const ssize_t n = read(out[0], &c, 1);
+      if (n == 1) {
+        if (c == '\n') break;
+        line.push_back(c);
+        continue;
+      }
+      if (n == 0) break;  // the server exited
+      int status = 0;
+      if (waitpid(pid_, &status, WNOHANG) == pid_) {
+        reaped_ = true;
+        break;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
-    if (n == 0) break;  // the server exited
-    int status = 0;
-    if (waitpid(pid_, &status, WNOHANG) == pid_) {
-      reaped_ = true;
-      break;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
+    return line;
+  };
+  const std::string line = read_line();
+  const bool metrics = std::find(args.begin(), args.end(), "--metrics-listen") != args.end();
+  const std::string metrics_line = metrics && !reaped_ ? read_line() : "";
   close(out[0]);
   const std::string prefix = "listening on ";
-  if (line.compare(0, prefix.size(), prefix) == 0) {
-    address_ = line.substr(prefix.size());
-  } else {
+  if (line.compare(0, prefix.size(), prefix) != 0) {
     error_ =
         "grasp_server did not report its address (first line: '" + line + "'); stderr:\n" + Logs();
+    return;
   }
+  if (metrics) {
+    // "metrics on http://HOST:PORT/metrics"
+    const std::string head = "metrics on http://", tail = "/metrics";
+    const bool shaped =
+        metrics_line.compare(0, head.size(), head) == 0 &&
+        metrics_line.size() > head.size() + tail.size() &&
+        metrics_line.compare(metrics_line.size() - tail.size(), tail.size(), tail) == 0;
+    if (!shaped) {
+      error_ = "grasp_server did not report its metrics address (second line: '" + metrics_line +
+               "'); stderr:\n" + Logs();
+      return;
+    }
+    metrics_address_ =
+        metrics_line.substr(head.size(), metrics_line.size() - head.size() - tail.size());
+  }
+  address_ = line.substr(prefix.size());
 }
 
 ServerProcess::~ServerProcess() {

@@ -1,7 +1,9 @@
 // ServerProcess: a real grasp_server started by a test on a free loopback
 // port and stopped (SIGTERM, then SIGKILL after a grace period) when the
 // object goes away. The server is asked for port 0 and reports the port it
-// bound on its first stdout line: "listening on 127.0.0.1:PORT".
+// bound on its first stdout line: "listening on 127.0.0.1:PORT". With
+// "--metrics-listen" among the arguments it also reads the second line,
+// "metrics on http://HOST:PORT/metrics" (metrics_address()).
 #pragma once
 
 #include <sys/types.h>
@@ -26,6 +28,8 @@ class ServerProcess {
 
   bool ok() const { return !address_.empty(); }
   const std::string& address() const { return address_; }  // "127.0.0.1:PORT"
+  // "HOST:PORT" of /metrics; empty without --metrics-listen.
+  const std::string& metrics_address() const { return metrics_address_; }
   const std::string& error() const { return error_; }
   pid_t pid() const { return pid_; }
 
@@ -40,6 +44,7 @@ class ServerProcess {
   pid_t pid_ = -1;
   bool reaped_ = false;
   std::string address_;
+  std::string metrics_address_;
   std::string error_;
   std::string log_path_;
 };
