@@ -21,6 +21,10 @@ services:
       CLAWPLAN_QUEUE: "${CLAWPLAN_QUEUE:-4}"              # waiting requests; beyond: RESOURCE_EXHAUSTED
       CLAWPLAN_MAX_POINTS: "${CLAWPLAN_MAX_POINTS:-5000000}"
       CLAWPLAN_LOG_LEVEL: "${CLAWPLAN_LOG_LEVEL:-info}"
+      # Prometheus metrics at /metrics (no token, no TLS on that port), on
+      # all of the container's interfaces so compose can publish it; the
+      # host gets it on loopback only (ports: below): curl localhost:9090/metrics
+      CLAWPLAN_METRICS_LISTEN: "${CLAWPLAN_METRICS_LISTEN:-0.0.0.0:9090}"
       # Optional bearer token, passed through from the shell (or deploy/.env)
       # only when set there: no value here means "unset in the container" =
       # no authentication. Never give it an empty default: grasp_server
@@ -35,6 +39,7 @@ services:
       # CLAWPLAN_TLS_CLIENT_CA: /etc/clawplan/tls/ca.crt   # mutual TLS
     ports:
       - "50051:50051"
+      - "127.0.0.1:9090:9090"             # metrics: the host's loopback only
     # volumes:
     #   - ./tls:/etc/clawplan/tls:ro     # tls.crt, tls.key (and ca.crt), readable by uid 10001
     # secrets: [clawplan_token]           # with CLAWPLAN_TOKEN_FILE above

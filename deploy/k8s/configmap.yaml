@@ -32,6 +32,12 @@ data:
   CLAWPLAN_MAX_CONNECTION_AGE_GRACE_S: "30"
   # Logs as one JSON object a line, for the cluster's log shipper.
   CLAWPLAN_LOG_FORMAT: "json"
+  # Prometheus metrics at http://POD_IP:9090/metrics (the Deployment's port
+  # "metrics" and its prometheus.io/* annotations say the same port). No
+  # token and no TLS on it: reachable in the cluster only, never through an
+  # Ingress or a LoadBalancer (README.md, "Metrics"). Remove the key to
+  # turn metrics off.
+  CLAWPLAN_METRICS_LISTEN: "0.0.0.0:9090"
   # TLS: create the Secret grasp-planner-tls (secret.example.yaml), then
   # uncomment these; the Deployment mounts it at /etc/clawplan/tls. Also
   # switch the probes to the exec form (see deployment.yaml): the kubelet's

@@ -29,6 +29,14 @@ spec:
         app.kubernetes.io/name: grasp-planner
         app.kubernetes.io/component: server
         app.kubernetes.io/part-of: clawplan
+      # For a Prometheus that discovers pods by these annotations (the
+      # common kubernetes-pods scrape job); with the Prometheus Operator use
+      # servicemonitor.example.yaml instead. The port is the ConfigMap's
+      # CLAWPLAN_METRICS_LISTEN.
+      annotations:
+        prometheus.io/scrape: "true"
+        prometheus.io/port: "9090"
+        prometheus.io/path: "/metrics"
     spec:
       # Longer than CLAWPLAN_SHUTDOWN_GRACE_S (30) so in-flight analyses finish.
       terminationGracePeriodSeconds: 40
@@ -58,6 +66,11 @@ spec:
           ports:
             - name: grpc
               containerPort: 50051
+              protocol: TCP
+            # Prometheus metrics (CLAWPLAN_METRICS_LISTEN in the ConfigMap):
+            # plain HTTP without a token, for the cluster's monitoring only.
+            - name: metrics
+              containerPort: 9090
               protocol: TCP
           env:
             # Listen on all interfaces (the image sets this too).

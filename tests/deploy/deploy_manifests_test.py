@@ -19,6 +19,7 @@ import shlex
 import signal
 import subprocess
 import sys
+import urllib.request
 
 try:
     import yaml
@@ -27,6 +28,7 @@ except ImportError:  # pragma: no cover
     sys.exit(1)
 
 PORT = 50051
+METRICS_PATH = "/metrics"
 SERVER_BIN = "/usr/local/bin/grasp_server"
 CLIENT_BIN = "/usr/local/bin/grasp_client"
 SAMPLE_IN_IMAGE = "/usr/local/share/clawplan/sample"
@@ -183,6 +185,14 @@ check("compose: CLAWPLAN_LISTEN 0.0.0.0:%d" % PORT, compose_default(server_env.g
 ports = [str(p) for p in server.get("ports", [])]
 check("compose: server publishes port %d" % PORT,
       any(p.split("/")[0].split(":")[-1] == str(PORT) and p.split("/")[0].split(":")[-2] == str(PORT) for p in ports if ":" in p), str(ports))
+compose_metrics = compose_default(server_env.get("CLAWPLAN_METRICS_LISTEN"))
+if compose_metrics is not None:
+    mport = port_of(compose_metrics)
+    check("compose: CLAWPLAN_METRICS_LISTEN on 0.0.0.0:PORT (published by compose), apart from %d" % PORT,
+          re.match(r"0\.0\.0\.0:\d+$", compose_metrics) is not None and mport != PORT, compose_metrics)
+    published = [p for p in ports if p.split("/")[0].split(":")[-1] == str(mport)]
+    check("compose: metrics port %s published on the host's loopback only (no token on it)" % mport,
+          published == ["127.0.0.1:%d:%d" % (mport, mport)], str(ports))
 hc_test = (server.get("healthcheck") or {}).get("test", [])
 check("compose: healthcheck is grasp_client health --server 127.0.0.1:%d" % PORT,
       hc_test[:1] == ["CMD"] and os.path.basename(str(hc_test[1:2] and hc_test[1])) == "grasp_client"
@@ -245,7 +255,8 @@ def one(kind):
 
 
 deploy = one("Deployment")
-svc = one("Service")
+# The clients' Service is service.yaml's; an example may add others (metrics).
+svc = next((d for f, d in by_kind.get("Service", []) if f == "service.yaml"), {})
 hpa = one("HorizontalPodAutoscaler")
 pdb = one("PodDisruptionBudget")
 cms = {d["metadata"]["name"]: d for _, d in by_kind.get("ConfigMap", [])}
@@ -287,8 +298,10 @@ check("k8s PDB: minAvailable below the HPA's minReplicas",
 # binary and port
 check("k8s Deployment: runs %s" % SERVER_BIN, c.get("command", [SERVER_BIN])[:1] == [SERVER_BIN], str(c.get("command")))
 cports = c.get("ports", [])
-check("k8s Deployment: containerPort %d" % PORT, [p.get("containerPort") for p in cports] == [PORT], str(cports))
 port_names = {p.get("name"): p.get("containerPort") for p in cports}
+check("k8s Deployment: containerPort %d named grpc" % PORT, port_names.get("grpc") == PORT, str(cports))
+check("k8s Deployment: container ports grpc and (optionally) metrics only",
+      set(port_names) <= {"grpc", "metrics"} and len(port_names) == len(cports), str(cports))
 sports = svc.get("spec", {}).get("ports", [])
 check("k8s Service: port %d" % PORT, [p.get("port") for p in sports] == [PORT], str(sports))
 for p in sports:
@@ -324,6 +337,43 @@ cm_env = {}
 for n in cm_refs:
     cm_env.update((cms.get(n) or {}).get("data") or {})
 check_env_names("k8s ConfigMap data", list(cm_env))
+
+# metrics: the ConfigMap's address, the container port, the pod annotations
+# and the ServiceMonitor example name the same port
+metrics_listen = cm_env.get("CLAWPLAN_METRICS_LISTEN")
+check("k8s ConfigMap: CLAWPLAN_METRICS_LISTEN on 0.0.0.0:PORT", re.match(r"0\.0\.0\.0:\d+$", str(metrics_listen)) is not None,
+      str(metrics_listen))
+METRICS_PORT = port_of(metrics_listen)
+check("k8s: the metrics port %s is not the gRPC port" % METRICS_PORT, METRICS_PORT not in (None, PORT))
+check("k8s Deployment: containerPort named metrics is CLAWPLAN_METRICS_LISTEN's port %s" % METRICS_PORT,
+      port_names.get("metrics") == METRICS_PORT, str(cports))
+annotations = spec.get("template", {}).get("metadata", {}).get("annotations", {}) or {}
+check("k8s Deployment: pod annotations prometheus.io/scrape \"true\", port \"%s\", path %s" % (METRICS_PORT, METRICS_PATH),
+      annotations.get("prometheus.io/scrape") == "true" and annotations.get("prometheus.io/port") == str(METRICS_PORT)
+      and annotations.get("prometheus.io/path") == METRICS_PATH, str(annotations))
+check("k8s Deployment: every pod annotation value is a string",
+      all(isinstance(v, str) for v in annotations.values()), str(annotations))
+monitors = by_kind.get("ServiceMonitor", [])
+check("k8s: one ServiceMonitor, in an example file (its CRD may be missing)",
+      len(monitors) == 1 and "example" in monitors[0][0], str([f for f, _ in monitors]))
+if monitors:
+    mfile, monitor = monitors[0]
+    check("k8s %s: ServiceMonitor is monitoring.coreos.com/v1" % mfile, monitor.get("apiVersion") == "monitoring.coreos.com/v1")
+    msel = (monitor.get("spec", {}).get("selector") or {}).get("matchLabels") or {}
+    chosen = [(f, d) for f, d in by_kind.get("Service", []) if subset(msel, d.get("metadata", {}).get("labels", {}))]
+    check("k8s %s: the ServiceMonitor selects exactly one Service, in the same file" % mfile,
+          len(chosen) == 1 and chosen[0][0] == mfile, str([(f, d["metadata"]["name"]) for f, d in chosen]))
+    eps = monitor.get("spec", {}).get("endpoints", [])
+    check("k8s %s: the ServiceMonitor scrapes one endpoint at %s" % (mfile, METRICS_PATH),
+          len(eps) == 1 and eps[0].get("path", METRICS_PATH) == METRICS_PATH, str(eps))
+    if len(chosen) == 1 and len(eps) == 1:
+        msvc = chosen[0][1]
+        check("k8s %s: the metrics Service selects the Deployment's pods" % mfile,
+              subset(msvc.get("spec", {}).get("selector"), pod_labels))
+        mports = {p.get("name"): p for p in msvc.get("spec", {}).get("ports", [])}
+        target = (mports.get(eps[0].get("port")) or {}).get("targetPort")
+        check("k8s %s: the endpoint's port %r is the container's metrics port %s" % (mfile, eps[0].get("port"), METRICS_PORT),
+              target == METRICS_PORT or port_names.get(target) == METRICS_PORT, str(mports))
 check("k8s ConfigMap: every value a non-empty string",
       all(isinstance(v, str) and v != "" for v in cm_env.values()), str(cm_env))
 for name in ("CLAWPLAN_WORKERS", "CLAWPLAN_QUEUE", "CLAWPLAN_MAX_POINTS"):
@@ -401,6 +451,9 @@ def run_server(env_settings, label):
     env = {k: v for k, v in os.environ.items() if not k.startswith("CLAWPLAN_")}
     env.update({k: v for k, v in env_settings.items() if v is not None})
     env["CLAWPLAN_LISTEN"] = "127.0.0.1:0"
+    metrics = env.get("CLAWPLAN_METRICS_LISTEN")
+    if metrics:
+        env["CLAWPLAN_METRICS_LISTEN"] = "127.0.0.1:0"  # the manifests' port may be taken here
     proc = subprocess.Popen([SERVER_EXE], env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
         first = proc.stdout.readline().strip()
@@ -416,6 +469,18 @@ def run_server(env_settings, label):
             return None
         check("%s: grasp_server starts with these settings" % label, True)
         address = m.group(1)
+        if metrics:
+            second = proc.stdout.readline().strip()
+            mm = re.match(r"metrics on (http://\S+/metrics)$", second)
+            text = ""
+            if mm:
+                try:
+                    with urllib.request.urlopen(mm.group(1), timeout=10) as answer:
+                        text = answer.read().decode()
+                except OSError as e:
+                    text = repr(e)
+            check("%s: grasp_server serves /metrics (second stdout line %r)" % (label, second),
+                  "# TYPE clawplan_build_info gauge" in text, text[:200])
         hc = [CLIENT_EXE if a in (CLIENT_BIN, "grasp_client") else a for a in hc_test[1:]]
         hc[hc.index("--server") + 1] = address
         r = subprocess.run(hc, capture_output=True, text=True, timeout=30)
