@@ -261,12 +261,21 @@ Status ReadOperation(const FlagParser& f, ServerConfig* config) {
                 &config->max_connection_age_grace_s);
 }
 
+// One HOST:PORT as ParseListen takes it, without the commas and blanks
+// civetweb would read as a list of ports.
+Result<std::string> ParseMetricsListen(const std::string& flag, const std::string& text) {
+  if (text.find_first_of(", \t") != std::string::npos) {
+    return InvalidArgument("--" + flag + ": '" + text + "' is not one HOST:PORT");
+  }
+  return ParseListen(flag, text);
+}
+
 // metrics-listen: HOST:PORT, or empty for none (so that --metrics-listen=
 // turns off metrics a CLAWPLAN_METRICS_LISTEN variable asked for).
 Status ReadMetrics(const FlagParser& f, ServerConfig* config) {
   const std::optional<std::string> text = f.Get("metrics-listen");
   if (!text || text->empty()) return Status::Ok();
-  return f.Read("metrics-listen", ParseListen, &config->metrics_listen);
+  return f.Read("metrics-listen", ParseMetricsListen, &config->metrics_listen);
 }
 
 }  // namespace

@@ -94,7 +94,7 @@ struct ServerConfig {
 // 0..1024, max-points 3..715827882, tile-points 0 or 16..715827882,
 // max-message-bytes 1024..2147483647, shutdown-grace-s 0..3600,
 // stream-pending 1..64), a bad --listen or --metrics-listen (not
-// HOST:PORT, port 0..65535; an empty --metrics-listen is off), an
+// HOST:PORT, port 0..65535; --metrics-listen one address, empty = off), an
 // unknown log level, --token together with --token-file, an empty token,
 // --tls-cert without --tls-key (or the reverse), --tls-client-ca without
 // --tls-cert. `cores` is what the defaults of workers and queue derive

@@ -226,7 +226,8 @@ TEST(ServiceConfig, MetricsAreOffUnlessAnAddressIsGiven) {
   EXPECT_EQ(off->metrics_listen, "");
   EXPECT_EQ(Parse({}, {{"CLAWPLAN_METRICS_LISTEN", ""}})->metrics_listen, "");
 
-  for (const std::string bad : {"9090", "host", ":9090", "h:port", "127.0.0.1:65536", "[::1:80"}) {
+  for (const std::string bad : {"9090", "host", ":9090", "h:port", "127.0.0.1:65536", "[::1:80",
+                                "127.0.0.1:1,127.0.0.1:2", "127.0.0.1 :9090", "127.0.0.1:9090s"}) {
     SCOPED_TRACE(bad);
     Result<ServerConfig> c = Parse({"--metrics-listen", bad});
     ASSERT_FALSE(c.ok());
