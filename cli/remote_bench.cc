@@ -7,6 +7,8 @@
 #include <map>
 #include <mutex>
 #include <optional>
+#include <barrier>
+#include <random>
 #include <thread>
 
 #include "api/request_codec.h"
@@ -37,6 +39,10 @@ void DeclareFlags(flags::FlagParser& f) {
   f.AddValue("points", "P", "about P points per request: a square rough wall (default 10000)");
   f.AddValue("seed", "S", "seed of the generated wall (default 1)");
   f.AddSwitch("float", "send coordinates as float32");
+  f.AddSwitch("honour-retry-info",
+              "after a refusal that advises a wait (RetryInfo), wait that long before this "
+              "client's next request, as a well-behaved client does (each request stays one "
+              "attempt, so refusals are still counted and timed)");
   AddAnalysisFlags(f);
   f.AddSwitch("help", "show this help");
 }
@@ -75,6 +81,7 @@ struct BenchArgs {
   client::ClientOptions connection;
   std::size_t clients = 4, requests = 10, points = 10'000, seed = 1;
   double duration_s = 0;  // > 0: a soak run instead of `requests`
+  bool honour_retry_info = false;
   AnalysisConfig config;
 };
 
@@ -115,6 +122,7 @@ EarlyExit ParseBenchArgs(const flags::FlagParser& flags, BenchArgs& args) {
     if (!n.ok()) return PrintError("bench", n.status().message(), flags::kExitUsage);
     args.duration_s = static_cast<double>(*n);
   }
+  args.honour_retry_info = flags.Has("honour-retry-info");
   Result<AnalysisConfig> config = ParseAnalysisFlags(flags);
   if (!config.ok()) return PrintError("bench", config.status().message(), flags::kExitUsage);
   args.config = *config;
@@ -139,9 +147,10 @@ EarlyExit ProbeServer(const BenchArgs& args, const RoughWallOptions& wall_option
                           : std::to_string(args.requests) + " requests";
   std::printf(
       "bench: %zu clients x %s, %zu points each (%zu x %zu rough wall), "
-      "server %s (%u workers, queue %u)\n",
+      "server %s (%u workers, queue %u)%s\n",
       args.clients, how_many.c_str(), wall.size(), wall_options.nx, wall_options.ny,
-      args.connection.address.c_str(), info->worker_threads(), info->queue_capacity());
+      args.connection.address.c_str(), info->worker_threads(), info->queue_capacity(),
+      args.honour_retry_info ? ", clients honour RetryInfo" : "");
   std::fflush(stdout);
   return std::nullopt;
 }
@@ -162,19 +171,30 @@ BenchRun RunClients(const BenchArgs& args, const grasp::v1::AnalyzeRequest& requ
   run.stats.resize(args.clients);
   run.first_errors.resize(args.clients);
   std::vector<std::thread> threads;
-  const Clock::time_point start = Clock::now();
-  const Clock::time_point until = start + std::chrono::duration_cast<Clock::duration>(
-                                              std::chrono::duration<double>(args.duration_s));
+  // Every client starts sending when all are connected; the run's clock
+  // starts then too (the completion function runs before any is released).
+  Clock::time_point start, until;
+  std::barrier ready(static_cast<std::ptrdiff_t>(args.clients), [&]() noexcept {
+    start = Clock::now();
+    until = start + std::chrono::duration_cast<Clock::duration>(
+                        std::chrono::duration<double>(args.duration_s));
+  });
   for (std::size_t c = 0; c < args.clients; ++c) {
     threads.emplace_back([&, c] {
       Result<std::unique_ptr<client::PlannerClient>> client =
           client::PlannerClient::Connect(args.connection);
       if (!client.ok()) {
         run.first_errors[c] = client.status();
+        ready.arrive_and_drop();
         return;
       }
       const grasp::v1::AnalyzeRequest own = request;  // no sharing between threads
       if (args.duration_s == 0) run.outcomes[c].reserve(args.requests);
+      // The connection is set up before the clock starts: its handshake is
+      // not a request's latency. (GetServerInfo admits no analysis.)
+      (void)(*client)->GetServerInfo();
+      const client::ClientStats warm_up = (*client)->stats();
+      ready.arrive_and_wait();
       for (std::size_t r = 0; args.duration_s > 0 ? Clock::now() < until : r < args.requests; ++r) {
         const Clock::time_point t0 = Clock::now();
         Result<grasp::v1::AnalyzeResponse> response = (*client)->Analyze(own);
@@ -183,8 +203,18 @@ BenchRun RunClients(const BenchArgs& args, const grasp::v1::AnalyzeRequest& requ
         o.code = response.ok() ? StatusCode::kOk : response.status().code();
         if (!response.ok() && run.first_errors[c].ok()) run.first_errors[c] = response.status();
         run.outcomes[c].push_back(o);
+        if (args.honour_retry_info && !response.ok() && response.status().retry_after()) {
+          static thread_local std::mt19937 rng(std::random_device{}());
+          const double u = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+          std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(
+              response.status().retry_after()->count() * (1.0 + 0.5 * u)));
+        }
       }
       run.stats[c] = (*client)->stats();
+      run.stats[c].calls -= warm_up.calls;
+      run.stats[c].attempts -= warm_up.attempts;
+      run.stats[c].retries_unavailable -= warm_up.retries_unavailable;
+      run.stats[c].retries_resource_exhausted -= warm_up.retries_resource_exhausted;
     });
   }
   for (std::thread& t : threads) t.join();

@@ -10,18 +10,12 @@ AdmissionControl::Slot& AdmissionControl::Slot::operator=(Slot&& other) noexcept
     Release();
     owner_ = other.owner_;
     other.owner_ = nullptr;
-    seat_ = std::move(other.seat_);
   }
   return *this;
 }
 
-AdmissionControl::Slot::Slot(AdmissionControl* owner) : owner_(owner) {
-  if (owner->pool_ != nullptr) seat_ = owner->pool_->TakeSeat();
-}
-
 void AdmissionControl::Slot::Release() {
   if (owner_ != nullptr) {
-    seat_.Leave();  // before the next analysis takes its seat
     owner_->ReleaseOne();
     owner_ = nullptr;
   }

@@ -5,10 +5,8 @@
 // both are full is refused at once (RESOURCE_EXHAUSTED with retry_after
 // kBusyRetryAfter: RetryInfo on the wire), so a flood costs the server no
 // more than workers + queue requests' memory and never delays the answers
-// to the others. With a ComputePool, each slot also holds a seat in the
-// pool's thread budget for as long as it is held (compute_pool.h), so the
-// analyses running plus the helper threads they borrow never exceed the
-// pool's capacity. Thread-safe.
+// to the others. It also names the ComputePool the admitted analyses run on
+// (compute_pool.h). Thread-safe.
 #pragma once
 
 #include <chrono>
@@ -35,9 +33,7 @@ class AdmissionControl {
   class Slot {
    public:
     Slot() = default;
-    Slot(Slot&& other) noexcept : owner_(other.owner_), seat_(std::move(other.seat_)) {
-      other.owner_ = nullptr;
-    }
+    Slot(Slot&& other) noexcept : owner_(other.owner_) { other.owner_ = nullptr; }
     Slot& operator=(Slot&& other) noexcept;
     ~Slot() { Release(); }
 
@@ -47,13 +43,12 @@ class AdmissionControl {
 
    private:
     friend class AdmissionControl;
-    explicit Slot(AdmissionControl* owner);
+    explicit Slot(AdmissionControl* owner) : owner_(owner) {}
     AdmissionControl* owner_ = nullptr;
-    ComputePool::Seat seat_;
   };
 
-  // workers >= 1, queue >= 0; `pool` (optional, not owned) must outlive
-  // every slot.
+  // workers >= 1, queue >= 0; `pool` (optional, not owned): where the
+  // admitted analyses run.
   AdmissionControl(int workers, int queue, ComputePool* pool = nullptr);
   AdmissionControl(const AdmissionControl&) = delete;
   AdmissionControl& operator=(const AdmissionControl&) = delete;
@@ -69,7 +64,7 @@ class AdmissionControl {
                        int poll_interval_ms = 10);
 
   int workers() const { return workers_; }
-  // The pool the analyses borrow threads from (nullptr: none).
+  // The pool the admitted analyses run on (nullptr: their callers' threads).
   ComputePool* compute_pool() const { return pool_; }
   int queue_capacity() const { return queue_; }
   // Snapshot of the analyses running and the requests waiting.

@@ -68,16 +68,16 @@ int RunGraspServer(const ServerConfig& config) {
   }
 
   std::atomic<bool> stopping{false};
-  ComputePool compute(config.compute_threads);
+  ComputePool compute(ComputePool::Options{config.compute_threads, config.compute_nice});
   AdmissionControl admission(config.workers, config.queue, &compute);
   // Metrics (off unless --metrics-listen): bound before the gRPC port, so
   // that a bad metrics address stops the start before "listening on".
   std::unique_ptr<ServiceMetrics> metrics;
   std::unique_ptr<MetricsEndpoint> metrics_endpoint;
   if (!config.metrics_listen.empty()) {
-    metrics = std::make_unique<ServiceMetrics>(ServerVersion(), [&admission] {
-      return WorkLoad{admission.running(), admission.waiting(), admission.workers(),
-                      admission.queue_capacity()};
+    metrics = std::make_unique<ServiceMetrics>(ServerVersion(), [&admission, &compute] {
+      return WorkLoad{admission.running(),        admission.waiting(), admission.workers(),
+                      admission.queue_capacity(), compute.threads(),   compute.threads_lent()};
     });
     Result<std::unique_ptr<MetricsEndpoint>> endpoint =
         MetricsEndpoint::Start(config.metrics_listen, *metrics);
@@ -136,15 +136,15 @@ int RunGraspServer(const ServerConfig& config) {
   std::fflush(stdout);
   LogMessage(
       false,
-      fmt::format(
-          "serving {} version={} compute_threads={} workers={} queue={} threads_per_request={} "
-          "max_points={} tile_points={} max_message_bytes={} auth={} tls={} mutual_tls={} "
-          "metrics={}",
-          address, ServerVersion(), config.compute_threads, config.workers, config.queue,
-          config.threads_per_request, config.max_points, config.tile_points,
-          config.max_message_bytes, auth.required() ? "token" : "none", config.tls() ? "yes" : "no",
-          config.tls_client_ca.empty() ? "no" : "yes",
-          metrics_endpoint != nullptr ? metrics_endpoint->address() : "off"));
+      fmt::format("serving {} version={} compute_threads={} compute_nice={} workers={} queue={} "
+                  "threads_per_request={} "
+                  "max_points={} tile_points={} max_message_bytes={} auth={} tls={} mutual_tls={} "
+                  "metrics={}",
+                  address, ServerVersion(), config.compute_threads, config.compute_nice,
+                  config.workers, config.queue, config.threads_per_request, config.max_points,
+                  config.tile_points, config.max_message_bytes, auth.required() ? "token" : "none",
+                  config.tls() ? "yes" : "no", config.tls_client_ca.empty() ? "no" : "yes",
+                  metrics_endpoint != nullptr ? metrics_endpoint->address() : "off"));
 
   // The signal watcher: first signal -> graceful Shutdown (on its own
   // thread, it blocks); a second -> stop every call now.

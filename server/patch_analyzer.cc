@@ -101,6 +101,25 @@ Status PatchAnalyzer::Run(const grasp::v1::AnalyzeRequest& request,
                .Plain("rpc", r.method)
                .Plain("peer", r.peer)
                .Plain("queue_s", fmt::format("{:.6f}", r.queue_s)));
+  // The work itself runs on the compute pool's threads (niced below the
+  // threads that answer the network); this handler thread waits.
+  Status status;
+  const std::function<void()> admitted = [&] {
+    status = RunAdmitted(request, analysis_prefix, decode_plan, cancel, response, plan_out, r);
+  };
+  if (ComputePool* pool = admission_->compute_pool()) {
+    pool->Run(admitted);
+  } else {
+    admitted();
+  }
+  return status;
+}
+
+Status PatchAnalyzer::RunAdmitted(const grasp::v1::AnalyzeRequest& request,
+                                  const std::string& analysis_prefix,
+                                  const PlanDecoder& decode_plan, CallCancellation& cancel,
+                                  grasp::v1::AnalyzeResponse* response, const PlanOutput& plan_out,
+                                  CallRecord& r) {
   if (cancel.ShouldStop()) return cancel.Explain(Cancelled("stopped before decoding"));
 
   auto start = std::chrono::steady_clock::now();

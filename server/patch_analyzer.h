@@ -35,7 +35,7 @@ namespace clawplan::service {
 
 struct AnalyzerSettings {
   std::size_t max_points = api::RequestLimits{}.max_points;  // as received and after resampling
-  int threads_per_request = 0;         // discriminator threads, 0 = all cores
+  int threads_per_request = 0;                               // discriminator threads, 0 = all cores
   // A cloud of more points than this is discriminated in exact tiles of
   // about this many points, threads_per_request tiles at once, each on one
   // thread (FindContactsTiled): same answer, peak memory of a few tiles
@@ -91,6 +91,11 @@ class PatchAnalyzer {
   Status Run(const grasp::v1::AnalyzeRequest& request, const std::string& analysis_prefix,
              const PlanDecoder& decode_plan, CallCancellation& cancel,
              grasp::v1::AnalyzeResponse* response, const PlanOutput& plan_out, CallRecord* record);
+  // Steps 2-5, once admitted (on a compute pool thread when there is one).
+  Status RunAdmitted(const grasp::v1::AnalyzeRequest& request, const std::string& analysis_prefix,
+                     const PlanDecoder& decode_plan, CallCancellation& cancel,
+                     grasp::v1::AnalyzeResponse* response, const PlanOutput& plan_out,
+                     CallRecord& r);
 
   const AnalyzerSettings settings_;
   AdmissionControl* const admission_;

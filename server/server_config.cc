@@ -32,6 +32,8 @@ constexpr FlagSpec kFlags[] = {
     {"compute-threads", "N",
      "compute threads all analyses share: one per running analysis, the rest lent to "
      "their parallel loops"},
+    {"compute-nice", "N",
+     "niceness of the compute threads (0..19), so that the network threads preempt them"},
     {"workers", "N", "analyses that run at once"},
     {"queue", "N", "requests that may wait for a worker; beyond: RESOURCE_EXHAUSTED"},
     {"threads-per-request", "N",
@@ -78,8 +80,9 @@ std::map<std::string, std::string> DefaultTexts(int cores) {
   return {
       {"listen", d.listen},
       {"compute-threads", std::to_string(cores) + " (the usable cores: affinity, cgroup quota)"},
+      {"compute-nice", std::to_string(d.compute_nice)},
       {"workers", std::to_string(cores) + " (compute-threads)"},
-      {"queue", std::to_string(2 * cores) + " (2 * workers)"},
+      {"queue", "0: a busy server refuses at once, with RetryInfo"},
       {"threads-per-request", std::to_string(d.threads_per_request)},
       {"max-points", std::to_string(d.max_points)},
       {"tile-points", std::to_string(d.tile_points)},
@@ -188,9 +191,10 @@ Status ReadCapacity(const FlagParser& f, int cores, ServerConfig* config) {
   CLAWPLAN_RETURN_IF_ERROR(f.Read("listen", ParseListen, &config->listen));
   config->compute_threads = cores;
   CLAWPLAN_RETURN_IF_ERROR(f.Read("compute-threads", IntIn(1, 1024), &config->compute_threads));
+  CLAWPLAN_RETURN_IF_ERROR(f.Read("compute-nice", IntIn(0, 19), &config->compute_nice));
   config->workers = config->compute_threads;
   CLAWPLAN_RETURN_IF_ERROR(f.Read("workers", IntIn(1, 1024), &config->workers));
-  config->queue = 2 * config->workers;
+  config->queue = 0;
   CLAWPLAN_RETURN_IF_ERROR(f.Read("queue", IntIn(0, 1'000'000), &config->queue));
   CLAWPLAN_RETURN_IF_ERROR(
       f.Read("threads-per-request", IntIn(0, 1024), &config->threads_per_request));

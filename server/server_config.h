@@ -31,11 +31,15 @@ struct ServerConfig {
   // analyses' parallel loops while free, so load never runs more compute
   // threads than this.
   int compute_threads = 1;  // default: the usable cores (UsableCores())
+  // Niceness of the compute threads (0..19): below the threads that answer
+  // the network in priority, so that refusals and health checks are
+  // answered at once while analyses keep the cores busy.
+  int compute_nice = 0;
   // Analyses that run at once (Analyze calls and stream patches alike).
   int workers = 1;  // default: compute_threads
   // Requests that may wait for a worker; beyond workers + queue a request
   // is RESOURCE_EXHAUSTED at once.
-  int queue = 2;  // default: 2 * workers
+  int queue = 0;  // default: 0 (measured: any queue raises the admitted p99; README)
   // The analyzer's settings; their defaults are AnalyzerSettings's
   // (patch_analyzer.h), the one place they are written.
   // The most compute threads one analysis may use; 0 = compute_threads.
@@ -95,7 +99,7 @@ struct ServerConfig {
 // variable for a value from the environment ("CLAWPLAN_WORKERS
 // (--workers): expected ..."), for: an unknown flag, a missing value, a
 // flag given twice, a positional argument, a value that does not parse or
-// is out of range (compute-threads 1..1024, workers 1..1024, queue 0..1000000, threads-per-request
+// is out of range (compute-threads 1..1024, compute-nice 0..19, workers 1..1024, queue 0..1000000, threads-per-request
 // 0..1024, max-points 3..715827882, tile-points 0 or 16..715827882,
 // max-message-bytes 1024..2147483647, shutdown-grace-s 0..3600,
 // stream-pending 1..64), a bad --listen or --metrics-listen (not

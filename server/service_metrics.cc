@@ -133,6 +133,12 @@ class ServiceMetrics::Impl : public prometheus::Collectable {
     families.push_back(GaugeFamily("clawplan_queue_capacity",
                                    "Requests that may wait for a worker (--queue).",
                                    load.queue_capacity));
+    families.push_back(GaugeFamily("clawplan_compute_threads",
+                                   "Compute threads the server runs at most (--compute-threads).",
+                                   load.compute_threads));
+    families.push_back(GaugeFamily("clawplan_compute_threads_lent",
+                                   "Compute threads lent to the analyses' parallel loops now.",
+                                   load.threads_lent));
     return families;
   }
 

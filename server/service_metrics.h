@@ -58,10 +58,12 @@ namespace clawplan::service {
 
 // The work a server holds at one moment, read at every scrape.
 struct WorkLoad {
-  int running = 0;         // analyses holding a worker
-  int waiting = 0;         // requests queued for one
-  int workers = 0;         // the most that run at once
-  int queue_capacity = 0;  // the most that wait
+  int running = 0;          // analyses holding a worker
+  int waiting = 0;          // requests queued for one
+  int workers = 0;          // the most that run at once
+  int queue_capacity = 0;   // the most that wait
+  int compute_threads = 0;  // the compute-thread budget (--compute-threads)
+  int threads_lent = 0;     // pool threads lent to analyses' parallel loops now
 };
 using WorkLoadProbe = std::function<WorkLoad()>;
 

@@ -2,41 +2,32 @@
 
 #include <algorithm>
 
+#if defined(__linux__)
+#include <sys/resource.h>
+#include <unistd.h>
+#endif
+
 namespace clawplan {
 namespace {
 
-// Set on the pool's own helper threads: only they are ever asked to leave.
-thread_local bool tls_is_helper = false;
+thread_local bool tls_on_pool = false;  // one of a pool's threads
+thread_local bool tls_lent = false;     // running a lent task now
+thread_local bool tls_leaving = false;  // asked to leave that task
 
 }  // namespace
-
-ComputePool::Seat& ComputePool::Seat::operator=(Seat&& other) noexcept {
-  if (this != &other) {
-    Leave();
-    pool_ = other.pool_;
-    other.pool_ = nullptr;
-  }
-  return *this;
-}
-
-void ComputePool::Seat::Leave() {
-  if (pool_ == nullptr) return;
-  std::lock_guard<std::mutex> lock(pool_->mu_);
-  --pool_->seats_;
-  // Fewer seats: a request to leave that is no longer needed is withdrawn.
-  const int excess = std::max(0, pool_->seats_ + pool_->busy_ - pool_->capacity_);
-  if (pool_->leave_requests_.load() > excess) pool_->leave_requests_.store(excess);
-  pool_ = nullptr;
-}
 
 void ComputePool::Loan::Wait() {
   std::unique_lock<std::mutex> lock(mu_);
   done_cv_.wait(lock, [this] { return running_ == 0; });
 }
 
-ComputePool::ComputePool(int capacity) : capacity_(std::max(1, capacity)) {
-  helpers_.reserve(static_cast<std::size_t>(capacity_ - 1));
-  for (int i = 1; i < capacity_; ++i) helpers_.emplace_back([this] { HelperMain(); });
+ComputePool::ComputePool(Options options) : threads_(std::max(1, options.threads)) {
+  const int nice = std::clamp(options.nice, 0, 19);
+  pool_.reserve(static_cast<std::size_t>(threads_));
+  for (int i = 0; i < threads_; ++i) pool_.emplace_back([this, nice] { ThreadMain(nice); });
+  // Every thread waiting for work before the first loop asks for some.
+  std::unique_lock<std::mutex> lock(mu_);
+  ready_cv_.wait(lock, [this] { return started_ == threads_; });
 }
 
 ComputePool::~ComputePool() {
@@ -45,17 +36,22 @@ ComputePool::~ComputePool() {
     stopping_ = true;
   }
   work_cv_.notify_all();
-  for (std::thread& t : helpers_) t.join();
+  for (std::thread& t : pool_) t.join();
 }
 
-ComputePool::Seat ComputePool::TakeSeat() {
-  std::lock_guard<std::mutex> lock(mu_);
-  ++seats_;
-  // Helpers beyond the budget are asked to leave; those already asked count.
-  const int excess = seats_ + busy_ - capacity_;
-  const int asked = leave_requests_.load();
-  if (excess > asked) leave_requests_.store(std::min(excess, busy_));
-  return Seat(this);
+bool ComputePool::OnPoolThread() { return tls_on_pool; }
+
+void ComputePool::Run(const std::function<void()>& task) {
+  if (tls_on_pool) {  // a job inside a job: its thread is already the pool's
+    task();
+    return;
+  }
+  Job job{&task};
+  std::unique_lock<std::mutex> lock(mu_);
+  jobs_.push_back(&job);
+  UpdateLeaveRequests();
+  work_cv_.notify_one();
+  job_cv_.wait(lock, [&job] { return job.done; });
 }
 
 void ComputePool::Lend(int wanted, int first_slot, const std::function<void(int slot)>& task,
@@ -63,16 +59,15 @@ void ComputePool::Lend(int wanted, int first_slot, const std::function<void(int 
   int k = 0;
   {
     std::lock_guard<std::mutex> lock(mu_);
-    k = std::min({wanted, idle_, capacity_ - seats_ - busy_});
-    if (k <= 0 || leave_requests_.load() > 0) return;
-    idle_ -= k;
-    busy_ += k;
+    if (!jobs_.empty()) return;  // the idle threads are the waiting jobs'
+    k = std::min(wanted, waiting_threads_ - static_cast<int>(lent_tasks_.size()));
+    if (k <= 0) return;
     {
       std::lock_guard<std::mutex> loan_lock(loan->mu_);
       loan->helpers_ += k;
       loan->running_ += k;
     }
-    for (int i = 0; i < k; ++i) tasks_.push_back(Task{task, first_slot + i, loan});
+    for (int i = 0; i < k; ++i) lent_tasks_.push_back(LentTask{task, first_slot + i, loan});
   }
   if (k == 1) {
     work_cv_.notify_one();
@@ -82,48 +77,98 @@ void ComputePool::Lend(int wanted, int first_slot, const std::function<void(int 
 }
 
 bool ComputePool::ShouldLeave() {
-  if (!tls_is_helper || leave_requests_.load(std::memory_order_relaxed) == 0) return false;
+  if (!tls_lent || tls_leaving || leave_requests_.load(std::memory_order_relaxed) == 0) {
+    return false;
+  }
   std::lock_guard<std::mutex> lock(mu_);
   const int asked = leave_requests_.load();
   if (asked == 0) return false;
   leave_requests_.store(asked - 1);
+  ++leaving_;
+  tls_leaving = true;
   return true;
 }
 
-int ComputePool::seats() const {
+int ComputePool::jobs_running() const {
   std::lock_guard<std::mutex> lock(mu_);
-  return seats_;
+  return jobs_running_;
 }
 
-int ComputePool::helpers_busy() const {
+int ComputePool::jobs_waiting() const {
   std::lock_guard<std::mutex> lock(mu_);
-  return busy_;
+  return static_cast<int>(jobs_.size());
 }
 
-void ComputePool::HelperMain() {
-  tls_is_helper = true;
+int ComputePool::threads_lent() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return lent_running_;
+}
+
+// Jobs that no idle thread will take (the idle ones go to the lent tasks
+// already queued first) wait for a lent thread to come back: ask as many
+// lent threads to leave, counting those already leaving.
+void ComputePool::UpdateLeaveRequests() {
+  const int free_for_jobs = std::max(0, waiting_threads_ - static_cast<int>(lent_tasks_.size()));
+  const int deficit = std::max(0, static_cast<int>(jobs_.size()) - free_for_jobs);
+  leave_requests_.store(std::max(0, std::min(deficit, lent_running_) - leaving_));
+}
+
+void ComputePool::ThreadMain(int nice) {
+  tls_on_pool = true;
+#if defined(__linux__)
+  // Per thread on Linux; raising niceness needs no privilege. A failure
+  // leaves the thread at the process's priority, which is still correct.
+  if (nice > 0) (void)setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), nice);
+#else
+  (void)nice;
+#endif
   std::unique_lock<std::mutex> lock(mu_);
-  ++idle_;
+  bool first = true;
   for (;;) {
-    work_cv_.wait(lock, [this] { return stopping_ || !tasks_.empty(); });
-    if (tasks_.empty()) return;  // stopping, nothing promised
-    Task task = std::move(tasks_.front());
-    tasks_.pop_front();
+    if (lent_tasks_.empty() && jobs_.empty()) {
+      if (stopping_) return;
+      ++waiting_threads_;
+      if (first) {
+        first = false;
+        ++started_;
+        ready_cv_.notify_all();
+      }
+      work_cv_.wait(lock, [this] { return stopping_ || !lent_tasks_.empty() || !jobs_.empty(); });
+      --waiting_threads_;
+      continue;
+    }
+    // Lent tasks first: they were promised to idle threads, and one that
+    // starts while a job waits leaves before its first chunk.
+    if (!lent_tasks_.empty()) {
+      LentTask task = std::move(lent_tasks_.front());
+      lent_tasks_.pop_front();
+      ++lent_running_;
+      UpdateLeaveRequests();
+      lock.unlock();
+      tls_lent = true;
+      task.run(task.slot);
+      tls_lent = false;
+      lock.lock();
+      --lent_running_;
+      if (tls_leaving) {
+        --leaving_;
+        tls_leaving = false;
+      }
+      std::lock_guard<std::mutex> loan_lock(task.loan->mu_);
+      if (--task.loan->running_ == 0) task.loan->done_cv_.notify_all();
+      continue;  // a waiting job is taken next, then the requests recounted
+    }
+    Job* job = jobs_.front();
+    jobs_.pop_front();
+    ++jobs_running_;
+    UpdateLeaveRequests();
     lock.unlock();
-    task.run(task.slot);
+    (*job->run)();
     lock.lock();
-    Finish(task.loan);
+    --jobs_running_;
+    job->done = true;
+    job_cv_.notify_all();
   }
-}
-
-// Called with mu_ held by the helper that ran one of `loan`'s tasks.
-void ComputePool::Finish(Loan* loan) {
-  --busy_;
-  ++idle_;
-  const int excess = std::max(0, seats_ + busy_ - capacity_);
-  if (leave_requests_.load() > excess) leave_requests_.store(excess);
-  std::lock_guard<std::mutex> loan_lock(loan->mu_);
-  if (--loan->running_ == 0) loan->done_cv_.notify_all();
 }
 
 }  // namespace clawplan

@@ -1,9 +1,9 @@
 // ParallelChunks: run `work(chunk)` for chunk = 0 .. chunk_count-1 on up to
 // `threads` threads, handing chunks out one at a time (dynamic scheduling:
 // rough walls make some chunks several times dearer than others). With a
-// ComputePool the extra threads are the pool's idle helpers, as many as its
-// budget has free (possibly none), and they may leave between chunks when
-// the pool needs them back; without one they are started for the call.
+// ComputePool the extra threads are the pool's idle threads, as many as are
+// idle (possibly none), and they may leave between chunks when the pool
+// needs them for a waiting job; without one they are started for the call.
 #pragma once
 
 #include <algorithm>

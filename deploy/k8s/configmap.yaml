@@ -10,13 +10,16 @@ metadata:
     app.kubernetes.io/name: grasp-planner
     app.kubernetes.io/part-of: clawplan
 data:
-  # Concurrency of ONE replica: analyses that run at once and requests that
-  # may wait. Keep workers x threads-per-request close to the container's
-  # CPU (deployment.yaml: 2 CPUs); the server's own default is the node's
-  # cores, which ignores the CPU limit. HPA adds replicas; this bounds each.
-  CLAWPLAN_WORKERS: "2"
-  CLAWPLAN_QUEUE: "4"
-  CLAWPLAN_THREADS_PER_REQUEST: "1"
+  # Concurrency of ONE replica: its compute threads (every analysis runs on
+  # one, idle ones help the running analyses' loops). The server's default
+  # already follows the container's CPU limit (cgroup quota; deployment.yaml:
+  # 2 CPUs): written out here so that the two are changed together. Workers
+  # (analyses at once) default to the compute threads and the queue to 0, so
+  # a busy replica refuses at once with RetryInfo and the client retries,
+  # with round_robin on another pod. HPA adds replicas; this bounds each.
+  CLAWPLAN_COMPUTE_THREADS: "2"
+  # Compute below the threads that answer gRPC (refusals, health probes).
+  CLAWPLAN_COMPUTE_NICE: "10"
   # Points per request (as received and after resampling); raise together
   # with the memory limit (a request is ~24 bytes per point on the wire,
   # several times that during the analysis).

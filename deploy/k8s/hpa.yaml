@@ -1,6 +1,6 @@
 # Scales the number of grasp_server replicas on CPU. Each replica's own
-# concurrency stays bounded by CLAWPLAN_WORKERS / CLAWPLAN_QUEUE
-# (configmap.yaml); beyond the queue a replica answers RESOURCE_EXHAUSTED,
+# concurrency stays bounded by its compute threads and workers
+# (configmap.yaml); a busy replica answers RESOURCE_EXHAUSTED with RetryInfo,
 # which grasp_client retries (--attempts) on another backend.
 apiVersion: autoscaling/v2
 kind: HorizontalPodAutoscaler

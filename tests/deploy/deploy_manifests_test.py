@@ -175,7 +175,8 @@ def compose_default(value):
 
 server_env = env_dict(server.get("environment"))
 check_env_names("compose server environment", [k for k in server_env if k.startswith("CLAWPLAN_")])
-for name in ("CLAWPLAN_WORKERS", "CLAWPLAN_QUEUE", "CLAWPLAN_MAX_POINTS", "CLAWPLAN_TOKEN"):
+for name in ("CLAWPLAN_COMPUTE_THREADS", "CLAWPLAN_WORKERS", "CLAWPLAN_QUEUE",
+             "CLAWPLAN_MAX_POINTS", "CLAWPLAN_TOKEN"):
     check("compose: server configurable through %s" % name, name in server_env)
 check("compose: CLAWPLAN_TOKEN optional (no value: passed through only when set; an empty token is refused)",
       server_env.get("CLAWPLAN_TOKEN", None) is None, repr(server_env.get("CLAWPLAN_TOKEN")))
@@ -376,7 +377,7 @@ if monitors:
               target == METRICS_PORT or port_names.get(target) == METRICS_PORT, str(mports))
 check("k8s ConfigMap: every value a non-empty string",
       all(isinstance(v, str) and v != "" for v in cm_env.values()), str(cm_env))
-for name in ("CLAWPLAN_WORKERS", "CLAWPLAN_QUEUE", "CLAWPLAN_MAX_POINTS"):
+for name in ("CLAWPLAN_COMPUTE_THREADS", "CLAWPLAN_COMPUTE_NICE", "CLAWPLAN_MAX_POINTS"):
     check("k8s ConfigMap: sets %s" % name, name in cm_env)
 grace = float(cm_env.get("CLAWPLAN_SHUTDOWN_GRACE_S", 30))
 check("k8s Deployment: terminationGracePeriodSeconds > CLAWPLAN_SHUTDOWN_GRACE_S (%g)" % grace,

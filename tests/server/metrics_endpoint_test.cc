@@ -119,8 +119,9 @@ std::uint64_t StreamTwoPatches(grasp::v1::GraspPlanner::Stub& stub, const Analyz
 
 TEST(ServerMetrics, CountersMoveByExactlyTheCallsMade) {
   // One worker and no queue, so that a second analysis is refused as busy.
-  ServerProcess server(ServerBinary(), {"--metrics-listen", "127.0.0.1:0", "--token", kToken,
-                                        "--workers", "1", "--queue", "0"});
+  ServerProcess server(ServerBinary(),
+                       {"--metrics-listen", "127.0.0.1:0", "--token", kToken, "--workers", "1",
+                        "--queue", "0", "--compute-threads", "2"});
   ASSERT_TRUE(server.ok()) << server.error();
   ASSERT_NE(server.metrics_address(), server.address());
   auto stub = Stub(PlainChannel(server.address()));
@@ -129,6 +130,8 @@ TEST(ServerMetrics, CountersMoveByExactlyTheCallsMade) {
   EXPECT_EQ(before.Value("clawplan_build_info", {{"version", CLAWPLAN_EXPECTED_VERSION}}), 1);
   EXPECT_EQ(before.Value("clawplan_workers"), 1);
   EXPECT_EQ(before.Value("clawplan_queue_capacity"), 0);
+  EXPECT_EQ(before.Value("clawplan_compute_threads"), 2);
+  EXPECT_EQ(before.Value("clawplan_compute_threads_lent"), 0);
 
   const AnalyzeRequest small = AnalyzeRequestFor(RoughWall(20, 20));  // 400 points
   const AnalyzeRequest tiny = AnalyzeRequestFor(RoughWall(10, 10));   // 100 points

@@ -43,6 +43,8 @@ EXPECTED_FAMILIES = {
     "clawplan_requests_queued": "gauge",
     "clawplan_workers": "gauge",
     "clawplan_queue_capacity": "gauge",
+    "clawplan_compute_threads": "gauge",
+    "clawplan_compute_threads_lent": "gauge",
 }
 
 

@@ -25,7 +25,8 @@ TEST(ServiceConfig, DefaultsFollowTheCores) {
   EXPECT_EQ(c->listen, "127.0.0.1:50051");
   EXPECT_EQ(c->compute_threads, 4);
   EXPECT_EQ(c->workers, 4);
-  EXPECT_EQ(c->queue, 8);
+  EXPECT_EQ(c->queue, 0);
+  EXPECT_EQ(c->compute_nice, 0);
   EXPECT_EQ(c->threads_per_request, 0);
   EXPECT_EQ(c->max_points, 5'000'000u);
   EXPECT_EQ(c->tile_points, 250'000u);
@@ -35,12 +36,11 @@ TEST(ServiceConfig, DefaultsFollowTheCores) {
   EXPECT_FALSE(c->auth_required());
   EXPECT_FALSE(c->tls());
   EXPECT_EQ(c->stream_pending, 2);
-  // The queue default follows --workers.
-  EXPECT_EQ(Parse({"--workers", "3"})->queue, 6);
-  EXPECT_EQ(Parse({}, {{"CLAWPLAN_WORKERS", "5"}})->queue, 10);
-  // Workers follow the compute threads, the queue follows the workers.
+  // No queue unless asked for, whatever the workers.
+  EXPECT_EQ(Parse({"--workers", "3"})->queue, 0);
+  EXPECT_EQ(Parse({"--compute-nice", "10"})->compute_nice, 10);
+  // Workers follow the compute threads.
   EXPECT_EQ(Parse({"--compute-threads", "3"})->workers, 3);
-  EXPECT_EQ(Parse({"--compute-threads", "3"})->queue, 6);
   EXPECT_EQ(Parse({"--compute-threads", "3", "--workers", "5"})->workers, 5);
   EXPECT_EQ(Parse({}, {{"CLAWPLAN_COMPUTE_THREADS", "2"}})->compute_threads, 2);
   // No core count still means one worker.
@@ -122,6 +122,8 @@ TEST(ServiceConfig, BadValuesNameTheirOrigin) {
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
       {{"--compute-threads", "0"}, "--compute-threads"},
       {{"--compute-threads", "1025"}, "--compute-threads"},
+      {{"--compute-nice", "20"}, "--compute-nice"},
+      {{"--compute-nice", "-1"}, "--compute-nice"},
       {{"--workers", "0"}, "--workers"},
       {{"--workers", "2x"}, "--workers"},
       {{"--workers", ""}, "--workers"},
@@ -217,7 +219,8 @@ TEST(ServiceConfig, HelpNeedsNothingElse) {
   EXPECT_NE(usage.find("env CLAWPLAN_WORKERS, default 4 (compute-threads)"), std::string::npos);
   EXPECT_NE(usage.find("CLAWPLAN_MAX_MESSAGE_BYTES"), std::string::npos);
   EXPECT_NE(usage.find("env CLAWPLAN_LISTEN, default 127.0.0.1:50051"), std::string::npos) << usage;
-  EXPECT_NE(usage.find("env CLAWPLAN_QUEUE, default 8 (2 * workers)"), std::string::npos);
+  EXPECT_NE(usage.find("env CLAWPLAN_QUEUE, default 0: a busy server refuses at once"),
+            std::string::npos);
   EXPECT_NE(usage.find("env CLAWPLAN_TILE_POINTS, default 250000"), std::string::npos);
   EXPECT_NE(usage.find("  --help "), std::string::npos);
   EXPECT_EQ(usage.find("CLAWPLAN_HELP"), std::string::npos);

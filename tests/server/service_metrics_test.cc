@@ -53,7 +53,7 @@ CallRecord AnsweredAnalyze() {
 
 TEST(ServiceMetrics, FreshMetricsExportBuildInfoZeroRefusalsAndTheLoadOfEachScrape) {
   std::atomic<int> running{3};
-  ServiceMetrics metrics("9.8.7", [&running] { return WorkLoad{running.load(), 2, 4, 8}; });
+  ServiceMetrics metrics("9.8.7", [&running] { return WorkLoad{running.load(), 2, 4, 8, 4, 1}; });
   PrometheusSamples s = Scrape(metrics);
   EXPECT_EQ(Value(s, "clawplan_build_info", {{"version", "9.8.7"}}), 1);
   EXPECT_EQ(s.Type("clawplan_build_info"), "gauge");
@@ -66,6 +66,8 @@ TEST(ServiceMetrics, FreshMetricsExportBuildInfoZeroRefusalsAndTheLoadOfEachScra
   EXPECT_EQ(Value(s, "clawplan_requests_queued"), 2);
   EXPECT_EQ(Value(s, "clawplan_workers"), 4);
   EXPECT_EQ(Value(s, "clawplan_queue_capacity"), 8);
+  EXPECT_EQ(Value(s, "clawplan_compute_threads"), 4);
+  EXPECT_EQ(Value(s, "clawplan_compute_threads_lent"), 1);
   EXPECT_EQ(s.Type("clawplan_analyses_in_flight"), "gauge");
   EXPECT_EQ(s.Type("clawplan_requests_total"), "counter");
   EXPECT_EQ(s.Type("clawplan_request_duration_seconds"), "histogram");

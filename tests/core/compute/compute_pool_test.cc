@@ -1,9 +1,11 @@
 #include "clawplan/compute/compute_pool.h"
 
-#include <algorithm>
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <atomic>
 #include <chrono>
-#include <cmath>
+#include <latch>
 #include <mutex>
 #include <set>
 #include <thread>
@@ -20,6 +22,8 @@ namespace {
 
 using namespace std::chrono_literals;
 
+ComputePool::Options Threads(int n, int nice = 0) { return ComputePool::Options{n, nice}; }
+
 // Counts the workers inside a chunk at once and the most ever seen.
 struct Concurrency {
   std::atomic<int> now{0};
@@ -33,112 +37,146 @@ struct Concurrency {
   void Leave() { --now; }
 };
 
-TEST(ComputePoolTest, ASeatedLoopGetsTheIdleHelpersAndNoMore) {
-  ComputePool pool(3);
-  std::this_thread::sleep_for(20ms);  // helpers started and idle
-  ComputePool::Seat seat = pool.TakeSeat();
+TEST(ComputePoolTest, RunExecutesTheJobOnAPoolThreadAndWaitsForIt) {
+  ComputePool pool(Threads(2));
+  EXPECT_FALSE(ComputePool::OnPoolThread());
+  bool on_pool = false;
+  std::thread::id id;
+  pool.Run([&] {
+    std::this_thread::sleep_for(10ms);
+    on_pool = ComputePool::OnPoolThread();
+    id = std::this_thread::get_id();
+  });
+  EXPECT_TRUE(on_pool);  // written before Run returned
+  EXPECT_NE(id, std::this_thread::get_id());
+  EXPECT_EQ(pool.jobs_running(), 0);
+}
+
+TEST(ComputePoolTest, AJobsLoopGetsTheIdleThreadsAndNoMore) {
+  ComputePool pool(Threads(3));
   Concurrency c;
   std::vector<int> runs(200, 0);
-  ASSERT_TRUE(ParallelChunks(runs.size(), 8, &pool, nullptr, [&](std::size_t k, int slot) {
-    EXPECT_GE(slot, 0);
-    EXPECT_LT(slot, 3);  // the caller and at most capacity - 1 helpers
-    c.Enter();
-    std::this_thread::sleep_for(200us);
-    ++runs[k];
-    c.Leave();
-  }));
+  pool.Run([&] {
+    ASSERT_TRUE(ParallelChunks(runs.size(), 8, &pool, nullptr, [&](std::size_t k, int slot) {
+      EXPECT_GE(slot, 0);
+      EXPECT_LT(slot, 3);  // the job's own thread and at most two idle ones
+      c.Enter();
+      std::this_thread::sleep_for(200us);
+      ++runs[k];
+      c.Leave();
+    }));
+  });
   for (int r : runs) EXPECT_EQ(r, 1);
   EXPECT_LE(c.most.load(), 3);
   EXPECT_GE(c.most.load(), 2);  // it did borrow
-  EXPECT_EQ(pool.helpers_busy(), 0);
+  EXPECT_EQ(pool.threads_lent(), 0);
 }
 
-TEST(ComputePoolTest, AFullBudgetLendsNothingAndTheCallerDoesEveryChunk) {
-  ComputePool pool(2);
-  std::this_thread::sleep_for(20ms);
-  ComputePool::Seat a = pool.TakeSeat();
-  ComputePool::Seat b = pool.TakeSeat();  // e.g. another analysis
-  std::vector<int> slots(64, -1);
-  ASSERT_TRUE(ParallelChunks(slots.size(), 4, &pool, nullptr,
-                             [&](std::size_t k, int slot) { slots[k] = slot; }));
-  for (int s : slots) EXPECT_EQ(s, 0);
-  EXPECT_EQ(pool.seats(), 2);
-  b.Leave();
-  EXPECT_EQ(pool.seats(), 1);
-}
-
-TEST(ComputePoolTest, ANewSeatTakesAHelperBackBetweenChunks) {
-  ComputePool pool(2);
-  std::this_thread::sleep_for(20ms);
-  ComputePool::Seat first = pool.TakeSeat();
-  std::atomic<bool> second_seated{false};
-  std::atomic<int> helper_chunks_after{0};
-  std::atomic<int> helper_chunks_before{0};
-  std::vector<int> runs(1000, 0);
-  std::thread second([&] {
-    std::this_thread::sleep_for(30ms);  // the loop below has its helper by now
-    ComputePool::Seat seat = pool.TakeSeat();
-    // A chunk already started may finish (0.5 ms); then the helper leaves.
-    // The margin is for a loaded machine's scheduling.
-    std::this_thread::sleep_for(50ms);
-    second_seated = true;
-    std::this_thread::sleep_for(100ms);
+TEST(ComputePoolTest, ABusyPoolLendsNothingAndTheJobDoesEveryChunk) {
+  ComputePool pool(Threads(2));
+  std::latch other_started(1), release(1);
+  std::thread other([&] {
+    pool.Run([&] {
+      other_started.count_down();
+      release.wait();  // another analysis, holding the second thread
+    });
   });
-  ASSERT_TRUE(ParallelChunks(runs.size(), 2, &pool, nullptr, [&](std::size_t k, int slot) {
-    if (slot == 1) ++(second_seated ? helper_chunks_after : helper_chunks_before);
-    std::this_thread::sleep_for(500us);
-    ++runs[k];
-  }));
+  other_started.wait();
+  std::vector<int> slots(64, -1);
+  pool.Run([&] {
+    ASSERT_TRUE(ParallelChunks(slots.size(), 4, &pool, nullptr,
+                               [&](std::size_t k, int slot) { slots[k] = slot; }));
+  });
+  release.count_down();
+  other.join();
+  for (int s : slots) EXPECT_EQ(s, 0);
+}
+
+// A job that arrives while its thread is lent to another job's loop gets it
+// back at the lent thread's next chunk boundary, long before the loop ends.
+TEST(ComputePoolTest, AWaitingJobTakesALentThreadBackBetweenChunks) {
+  ComputePool pool(Threads(2));
+  std::atomic<bool> second_started{false};
+  std::atomic<int> lent_chunks_after{0}, lent_chunks_before{0}, own_chunks_after{0};
+  std::vector<int> runs(2000, 0);
+  std::thread second([&] {
+    std::this_thread::sleep_for(30ms);  // the loop below has borrowed by now
+    pool.Run([&] { second_started = true; });
+  });
+  pool.Run([&] {
+    ASSERT_TRUE(ParallelChunks(runs.size(), 2, &pool, nullptr, [&](std::size_t k, int slot) {
+      const bool after = second_started;
+      if (slot == 1) ++(after ? lent_chunks_after : lent_chunks_before);
+      if (slot == 0 && after) ++own_chunks_after;
+      std::this_thread::sleep_for(500us);
+      ++runs[k];
+    }));
+  });
   second.join();
   for (int r : runs) EXPECT_EQ(r, 1);
-  EXPECT_GT(helper_chunks_before.load(), 0);
-  EXPECT_EQ(helper_chunks_after.load(), 0);
+  EXPECT_GT(lent_chunks_before.load(), 0);
+  // The second job ran on the lent thread once it left: never both.
+  EXPECT_EQ(lent_chunks_after.load(), 0);
+  EXPECT_GT(own_chunks_after.load(), 0) << "the second job waited for the whole loop";
 }
 
-TEST(ComputePoolTest, LoopsReuseTheSameHelperThreads) {
-  ComputePool pool(2);
-  std::this_thread::sleep_for(20ms);
+TEST(ComputePoolTest, LoopsReuseThePoolsThreads) {
+  ComputePool pool(Threads(2));
   std::mutex mu;
-  std::set<std::thread::id> helpers;
+  std::set<std::thread::id> seen;
   for (int loop = 0; loop < 20; ++loop) {
-    ParallelChunks(16, 2, &pool, nullptr, [&](std::size_t, int slot) {
-      std::this_thread::sleep_for(100us);
-      if (slot == 0) return;
-      std::lock_guard<std::mutex> lock(mu);
-      helpers.insert(std::this_thread::get_id());
+    pool.Run([&] {
+      ParallelChunks(16, 2, &pool, nullptr, [&](std::size_t, int) {
+        std::this_thread::sleep_for(100us);
+        std::lock_guard<std::mutex> lock(mu);
+        seen.insert(std::this_thread::get_id());
+      });
     });
   }
-  EXPECT_EQ(helpers.size(), 1u);  // capacity 2: one helper, never a new thread
+  EXPECT_LE(seen.size(), 2u);  // never a thread started for a call
+  EXPECT_FALSE(seen.count(std::this_thread::get_id()));
 }
 
-TEST(ComputePoolTest, OnlyHelpersAreAskedToLeave) {
-  ComputePool pool(2);
-  ComputePool::Seat a = pool.TakeSeat();
-  ComputePool::Seat b = pool.TakeSeat();
-  ComputePool::Seat c = pool.TakeSeat();  // over budget, but no helper is out
+TEST(ComputePoolTest, OnlyLentThreadsAreAskedToLeave) {
+  ComputePool pool(Threads(1));
   EXPECT_FALSE(pool.ShouldLeave());
-  EXPECT_EQ(pool.helpers_busy(), 0);
+  bool asked = true;
+  pool.Run([&] { asked = pool.ShouldLeave(); });
+  EXPECT_FALSE(asked);
 }
 
 TEST(ComputePoolTest, StopEndsALoopThatBorrowed) {
-  ComputePool pool(2);
-  std::this_thread::sleep_for(20ms);
+  ComputePool pool(Threads(2));
   std::atomic<int> done{0};
-  const bool finished = ParallelChunks(
-      1000, 2, &pool, [&] { return done.load() >= 10; },
-      [&](std::size_t, int) {
-        std::this_thread::sleep_for(100us);
-        ++done;
-      });
+  bool finished = true;
+  pool.Run([&] {
+    finished = ParallelChunks(
+        1000, 2, &pool, [&] { return done.load() >= 10; },
+        [&](std::size_t, int) {
+          std::this_thread::sleep_for(100us);
+          ++done;
+        });
+  });
   EXPECT_FALSE(finished);
   EXPECT_LT(done.load(), 1000);
-  EXPECT_EQ(pool.helpers_busy(), 0);
+  EXPECT_EQ(pool.threads_lent(), 0);
+}
+
+TEST(ComputePoolTest, ThreadsRunAtTheNicenessAsked) {
+  ComputePool pool(Threads(1, 7));
+  int nice = -100;
+  pool.Run([&] {
+    errno = 0;
+    nice = getpriority(PRIO_PROCESS, static_cast<id_t>(gettid()));
+  });
+  // At least 7: a process started nicer than that keeps its own niceness.
+  EXPECT_GE(nice, 7);
 }
 
 // The pool changes who runs a chunk, never the answer: the contacts of a
-// rough wall are the same with a pool, without one, and with the budget
-// taken back part-way.
-TEST(ComputePoolTest, FindContactsIsTheSameWithAPool) {
+// rough wall are the same with a pool, without one, and with a lent thread
+// taken back part-way by another job.
+TEST(ComputePoolTest, FindContactsIsTheSameOnThePool) {
   RoughWallOptions wall;
   wall.nx = wall.ny = 120;
   wall.seed = 7;
@@ -149,17 +187,15 @@ TEST(ComputePoolTest, FindContactsIsTheSameWithAPool) {
   Result<ContactSet> alone = FindContacts(patch.points, options);
   ASSERT_TRUE(alone.ok()) << alone.status().message();
 
-  ComputePool pool(2);
-  std::this_thread::sleep_for(20ms);
-  ComputePool::Seat seat = pool.TakeSeat();
+  ComputePool pool(Threads(2));
   options.num_threads = 0;
   options.compute_pool = &pool;
   std::thread rival([&] {
     std::this_thread::sleep_for(5ms);
-    ComputePool::Seat other = pool.TakeSeat();
-    std::this_thread::sleep_for(20ms);
+    pool.Run([] { std::this_thread::sleep_for(20ms); });
   });
-  Result<ContactSet> pooled = FindContacts(patch.points, options);
+  Result<ContactSet> pooled = InvalidArgument("not run");
+  pool.Run([&] { pooled = FindContacts(patch.points, options); });
   rival.join();
   ASSERT_TRUE(pooled.ok()) << pooled.status().message();
   ASSERT_EQ(pooled->contacts.size(), alone->contacts.size());

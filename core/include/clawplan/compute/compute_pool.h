@@ -1,24 +1,26 @@
-// ComputePool: one budget of compute threads for a whole process.
+// ComputePool: the one set of compute threads of a process.
 //
 // A server runs several analyses at once, and each analysis would like every
 // core for its parallel loops. Starting threads per call oversubscribes the
 // machine (analyses x threads-per-analysis threads fight for the cores) and
-// pays a thread start per loop. A ComputePool instead owns `capacity - 1`
-// long-lived helper threads and counts every thread doing compute work:
+// pays a thread start per loop. A ComputePool instead owns `threads`
+// long-lived threads and every piece of compute work runs on them:
 //
-//  - the thread that runs an analysis takes a Seat for as long as it does
-//    (the server's admission control gives one with each worker slot);
-//  - a parallel loop (core/discriminator/parallel_chunks.h) borrows idle
-//    helpers, at once and only as many as the budget has free:
-//    seats + borrowed helpers never exceed `capacity` once the loop starts;
-//  - a seat taken while helpers are out asks as many helpers as the budget
-//    is over to leave their loop at their next chunk boundary (a few ms), so
-//    a newly admitted analysis gets its core without waiting for another
-//    analysis to finish.
+//  - Run(task) runs a whole job (a server's analysis) on a pool thread; the
+//    caller (a gRPC handler thread) only waits, so it stays free of compute
+//    and the pool's threads can run at a lower priority than the threads
+//    that answer the network (Options::nice);
+//  - a parallel loop inside such a job (core/discriminator/parallel_chunks.h)
+//    borrows idle pool threads, at once and only those idle: never more
+//    compute threads than `threads`;
+//  - a Run while every thread is busy asks as many borrowed threads as there
+//    are jobs waiting to leave their loop at their next chunk boundary (a few
+//    ms), so a newly admitted analysis gets a core without waiting for
+//    another analysis to finish.
 //
-// So under load each analysis runs on its own thread, and alone one analysis
-// uses every core. Thread-safe. Destroying the pool joins its helpers: every
-// loop that borrowed from it must have returned.
+// So under load each analysis runs on one thread, and alone one analysis
+// uses every thread. Thread-safe. Destroying the pool joins its threads:
+// every Run must have returned.
 #pragma once
 
 #include <atomic>
@@ -34,26 +36,16 @@ namespace clawplan {
 
 class ComputePool {
  public:
-  // A compute thread that is not one of the pool's helpers (for example a
-  // server's handler thread running an analysis); gives its place back
-  // when destroyed. Movable; a default-constructed Seat holds nothing.
-  class Seat {
-   public:
-    Seat() = default;
-    Seat(Seat&& other) noexcept : pool_(other.pool_) { other.pool_ = nullptr; }
-    Seat& operator=(Seat&& other) noexcept;
-    ~Seat() { Leave(); }
-    void Leave();  // idempotent
-    bool held() const { return pool_ != nullptr; }
-
-   private:
-    friend class ComputePool;
-    explicit Seat(ComputePool* pool) : pool_(pool) {}
-    ComputePool* pool_ = nullptr;
+  struct Options {
+    int threads = 1;  // >= 1 (a server: UsableCores(), usable_cores.h)
+    // Niceness added to the pool's threads (Linux setpriority; 0..19, 0 =
+    // none). Raising it is always permitted, so it is set once, at start:
+    // the threads answering the network then preempt compute at once.
+    int nice = 0;
   };
 
-  // The helpers one loop borrowed; Wait() returns when all of them left the
-  // loop. The destructor waits too.
+  // The pool threads one loop borrowed; Wait() returns when all of them have
+  // left the loop. The destructor waits too.
   class Loan {
    public:
     Loan() = default;
@@ -71,55 +63,68 @@ class ComputePool {
     int running_ = 0;
   };
 
-  // capacity >= 1: the compute threads the process may run at once
-  // (usable_cores.h: UsableCores() on a server). Starts capacity - 1 helpers.
-  explicit ComputePool(int capacity);
+  explicit ComputePool(Options options);
   ComputePool(const ComputePool&) = delete;
   ComputePool& operator=(const ComputePool&) = delete;
   ~ComputePool();
 
-  int capacity() const { return capacity_; }
+  int threads() const { return threads_; }
 
-  // Counts the calling thread as a compute thread until the Seat is gone.
-  // Never waits: admission control decides who may compute (a process with
-  // more seats than capacity borrows no helpers until enough seats leave).
-  Seat TakeSeat();
+  // Runs `task` on a pool thread and returns when it has returned. Jobs run
+  // in arrival order; one waits when every thread runs a job, and while
+  // threads are lent to loops it takes the first one to come back (each
+  // waiting job asks one lent thread to leave). Must not be called from a
+  // pool thread (the pool would wait on itself).
+  void Run(const std::function<void()>& task);
 
-  // Starts task(slot) on up to `wanted` idle helpers, slot = first_slot,
-  // first_slot + 1, ..., as the budget allows; never waits for a helper.
-  // `loan` (not yet used) records them; loan->Wait() before anything the
-  // task refers to goes away. A task should poll ShouldLeave() between
-  // pieces of work and return when it says so.
+  // Starts task(slot) on up to `wanted` idle pool threads, slot = first_slot,
+  // first_slot + 1, ...; never waits for a thread, and lends none while a
+  // job waits. `loan` (not yet used) records them; loan->Wait() before
+  // anything the task refers to goes away. A task should poll ShouldLeave()
+  // between pieces of work and return when it says so.
   void Lend(int wanted, int first_slot, const std::function<void(int slot)>& task, Loan* loan);
 
-  // True (once per helper asked) when the calling helper should leave its
-  // loop because a seat was taken while the budget was full. Only helpers
-  // are asked; false on any other thread.
+  // True (once per lent thread asked) when the calling thread, running a
+  // lent task, should leave its loop because a job is waiting for a thread.
+  // False on any thread that is not running a lent task.
   bool ShouldLeave();
 
+  // True on the pool's own threads.
+  static bool OnPoolThread();
+
   // Snapshots, for logs and metrics.
-  int seats() const;
-  int helpers_busy() const;
+  int jobs_running() const;
+  int jobs_waiting() const;
+  int threads_lent() const;
 
  private:
-  struct Task {
+  struct LentTask {
     std::function<void(int)> run;
     int slot;
     Loan* loan;
   };
-  void HelperMain();
-  void Finish(Loan* loan);
+  struct Job {
+    const std::function<void()>* run;
+    bool done = false;
+  };
+  void ThreadMain(int nice);
+  void UpdateLeaveRequests();  // mu_ held
 
-  const int capacity_;
+  const int threads_;
   mutable std::mutex mu_;
-  std::condition_variable work_cv_;
-  std::deque<Task> tasks_;
-  int idle_ = 0;  // helpers waiting for a task and not yet promised one
-  int seats_ = 0;
-  int busy_ = 0;  // helpers promised or running a task
+  std::condition_variable work_cv_;   // a thread has something to take
+  std::condition_variable job_cv_;    // a job finished
+  std::condition_variable ready_cv_;  // a thread has started
+  int started_ = 0;
+  std::deque<Job*> jobs_;            // waiting for a thread, oldest first
+  std::deque<LentTask> lent_tasks_;  // promised to idle threads
+  int waiting_threads_ = 0;          // threads blocked in work_cv_
+  int jobs_running_ = 0;
+  int lent_running_ = 0;  // lent tasks started and not finished
+  int leaving_ = 0;       // of those, asked to leave and not yet gone
   std::atomic<int> leave_requests_{0};
   bool stopping_ = false;
-  std::vector<std::thread> helpers_;
+  std::vector<std::thread> pool_;
 };
 
 }  // namespace clawplan
