@@ -52,8 +52,12 @@ pin() {  # pin CPUS COMMAND...: run COMMAND on CPUS, or unpinned for ""
 
 out="$(mktemp -d /tmp/clawplan-overload.XXXXXX)"
 echo "overload: files in $out"
-pin "$server_cpus" "$server_bin" --listen 127.0.0.1:0 --log-level warn "${server_flags[@]}" \
-  >"$out/server.out" 2>"$out/server.log" &
+# exec, so that $! is the server itself (a function in the background is a
+# subshell, and TERM to it would leave the server running).
+(
+  if [[ -n "$server_cpus" ]]; then pinned=(taskset -c "$server_cpus"); else pinned=(); fi
+  exec "${pinned[@]}" "$server_bin" --listen 127.0.0.1:0 --log-level warn "${server_flags[@]}"
+) >"$out/server.out" 2>"$out/server.log" &
 pid=$!
 trap 'kill "$pid" 2>/dev/null || true' EXIT
 for _ in $(seq 200); do
