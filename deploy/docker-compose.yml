@@ -20,7 +20,7 @@ services:
       CLAWPLAN_COMPUTE_THREADS: "${CLAWPLAN_COMPUTE_THREADS:-2}"  # compute threads (the CPUs it gets)
       CLAWPLAN_COMPUTE_NICE: "${CLAWPLAN_COMPUTE_NICE:-10}"   # compute below the network threads
       CLAWPLAN_WORKERS: "${CLAWPLAN_WORKERS:-2}"          # analyses that run at once
-      CLAWPLAN_QUEUE: "${CLAWPLAN_QUEUE:-0}"              # waiting requests; beyond: RESOURCE_EXHAUSTED
+      CLAWPLAN_QUEUE: "${CLAWPLAN_QUEUE:-0}"              # waiting requests (0: refuse at once, README)
       CLAWPLAN_MAX_POINTS: "${CLAWPLAN_MAX_POINTS:-5000000}"
       CLAWPLAN_LOG_LEVEL: "${CLAWPLAN_LOG_LEVEL:-info}"
       # Prometheus metrics at /metrics (no token, no TLS on that port), on

@@ -82,7 +82,7 @@ std::map<std::string, std::string> DefaultTexts(int cores) {
       {"compute-threads", std::to_string(cores) + " (the usable cores: affinity, cgroup quota)"},
       {"compute-nice", std::to_string(d.compute_nice)},
       {"workers", std::to_string(cores) + " (compute-threads)"},
-      {"queue", "0: a busy server refuses at once, with RetryInfo"},
+      {"queue", std::to_string(2 * cores) + " (2 * workers)"},
       {"threads-per-request", std::to_string(d.threads_per_request)},
       {"max-points", std::to_string(d.max_points)},
       {"tile-points", std::to_string(d.tile_points)},
@@ -194,7 +194,7 @@ Status ReadCapacity(const FlagParser& f, int cores, ServerConfig* config) {
   CLAWPLAN_RETURN_IF_ERROR(f.Read("compute-nice", IntIn(0, 19), &config->compute_nice));
   config->workers = config->compute_threads;
   CLAWPLAN_RETURN_IF_ERROR(f.Read("workers", IntIn(1, 1024), &config->workers));
-  config->queue = 0;
+  config->queue = 2 * config->workers;
   CLAWPLAN_RETURN_IF_ERROR(f.Read("queue", IntIn(0, 1'000'000), &config->queue));
   CLAWPLAN_RETURN_IF_ERROR(
       f.Read("threads-per-request", IntIn(0, 1024), &config->threads_per_request));

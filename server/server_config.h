@@ -39,7 +39,11 @@ struct ServerConfig {
   int workers = 1;  // default: compute_threads
   // Requests that may wait for a worker; beyond workers + queue a request
   // is RESOURCE_EXHAUSTED at once.
-  int queue = 0;  // default: 0 (measured: any queue raises the admitted p99; README)
+  // Default 2 * workers: a client's own pipelined requests (fan-out keeps
+  // several tiles in flight per server) wait instead of being refused. Under
+  // sustained overload a queue only adds latency (README, Service
+  // benchmark): the compose and Kubernetes files set 0.
+  int queue = 2;  // default: 2 * workers
   // The analyzer's settings; their defaults are AnalyzerSettings's
   // (patch_analyzer.h), the one place they are written.
   // The most compute threads one analysis may use; 0 = compute_threads.

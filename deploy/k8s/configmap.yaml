@@ -14,10 +14,12 @@ data:
   # one, idle ones help the running analyses' loops). The server's default
   # already follows the container's CPU limit (cgroup quota; deployment.yaml:
   # 2 CPUs): written out here so that the two are changed together. Workers
-  # (analyses at once) default to the compute threads and the queue to 0, so
-  # a busy replica refuses at once with RetryInfo and the client retries,
-  # with round_robin on another pod. HPA adds replicas; this bounds each.
+  # (analyses at once) default to the compute threads; no queue, so a busy
+  # replica refuses at once with RetryInfo and the client retries, with
+  # round_robin on another pod (a queue only adds latency under overload:
+  # README, Service benchmark). HPA adds replicas; this bounds each.
   CLAWPLAN_COMPUTE_THREADS: "2"
+  CLAWPLAN_QUEUE: "0"
   # Compute below the threads that answer gRPC (refusals, health probes).
   CLAWPLAN_COMPUTE_NICE: "10"
   # Points per request (as received and after resampling); raise together

@@ -377,7 +377,8 @@ if monitors:
               target == METRICS_PORT or port_names.get(target) == METRICS_PORT, str(mports))
 check("k8s ConfigMap: every value a non-empty string",
       all(isinstance(v, str) and v != "" for v in cm_env.values()), str(cm_env))
-for name in ("CLAWPLAN_COMPUTE_THREADS", "CLAWPLAN_COMPUTE_NICE", "CLAWPLAN_MAX_POINTS"):
+for name in ("CLAWPLAN_COMPUTE_THREADS", "CLAWPLAN_COMPUTE_NICE", "CLAWPLAN_QUEUE",
+             "CLAWPLAN_MAX_POINTS"):
     check("k8s ConfigMap: sets %s" % name, name in cm_env)
 grace = float(cm_env.get("CLAWPLAN_SHUTDOWN_GRACE_S", 30))
 check("k8s Deployment: terminationGracePeriodSeconds > CLAWPLAN_SHUTDOWN_GRACE_S (%g)" % grace,

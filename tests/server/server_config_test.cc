@@ -25,7 +25,7 @@ TEST(ServiceConfig, DefaultsFollowTheCores) {
   EXPECT_EQ(c->listen, "127.0.0.1:50051");
   EXPECT_EQ(c->compute_threads, 4);
   EXPECT_EQ(c->workers, 4);
-  EXPECT_EQ(c->queue, 0);
+  EXPECT_EQ(c->queue, 8);
   EXPECT_EQ(c->compute_nice, 0);
   EXPECT_EQ(c->threads_per_request, 0);
   EXPECT_EQ(c->max_points, 5'000'000u);
@@ -36,8 +36,10 @@ TEST(ServiceConfig, DefaultsFollowTheCores) {
   EXPECT_FALSE(c->auth_required());
   EXPECT_FALSE(c->tls());
   EXPECT_EQ(c->stream_pending, 2);
-  // No queue unless asked for, whatever the workers.
-  EXPECT_EQ(Parse({"--workers", "3"})->queue, 0);
+  // The queue default follows --workers, which follows --compute-threads.
+  EXPECT_EQ(Parse({"--workers", "3"})->queue, 6);
+  EXPECT_EQ(Parse({}, {{"CLAWPLAN_WORKERS", "5"}})->queue, 10);
+  EXPECT_EQ(Parse({"--compute-threads", "3"})->queue, 6);
   EXPECT_EQ(Parse({"--compute-nice", "10"})->compute_nice, 10);
   // Workers follow the compute threads.
   EXPECT_EQ(Parse({"--compute-threads", "3"})->workers, 3);
@@ -219,8 +221,7 @@ TEST(ServiceConfig, HelpNeedsNothingElse) {
   EXPECT_NE(usage.find("env CLAWPLAN_WORKERS, default 4 (compute-threads)"), std::string::npos);
   EXPECT_NE(usage.find("CLAWPLAN_MAX_MESSAGE_BYTES"), std::string::npos);
   EXPECT_NE(usage.find("env CLAWPLAN_LISTEN, default 127.0.0.1:50051"), std::string::npos) << usage;
-  EXPECT_NE(usage.find("env CLAWPLAN_QUEUE, default 0: a busy server refuses at once"),
-            std::string::npos);
+  EXPECT_NE(usage.find("env CLAWPLAN_QUEUE, default 8 (2 * workers)"), std::string::npos);
   EXPECT_NE(usage.find("env CLAWPLAN_TILE_POINTS, default 250000"), std::string::npos);
   EXPECT_NE(usage.find("  --help "), std::string::npos);
   EXPECT_EQ(usage.find("CLAWPLAN_HELP"), std::string::npos);
