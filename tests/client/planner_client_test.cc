@@ -175,7 +175,9 @@ TEST(PlannerClientRetryTest, BusyRefusalsArePushedBackAndTheClientWaits) {
   std::atomic<bool> occupant_done{false};
   std::thread occupant([&] {
     ClientOptions o = OptionsFor(server.address());
-    o.max_attempts = 1;
+    // A probe below may hold the only worker when the occupant arrives: it
+    // then waits out the pushback and comes back, until it gets in.
+    o.max_attempts = 20;
     auto client = PlannerClient::Connect(o);
     if (client.ok()) (void)(*client)->Analyze(large);
     occupant_done = true;
