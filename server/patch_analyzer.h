@@ -1,7 +1,9 @@
 // PatchAnalyzer: one AnalyzeRequest to one AnalyzeResponse, the work both
 // Analyze and each patch of StreamAnalyze do:
 //   1. admission: a worker slot (AdmissionControl), else RESOURCE_EXHAUSTED
-//      at once, or a wait in the queue;
+//      at once, or a wait in the queue; the steps below then run on the
+//      admission's ComputePool (the calling handler thread waits), whose
+//      idle threads the analysis's parallel loops borrow;
 //   2. api::DecodeAnalyzeRequest with the server's point limit;
 //   3. RunAnalysis, polling the call's CallCancellation between chunks;
 //   4. with a claw-pose plan asked for (AnalyzeRequest.plan, or PlanGrasp):
@@ -35,11 +37,13 @@ namespace clawplan::service {
 
 struct AnalyzerSettings {
   std::size_t max_points = api::RequestLimits{}.max_points;  // as received and after resampling
-  int threads_per_request = 0;                               // discriminator threads, 0 = all cores
+  int threads_per_request = 0;  // most threads one analysis uses, 0 = all
   // A cloud of more points than this is discriminated in exact tiles of
-  // about this many points, threads_per_request tiles at once, each on one
-  // thread (FindContactsTiled): same answer, peak memory of a few tiles
-  // instead of the whole cloud. 0: never tile.
+  // about this many points (FindContactsTiled): same answer, peak memory of
+  // a few tiles instead of the whole cloud. On the compute pool the tiles
+  // run one after another, each on the threads the pool lends; without one
+  // (tests), threads_per_request tiles at once, each on one thread. 0: never
+  // tile.
   std::size_t tile_points = 250'000;
 };
 

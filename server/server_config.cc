@@ -40,8 +40,8 @@ constexpr FlagSpec kFlags[] = {
      "most threads one analysis may use, 0 = all compute threads (as many as are free)"},
     {"max-points", "N", "points per request, as received and after resampling"},
     {"tile-points", "N",
-     "clouds of more points are discriminated in exact tiles of about N points, spread "
-     "over the request's threads; 0 = never"},
+     "clouds of more points are discriminated in exact tiles of about N points, one after "
+     "another on the compute threads; 0 = never"},
     {"max-message-bytes", "N", "receive limit of one message, bytes"},
     {"token", "T", "bearer token every GraspPlanner call must carry (trailing whitespace dropped)"},
     {"token-file", "FILE",

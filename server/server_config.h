@@ -51,7 +51,7 @@ struct ServerConfig {
   // Points per request, as received and after resampling.
   std::size_t max_points = AnalyzerSettings{}.max_points;
   // Clouds of more points are discriminated in exact tiles of about this
-  // many points, threads_per_request tiles at once; 0 = never tile.
+  // many points, one after another on the compute threads; 0 = never tile.
   std::size_t tile_points = AnalyzerSettings{}.tile_points;
   // Receive limit of one message, bytes. Default: enough for max_points
   // double coordinates (24 bytes a point) plus 1 MiB, at least 128 MiB.
