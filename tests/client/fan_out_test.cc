@@ -198,7 +198,9 @@ TEST(FanOutTest, ATileThatKeepsFailingFailsTheWholeAnalysisNamingTheTile) {
   ServerProcess only(GRASP_SERVER, {"--workers", "1", "--max-points", "3000"});
   ASSERT_TRUE(only.ok());
   ClientOptions o = RoundRobin({&only});
-  o.max_attempts = 1;
+  // The tiles arrive together at one worker: some are refused as busy
+  // first, which is retried; the limit never is, so it is what remains.
+  o.max_attempts = 4;
   auto client = PlannerClient::Connect(o);
   ASSERT_TRUE(client.ok());
   FanOutOptions fan;
