@@ -64,7 +64,6 @@ void ComputePool::Lend(int wanted, int first_slot, const std::function<void(int 
     if (k <= 0) return;
     {
       std::lock_guard<std::mutex> loan_lock(loan->mu_);
-      loan->helpers_ += k;
       loan->running_ += k;
     }
     for (int i = 0; i < k; ++i) lent_tasks_.push_back(LentTask{task, first_slot + i, loan});
@@ -92,11 +91,6 @@ bool ComputePool::ShouldLeave() {
 int ComputePool::jobs_running() const {
   std::lock_guard<std::mutex> lock(mu_);
   return jobs_running_;
-}
-
-int ComputePool::jobs_waiting() const {
-  std::lock_guard<std::mutex> lock(mu_);
-  return static_cast<int>(jobs_.size());
 }
 
 int ComputePool::threads_lent() const {

@@ -52,12 +52,10 @@ class ComputePool {
     Loan(const Loan&) = delete;
     Loan& operator=(const Loan&) = delete;
     ~Loan() { Wait(); }
-    int helpers() const { return helpers_; }
     void Wait();
 
    private:
     friend class ComputePool;
-    int helpers_ = 0;
     std::mutex mu_;
     std::condition_variable done_cv_;
     int running_ = 0;
@@ -94,7 +92,6 @@ class ComputePool {
 
   // Snapshots, for logs and metrics.
   int jobs_running() const;
-  int jobs_waiting() const;
   int threads_lent() const;
 
  private:
